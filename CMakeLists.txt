@@ -1,0 +1,33 @@
+# frep: interactive ray shading of HyperFun (FRep) models.
+# Modules (one folder = one CMake target family): hfc (compiler, no GL/Embree), gpu (OpenGL
+# renderer), cpu (Embree renderer), frep (scene, images, the frep command), tests, bench.
+cmake_minimum_required(VERSION 3.25)
+project(frep LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# The repo root is the include root: #include "hfc/ir/ir.h".
+include_directories(${CMAKE_SOURCE_DIR})
+
+# Where the shared reference material lives (tests skip when it is absent).
+set(FREP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "shared/ reference folder")
+
+enable_testing()
+
+add_subdirectory(hfc)
+foreach(mod frep/scene frep/image gpu cpu frep/app tests bench)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${mod}/CMakeLists.txt)
+    add_subdirectory(${mod})
+  endif()
+endforeach()

@@ -1,0 +1,73 @@
+// Primary-ray generation and box clipping, shared by both backends (the GLSL passes use the
+// same formulas: gpu/shaders/common.glsl), so GPU and CPU renders agree pixel for pixel.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "frep/scene/scene.h"
+
+namespace frep {
+
+inline Vec3 sub(Vec3 a, Vec3 b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline Vec3 addv(Vec3 a, Vec3 b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline Vec3 scale(Vec3 a, float s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+inline float dot(Vec3 a, Vec3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross(Vec3 a, Vec3 b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline Vec3 normalize(Vec3 a) {
+  float l = std::sqrt(dot(a, a));
+  return l > 0 ? scale(a, 1.0f / l) : a;
+}
+
+// The camera basis: forward, right, up (unit), and tan(fov/2).
+struct CameraFrame {
+  Vec3 eye, forward, right, up;
+  float tanHalfFov, aspect;
+};
+
+// When camera.autoFrame is set, the eye looks at the box centre from the front-right-top,
+// far enough that the box's bounding sphere fits the vertical field of view.
+inline CameraFrame cameraFrame(const Scene& s) {
+  Camera c = s.camera;
+  if (c.autoFrame) {
+    Vec3 centre = scale(addv(s.boxMin, s.boxMax), 0.5f);
+    float radius = 0.5f * std::sqrt(dot(sub(s.boxMax, s.boxMin), sub(s.boxMax, s.boxMin)));
+    float dist = radius / std::sin(0.5f * c.fovDeg * 3.14159265f / 180.0f) * 1.02f;
+    c.target = centre;
+    c.eye = addv(centre, scale(normalize(Vec3{0.55f, 0.45f, 1.0f}), dist));
+    c.up = {0, 1, 0};
+  }
+  CameraFrame f;
+  f.eye = c.eye;
+  f.forward = normalize(sub(c.target, c.eye));
+  f.right = normalize(cross(f.forward, c.up));
+  f.up = cross(f.right, f.forward);
+  f.tanHalfFov = std::tan(0.5f * c.fovDeg * 3.14159265f / 180.0f);
+  f.aspect = static_cast<float>(s.width) / static_cast<float>(s.height);
+  return f;
+}
+
+// Unit direction through the centre of pixel (px, py); py counts rows from the top.
+inline Vec3 primaryDirection(const CameraFrame& f, int px, int py, int width, int height) {
+  float u = (2.0f * (px + 0.5f) / width - 1.0f) * f.tanHalfFov * f.aspect;
+  float v = (1.0f - 2.0f * (py + 0.5f) / height) * f.tanHalfFov;
+  return normalize(addv(f.forward, addv(scale(f.right, u), scale(f.up, v))));
+}
+
+// Slab test: the ray's parameter range inside the box; false when it misses.
+inline bool clipToBox(Vec3 o, Vec3 d, Vec3 bmin, Vec3 bmax, float& t0, float& t1) {
+  t0 = 0.0f;
+  t1 = INFINITY;
+  for (int k = 0; k < 3; ++k) {
+    float inv = 1.0f / d[k];
+    float ta = (bmin[k] - o[k]) * inv, tb = (bmax[k] - o[k]) * inv;
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 <= t1;
+}
+
+}  // namespace frep

@@ -1,0 +1,40 @@
+// The compiler's front door: read a .hf file (or text), select the object, lower it to IR
+// and run the optimisation passes. Everything downstream (evaluators, GLSL, renderers)
+// starts from a CompiledModel.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hfc/ir/ir.h"
+
+namespace hfc {
+
+struct Diagnostic {
+  enum class Severity { Error, Warning, Note } severity = Severity::Error;
+  std::string file;
+  SourceLoc loc;
+  std::string message;
+  std::string sourceLine;  // the offending line, for the caret display
+};
+
+// "file:line:col: error: message\n  source line\n  ^" (one per diagnostic).
+std::string formatDiagnostic(const Diagnostic& d);
+
+struct CompileOptions {
+  std::string objectName;        // --object; empty = "my_model", else the first object
+  int loopCap = kDefaultLoopCap;  // while-loop iteration cap
+  bool optimize = true;          // run the passes of passes.h
+};
+
+struct CompiledModel {
+  Program program;                     // optimised IR of the selected object
+  std::vector<Diagnostic> diagnostics;  // warnings (and errors when !ok)
+  bool ok = false;
+};
+
+CompiledModel compileFile(const std::string& path, const CompileOptions& opts = {});
+CompiledModel compileSource(const std::string& source, const std::string& fileName,
+                            const CompileOptions& opts = {});
+
+}  // namespace hfc
