@@ -1,7 +1,7 @@
 // The four CPU evaluators over one IR Program. Each is built once per Program (it prepares
 // a tape) and then called many times; none of them allocates per call.
 //   point:    double, strict (domain errors reported, never a stale value)
-//   batch:    float, structure of arrays, SIMD over many points (Embree callbacks, CPU renderer)
+//   (batch, float SIMD over many points: hfc/batch/batch_evaluator.h)
 //   interval: sound enclosures over boxes
 //   gradient: exact forward-mode derivatives d/dx[1..3]
 #pragma once
@@ -30,27 +30,6 @@ class PointEvaluator {
   ~PointEvaluator();
   // x has xDim entries (extra are ignored, missing are 0); params has aDim entries.
   PointResult eval(std::span<const double> x, std::span<const double> params) const;
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
-
-// Batch: n points given as separate coordinate arrays (structure of arrays).
-class BatchEvaluator {
- public:
-  explicit BatchEvaluator(const Program& p);
-  ~BatchEvaluator();
-  void setParams(std::span<const float> params);
-  // out[i] = f(xs[i], ys[i], zs[i]); any n. Thread-safe if each thread has its own evaluator.
-  void eval(const float* xs, const float* ys, const float* zs, float* out, int n);
-  // Same, also writing the attributes: attrs[k][i] = s[k+1] at point i (k < sDim).
-  void evalWithAttrs(const float* xs, const float* ys, const float* zs, float* out,
-                     float* const* attrs, int n);
-  // Value and gradient: gx/gy/gz = df/dx etc.
-  void evalGrad(const float* xs, const float* ys, const float* zs, float* out, float* gx,
-                float* gy, float* gz, int n);
-  bool loopCapHit() const;  // since the last reset
-  void resetLoopCap();
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -1,0 +1,37 @@
+// GLSL 4.50 from the IR: the model's value, its attributes s[1..K] and its gradient (forward
+// mode), as functions a shader pass includes. Parameters a[1..M] are the uniform array hf_a.
+// The interval and polynomial (analytic) forms are added by the methods module.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hfc/ir/ir.h"
+
+namespace hfc {
+
+struct GlslOptions {
+  int loopCap = kDefaultLoopCap;  // iteration cap compiled into every while loop
+};
+
+// The emitted code defines (names are fixed; passes rely on them):
+//   uniform float hf_a[HF_A_DIM];                 -- parameters (HF_A_DIM = max(aDim,1))
+//   #define HF_A_DIM / HF_S_DIM
+//   float hf_value(vec3 p);                      -- f(p)
+//   void  hf_attrs(vec3 p, out float s[HF_S_DIM]); -- s after evaluating at p (from zeros)
+//   vec4  hf_gradient(vec3 p);                   -- (df/dx, df/dy, df/dz, f)
+//   bool  hf_loop_cap_hit;                       -- global, set when a loop hit its cap
+struct GlslModel {
+  std::string code;  // to be prepended (after #version) to a pass's source
+  // lineMap[i] = .hf line that generated line i+1 of `code` (0: no source line)
+  std::vector<int> lineMap;
+  std::string file;  // the .hf file, for messages
+};
+
+GlslModel emitGlsl(const Program& p, const GlslOptions& opts = {});
+
+// Rewrites a driver's shader info log so that line references into `code` (which starts at
+// line `firstLine` of the full shader source) point at "file:line" of the .hf model.
+std::string mapShaderLog(const GlslModel& m, const std::string& log, int firstLine);
+
+}  // namespace hfc
