@@ -30,7 +30,13 @@ class PointEvaluator {
   ~PointEvaluator();
   // x has xDim entries (extra are ignored, missing are 0); params has aDim entries.
   PointResult eval(std::span<const double> x, std::span<const double> params) const;
+  // Allocation-free form: writes the value (NaN on error) and up to attrs.size() attributes;
+  // no message text.
+  EvalStatus evalInto(std::span<const double> x, std::span<const double> params, double& value,
+                      std::span<double> attrs) const;
  private:
+  EvalStatus run(std::span<const double> x, std::span<const double> params, double& value,
+                 std::span<double> attrs, std::string* error) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

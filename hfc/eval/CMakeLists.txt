@@ -1,0 +1,6 @@
+# hfc_eval: the CPU point, interval and gradient evaluators over the IR.
+add_library(hfc_eval
+  control_map.cpp
+  point_evaluator.cpp
+)
+target_link_libraries(hfc_eval PUBLIC hfc_ir)

@@ -1,0 +1,11 @@
+# Unit tests of the CPU evaluators (point, interval, gradient) on hand-built IR.
+set(eval_tests point_evaluator_test)
+foreach(src IN ITEMS gradient_evaluator_test interval_evaluator_test op_coverage_test)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src}.cpp)
+    list(APPEND eval_tests ${src})
+  endif()
+endforeach()
+list(TRANSFORM eval_tests APPEND .cpp)
+add_executable(eval_tests ${eval_tests})
+target_link_libraries(eval_tests PRIVATE hfc_eval GTest::gtest_main)
+gtest_discover_tests(eval_tests PROPERTIES LABELS unit)
