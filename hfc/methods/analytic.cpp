@@ -1,0 +1,277 @@
+// Recognising CSG trees of degree <= 4 polynomial leaves in the IR, and intersecting rays
+// with them exactly.
+#include "hfc/methods/analytic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "hfc/methods/solvers.h"
+
+namespace hfc {
+
+namespace {
+
+std::string where(const Instr& in) {
+  if (!in.loc.line) return "";
+  return " at " + std::to_string(in.loc.line) + ":" + std::to_string(in.loc.col);
+}
+
+class Recogniser {
+ public:
+  Recogniser(const Program& p, std::span<const double> params) : p_(p), params_(params) {}
+
+  AnalyticRecognition run() {
+    AnalyticRecognition r;
+    if (p_.hasControlFlow()) {
+      r.reason = "the model uses if/while (control flow is not a CSG tree of polynomials)";
+      return r;
+    }
+    resolveSlots();
+    AnalyticModel m;
+    if (!csg(p_.result, m)) {
+      r.reason = reason_;
+      return r;
+    }
+    for (const Poly3& l : m.leaves) m.maxDegree = std::max(m.maxDegree, l.degree);
+    r.model = std::move(m);
+    return r;
+  }
+
+ private:
+  // Straight-line code: a load reads the value of the last store to its slot before it.
+  void resolveSlots() {
+    std::unordered_map<int, ValueId> last;
+    loadSource_.assign(p_.code.size(), kNoValue);
+    for (size_t i = 0; i < p_.code.size(); ++i) {
+      const Instr& in = p_.code[i];
+      if (in.op == Op::StoreVar) last[in.ia] = in.a;
+      if (in.op == Op::LoadVar) {
+        auto it = last.find(in.ia);
+        loadSource_[i] = it == last.end() ? kNoValue : it->second;
+      }
+    }
+  }
+
+  ValueId follow(ValueId v) {
+    while (v >= 0) {
+      const Instr& in = p_.code[v];
+      if (in.op == Op::LoadVar) {
+        if (p_.slots[in.ia].role == SlotRole::X && loadSource_[v] == kNoValue) return v;
+        v = loadSource_[v];
+      } else if (in.op == Op::ZeroSetHint && hintMode_) {
+        return v;
+      } else {
+        return v;
+      }
+    }
+    return v;
+  }
+
+  bool fail(ValueId v, const std::string& what) {
+    if (reason_.empty()) reason_ = what + where(p_.code[v]);
+    return false;
+  }
+
+  // CSG node: R-functions / max / min / negation over leaves.
+  bool csg(ValueId v, AnalyticModel& m) {
+    v = follow(v);
+    if (v < 0) return fail(p_.result, "uninitialised value");
+    const Instr& in = p_.code[v];
+    auto binaryNode = [&](CsgOp op) {
+      if (!csg(in.a, m) || !csg(in.b, m)) return false;
+      m.postfix.push_back({op, -1});
+      return true;
+    };
+    switch (in.op) {
+      case Op::ROr:
+      case Op::Max: return binaryNode(CsgOp::Or);
+      case Op::RAnd:
+      case Op::Min: return binaryNode(CsgOp::And);
+      case Op::RSub: return binaryNode(CsgOp::Sub);
+      case Op::Neg:
+        if (!csg(in.a, m)) return false;
+        m.postfix.push_back({CsgOp::Neg, -1});
+        return true;
+      case Op::ZeroSetHint: {
+        Poly3 q;
+        if (!poly(in.b, q)) return false;
+        return addLeaf(q, m);
+      }
+      default: {
+        Poly3 q;
+        if (!poly(v, q)) return false;
+        return addLeaf(q, m);
+      }
+    }
+  }
+
+  bool addLeaf(Poly3 q, AnalyticModel& m) {
+    q.trim();
+    m.leaves.push_back(q);
+    m.postfix.push_back({CsgOp::Leaf, static_cast<int>(m.leaves.size() - 1)});
+    return true;
+  }
+
+  bool poly(ValueId v, Poly3& out) {
+    v = follow(v);
+    if (v < 0) return fail(p_.result, "uninitialised value");
+    auto memo = cache_.find(v);
+    if (memo != cache_.end()) {
+      out = memo->second;
+      return true;
+    }
+    const Instr& in = p_.code[v];
+    Poly3 a, b;
+    bool ok = true;
+    switch (in.op) {
+      case Op::Const: out = Poly3::constant(in.imm); break;
+      case Op::Param:
+        out = Poly3::constant(in.ia < static_cast<int>(params_.size()) ? params_[in.ia] : 0.0);
+        break;
+      case Op::Input:
+        if (in.ia > 2) return fail(v, "a coordinate beyond x[3]");
+        out = Poly3::variable(in.ia);
+        break;
+      case Op::LoadVar: {  // an x slot never stored: its input
+        const std::string& n = p_.slots[in.ia].name;
+        int axis = n.size() > 2 ? n[2] - '1' : -1;
+        if (axis < 0 || axis > 2) return fail(v, "a coordinate beyond x[3]");
+        out = Poly3::variable(axis);
+        break;
+      }
+      case Op::Neg:
+        ok = poly(in.a, out);
+        if (ok) polyScale(out, -1.0);
+        break;
+      case Op::Add:
+      case Op::Sub:
+        ok = poly(in.a, a) && poly(in.b, b);
+        if (ok) polyAdd(a, b, in.op == Op::Add ? 1.0 : -1.0, out);
+        break;
+      case Op::Mul:
+        ok = poly(in.a, a) && poly(in.b, b);
+        if (ok && !polyMul(a, b, out)) return fail(v, "a product of degree above 4");
+        break;
+      case Op::Square:
+        ok = poly(in.a, a);
+        if (ok && !polyMul(a, a, out)) return fail(v, "a square of degree above 4");
+        break;
+      case Op::Div:
+        ok = poly(in.a, a) && poly(in.b, b);
+        if (ok) {
+          if (b.degree != 0 || b.c[0] == 0.0) return fail(v, "a division by a non-constant");
+          out = a;
+          polyScale(out, 1.0 / b.c[0]);
+        }
+        break;
+      case Op::Pow: {
+        ok = poly(in.a, a) && poly(in.b, b);
+        if (!ok) break;
+        double e = b.c[0];
+        if (b.degree != 0 || e < 0 || e != std::floor(e) || e > 4)
+          return fail(v, "a power that is not a constant integer 0..4");
+        out = Poly3::constant(1.0);
+        for (int k = 0; k < static_cast<int>(e); ++k)
+          if (!polyMul(out, a, out)) return fail(v, "a power of degree above 4");
+        break;
+      }
+      default:
+        return fail(v, std::string("the non-polynomial operation '") + opInfo(in.op).name + "'");
+    }
+    if (!ok) return false;
+    out.trim();
+    cache_[v] = out;
+    return true;
+  }
+
+  const Program& p_;
+  std::span<const double> params_;
+  std::vector<ValueId> loadSource_;
+  std::unordered_map<ValueId, Poly3> cache_;
+  std::string reason_;
+  bool hintMode_ = true;
+};
+
+template <typename T>
+T combine(const AnalyticModel& m, const T* leafValues) {
+  T stack[64];
+  int sp = 0;
+  for (const CsgNode& n : m.postfix) {
+    switch (n.op) {
+      case CsgOp::Leaf: stack[sp++] = leafValues[n.leaf]; break;
+      case CsgOp::Neg: stack[sp - 1] = -stack[sp - 1]; break;
+      case CsgOp::Or: --sp; stack[sp - 1] = std::max(stack[sp - 1], stack[sp]); break;
+      case CsgOp::And: --sp; stack[sp - 1] = std::min(stack[sp - 1], stack[sp]); break;
+      case CsgOp::Sub: --sp; stack[sp - 1] = std::min(stack[sp - 1], -stack[sp]); break;
+    }
+  }
+  return stack[0];
+}
+
+}  // namespace
+
+AnalyticRecognition recogniseAnalytic(const Program& p, std::span<const double> params) {
+  AnalyticRecognition r = Recogniser(p, params).run();
+  if (r.model) {
+    // the combine() stack is fixed-size: bound the tree depth
+    int sp = 0, maxSp = 0;
+    for (const CsgNode& n : r.model->postfix) {
+      sp += n.op == CsgOp::Leaf ? 1 : (n.op == CsgOp::Neg ? 0 : -1);
+      maxSp = std::max(maxSp, sp);
+    }
+    if (maxSp > 64) {
+      r.model.reset();
+      r.reason = "the CSG tree is deeper than 64";
+    }
+  }
+  return r;
+}
+
+double csgCombine(const AnalyticModel& m, const double* leafValues) { return combine(m, leafValues); }
+
+template <typename T>
+AnalyticHit analyticIntersect(const AnalyticModel& m, const T o[3], const T d[3], T t0, T t1,
+                              bool seekExit) {
+  AnalyticHit h;
+  const size_t L = m.leaves.size();
+  std::vector<T> q(5 * L);
+  std::vector<int> deg(L);
+  std::vector<T> roots;
+  roots.reserve(4 * L);
+  for (size_t i = 0; i < L; ++i) {
+    restrictToRay(m.leaves[i], o, d, &q[5 * i]);
+    deg[i] = m.leaves[i].degree;
+    T r[4];
+    int n = solve::solvePolynomial(&q[5 * i], deg[i], r);
+    for (int k = 0; k < n; ++k)
+      if (r[k] > t0 && r[k] < t1) roots.push_back(r[k]);
+  }
+  std::sort(roots.begin(), roots.end());
+  h.roots = static_cast<int>(roots.size());
+  std::vector<T> values(L);
+  auto inside = [&](T t) {
+    for (size_t i = 0; i < L; ++i) values[i] = solve::hornerEval(&q[5 * i], 4, t);
+    return combine(m, values.data()) >= T(0);
+  };
+  T segStart = t0;
+  for (size_t k = 0; k <= roots.size(); ++k) {
+    T segEnd = k < roots.size() ? roots[k] : t1;
+    if (segEnd <= segStart && k < roots.size()) continue;
+    bool in = inside(T(0.5) * (segStart + segEnd));
+    if (in != seekExit) {
+      h.hit = true;
+      h.t = segStart;
+      return h;
+    }
+    segStart = segEnd;
+  }
+  return h;
+}
+
+template AnalyticHit analyticIntersect<double>(const AnalyticModel&, const double*, const double*,
+                                               double, double, bool);
+template AnalyticHit analyticIntersect<float>(const AnalyticModel&, const float*, const float*,
+                                              float, float, bool);
+
+}  // namespace hfc
