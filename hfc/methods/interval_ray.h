@@ -1,0 +1,114 @@
+// The interval method along one ray (paper section 4.1.3): bisection of the t-range with an
+// explicit stack, nearest half first, keeping the nearest sub-range whose enclosure may contain
+// the surface, until it is narrower than the tolerance; the root is then refined on point
+// values. No recursion, so the same algorithm runs in GLSL (hfc/methods/interval_ray.glsl).
+//
+// A full stack is never a silent miss: the sub-range that could not be split further is
+// searched with a uniform sign search instead, and the event is counted.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace hfc {
+
+struct IntervalRayOptions {
+  double tolerance = 1e-4;  // width of the final t-range
+  int stackDepth = 32;      // entries (the GPU uses a fixed array of this size)
+  double fallbackStep = 0.05;  // sign-search step inside an unsplittable range
+  bool seekExit = false;    // look for the first t where the ray leaves the solid
+};
+
+struct IntervalRayHit {
+  bool hit = false;
+  double t = 0;
+  int pops = 0;           // ranges examined (the step-count layer)
+  bool stackFull = false; // the fallback search ran
+};
+
+// encl(ta, tb, lo, hi): an enclosure [lo, hi] of f over the ray segment [ta, tb].
+// value(t): f at the ray point t (for the final refinement).
+template <class Enclose, class Value>
+IntervalRayHit intervalIntersect(Enclose encl, Value value, double t0, double t1,
+                                 const IntervalRayOptions& opt) {
+  IntervalRayHit h;
+  const double sgn = opt.seekExit ? -1.0 : 1.0;  // look for sgn*f >= 0
+  auto inside = [&](double t) { return sgn * value(t) >= 0; };
+  constexpr int kMaxStack = 64;
+  double sa[kMaxStack], sb[kMaxStack];
+  const int cap = std::clamp(opt.stackDepth, 2, kMaxStack);
+  int sp = 0;
+  sa[sp] = t0;
+  sb[sp] = t1;
+  ++sp;
+  while (sp > 0) {
+    --sp;
+    double a = sa[sp], b = sb[sp];
+    ++h.pops;
+    double lo, hi;
+    encl(a, b, lo, hi);
+    if (sgn < 0) {
+      double t = lo;
+      lo = -hi;
+      hi = -t;
+    }
+    if (hi < 0) continue;      // entirely outside (a NaN enclosure is kept and split)
+    if (lo >= 0) {             // entirely inside: the nearest inside point is a
+      h.hit = true;
+      h.t = a;
+      return h;
+    }
+    if (b - a <= opt.tolerance) {
+      // the enclosure straddles 0 on a tiny range: confirm with point values and refine
+      bool ia = inside(a), ib = inside(b);
+      if (ia) {
+        h.hit = true;
+        h.t = a;
+        return h;
+      }
+      if (!ib) continue;  // over-estimation (or a feature thinner than the tolerance)
+      for (int k = 0; k < 8; ++k) {
+        double m = 0.5 * (a + b);
+        (inside(m) ? b : a) = m;
+      }
+      h.hit = true;
+      h.t = 0.5 * (a + b);
+      return h;
+    }
+    if (sp + 2 > cap) {
+      // cannot split: uniform sign search over [a, b], then bisection on point values
+      h.stackFull = true;
+      double prev = a;
+      if (inside(a)) {
+        h.hit = true;
+        h.t = a;
+        return h;
+      }
+      for (double t = std::min(a + opt.fallbackStep, b);; t = std::min(t + opt.fallbackStep, b)) {
+        if (inside(t)) {
+          double lo2 = prev, hi2 = t;
+          while (hi2 - lo2 > opt.tolerance) {
+            double m = 0.5 * (lo2 + hi2);
+            (inside(m) ? hi2 : lo2) = m;
+          }
+          h.hit = true;
+          h.t = 0.5 * (lo2 + hi2);
+          return h;
+        }
+        prev = t;
+        if (t >= b) break;
+      }
+      continue;
+    }
+    double m = 0.5 * (a + b);
+    sa[sp] = m;  // far half below, near half on top
+    sb[sp] = b;
+    ++sp;
+    sa[sp] = a;
+    sb[sp] = m;
+    ++sp;
+  }
+  return h;
+}
+
+}  // namespace hfc
