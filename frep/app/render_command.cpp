@@ -1,0 +1,100 @@
+// `frep render`: compile, pick a backend, render (N frames with --frames), write PNG or EXR.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <vector>
+
+#include "frep/app/backend.h"
+#include "frep/app/commands.h"
+#include "frep/app/render_job.h"
+#include "frep/image/image_io.h"
+#include "frep/scene/scene_file.h"
+
+namespace frep {
+
+const char* const kRenderUsage =
+    "usage: frep render MODEL.hf [--scene FILE] [-o out.png|out.exr] [--size WxH]\n"
+    "                   [--backend gpu|cpu] [--method approx|analytic|interval|auto]\n"
+    "                   [--param a1,a2,...] [--frames N] [--object NAME]\n"
+    "                   [--context auto|egl|egl-device|osmesa] [--reference]\n";
+
+namespace {
+
+double hitShare(const Frame& f) {
+  double n = 0;
+  for (float h : f.hit) n += h > 0.5f;
+  return f.pixels() ? n / f.pixels() : 0;
+}
+
+double milliseconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+}  // namespace
+
+int runRender(int argc, char** argv) {
+  OptionSpec spec;
+  addJobOptions(spec);
+  addBackendOptions(spec);
+  spec.withValue.insert({"-o", "--frames"});
+  Args args(argc, argv, 2, spec);
+  BackendChoice choice = backendChoice(args);
+  int frames = args.getInt("--frames", 0, 1, 100000);
+  std::string out = args.get("-o");
+  if (out.empty() && !args.has("--frames") && !args.positional().empty())
+    out = std::filesystem::path(args.positional()[0]).stem().string() + ".png";
+  if (!out.empty() && !isSupportedOutput(out))
+    throw UsageError("-o " + out + ": the output must end in .png or .exr");
+
+  RenderJob job = prepareJob(args);
+  std::cout << "scene: " << (job.scenePath.empty() ? "defaults (no scene file)" : job.scenePath)
+            << ", " << job.scene.width << "x" << job.scene.height << "\n";
+
+  auto t0 = std::chrono::steady_clock::now();
+  ActiveRenderer active = startRenderer(job, choice);
+  auto t1 = std::chrono::steady_clock::now();
+  std::vector<double> times{active.info.milliseconds > 0 ? active.info.milliseconds : milliseconds(t0, t1)};
+  Frame frame = std::move(active.first);
+  RenderInfo info = active.info;
+  for (int i = 1; i < frames; ++i) {
+    auto a = std::chrono::steady_clock::now();
+    try {
+      frame = active.renderer->render(job.scene, info);
+    } catch (const std::exception& e) {
+      throw AppError(active.backend + " backend, frame " + std::to_string(i + 1) + ": " + e.what());
+    }
+    auto b = std::chrono::steady_clock::now();
+    times.push_back(info.milliseconds > 0 ? info.milliseconds : milliseconds(a, b));
+  }
+
+  std::cout << "backend: " << active.backend << " (" << info.device << ")\n";
+  std::cout << "method: " << info.methodUsed;
+  if (!info.methodReason.empty()) std::cout << " (" << info.methodReason << ")";
+  std::cout << "\n";
+  if (info.loopCapHits) std::cerr << "frep: warning: " << info.loopCapHits << " evaluations stopped at the loop cap\n";
+  if (info.stackOverflows) std::cerr << "frep: warning: " << info.stackOverflows << " interval stack overflows\n";
+  std::printf("hit pixels: %.2f%%\n", 100.0 * hitShare(frame));
+
+  if (!out.empty()) {
+    try {
+      writeFrame(frame, out);
+    } catch (const ImageError& e) {
+      throw AppError(e.what());
+    }
+    std::cout << "wrote " << out << "\n";
+  }
+  if (frames > 0) {
+    std::vector<double> sorted = times;
+    std::sort(sorted.begin(), sorted.end());
+    size_t n = sorted.size();
+    double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    std::printf("frames=%d median_ms=%.3f fps=%.2f device=%s\n", frames, median,
+                median > 0 ? 1000.0 / median : 0.0, info.device.c_str());
+  }
+  std::cout.flush();
+  return 0;
+}
+
+}  // namespace frep
