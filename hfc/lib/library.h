@@ -26,7 +26,8 @@ struct LibArg {
 
 // What a builder may report back to the lowering (deviation warnings, etc.).
 struct LibContext {
-  std::vector<std::string> warnings;
+  std::vector<std::string> warnings;  // announced deviations from the original (see docs/hflib.md)
+  std::vector<std::string> errors;    // compile-time errors (e.g. an array too short for the call)
 };
 
 using LibBuildFn = ValueId (*)(Builder& b, std::span<const LibArg> args, LibContext& ctx);
