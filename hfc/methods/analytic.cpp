@@ -233,35 +233,36 @@ double csgCombine(const AnalyticModel& m, const double* leafValues) { return com
 template <typename T>
 AnalyticHit analyticIntersect(const AnalyticModel& m, const T o[3], const T d[3], T t0, T t1,
                               bool seekExit) {
+  // Work in s = t - t0 from the range start: smaller coefficients, better roots (the GLSL
+  // twin, gpu/shaders/root_analytic.glsl, does the same).
   AnalyticHit h;
+  const T o0[3] = {o[0] + t0 * d[0], o[1] + t0 * d[1], o[2] + t0 * d[2]};
+  const T span = t1 - t0;
   const size_t L = m.leaves.size();
   std::vector<T> q(5 * L);
-  std::vector<int> deg(L);
   std::vector<T> roots;
   roots.reserve(4 * L);
   for (size_t i = 0; i < L; ++i) {
-    restrictToRay(m.leaves[i], o, d, &q[5 * i]);
-    deg[i] = m.leaves[i].degree;
+    restrictToRay(m.leaves[i], o0, d, &q[5 * i]);
     T r[4];
-    int n = solve::solvePolynomial(&q[5 * i], deg[i], r);
+    int n = solve::solvePolynomial(&q[5 * i], m.leaves[i].degree, r);
     for (int k = 0; k < n; ++k)
-      if (r[k] > t0 && r[k] < t1) roots.push_back(r[k]);
+      if (r[k] > T(0) && r[k] < span) roots.push_back(r[k]);
   }
   std::sort(roots.begin(), roots.end());
   h.roots = static_cast<int>(roots.size());
   std::vector<T> values(L);
-  auto inside = [&](T t) {
-    for (size_t i = 0; i < L; ++i) values[i] = solve::hornerEval(&q[5 * i], 4, t);
+  auto inside = [&](T s) {
+    for (size_t i = 0; i < L; ++i) values[i] = solve::hornerEval(&q[5 * i], 4, s);
     return combine(m, values.data()) >= T(0);
   };
-  T segStart = t0;
+  T segStart = 0;
   for (size_t k = 0; k <= roots.size(); ++k) {
-    T segEnd = k < roots.size() ? roots[k] : t1;
-    if (segEnd <= segStart && k < roots.size()) continue;
-    bool in = inside(T(0.5) * (segStart + segEnd));
-    if (in != seekExit) {
+    T segEnd = k < roots.size() ? roots[k] : span;
+    if (k < roots.size() && segEnd <= segStart) continue;
+    if (inside(T(0.5) * (segStart + segEnd)) != seekExit) {
       h.hit = true;
-      h.t = segStart;
+      h.t = t0 + segStart;
       return h;
     }
     segStart = segEnd;

@@ -1,0 +1,213 @@
+// The analytic method on the GPU (paper 4.1.2; the CPU twin is hfc/methods/analytic.cpp and
+// solvers.h): each CSG leaf is a polynomial of degree <= 4 whose coefficients (35 per leaf, in
+// hfc's graded monomial order) are the uniform hf_poly; along the ray it becomes a quartic in
+// t, solved in closed form (quadratic without cancellation, Cardano with the trigonometric
+// form, Ferrari), each root polished by Newton. The hit is the start of the first segment
+// between sorted roots that the CSG function (hf_csg, generated per model) classifies inside.
+// Needs from the model code: HF_LEAVES, hf_poly, hf_leaf_degree, hf_csg.
+
+const ivec3 kMonomialExp[35] = ivec3[35](
+  ivec3(0,0,0),
+  ivec3(1,0,0), ivec3(0,1,0), ivec3(0,0,1),
+  ivec3(2,0,0), ivec3(1,1,0), ivec3(1,0,1), ivec3(0,2,0), ivec3(0,1,1), ivec3(0,0,2),
+  ivec3(3,0,0), ivec3(2,1,0), ivec3(2,0,1), ivec3(1,2,0), ivec3(1,1,1), ivec3(1,0,2),
+  ivec3(0,3,0), ivec3(0,2,1), ivec3(0,1,2), ivec3(0,0,3),
+  ivec3(4,0,0), ivec3(3,1,0), ivec3(3,0,1), ivec3(2,2,0), ivec3(2,1,1), ivec3(2,0,2),
+  ivec3(1,3,0), ivec3(1,2,1), ivec3(1,1,2), ivec3(1,0,3), ivec3(0,4,0), ivec3(0,3,1),
+  ivec3(0,2,2), ivec3(0,1,3), ivec3(0,0,4));
+const int kMonomialsUpTo[5] = int[5](1, 4, 10, 20, 35);
+
+float polyEval(float q[5], int deg, float t) {
+  float v = q[deg];
+  for (int k = deg - 1; k >= 0; --k) v = v * t + q[k];
+  return v;
+}
+
+float polyPolish(float q[5], int deg, float t) {
+  for (int s = 0; s < 2; ++s) {
+    float v = q[deg], dv = 0.0;
+    for (int k = deg - 1; k >= 0; --k) {
+      dv = dv * t + v;
+      v = v * t + q[k];
+    }
+    if (dv == 0.0) break;
+    float nt = t - v / dv;
+    if (isnan(nt) || isinf(nt) || abs(polyEval(q, deg, nt)) > abs(v)) break;
+    t = nt;
+  }
+  return t;
+}
+
+// Roots of c + b t + a t^2.
+int solveQuadratic(float a, float b, float c, out float r0, out float r1) {
+  r0 = 0.0;
+  r1 = 0.0;
+  if (a == 0.0) {
+    if (b == 0.0) return 0;
+    r0 = -c / b;
+    return 1;
+  }
+  float disc = b * b - 4.0 * a * c;
+  if (disc < 0.0) return 0;
+  float sq = sqrt(disc);
+  float qq = -0.5 * (b + (b >= 0.0 ? sq : -sq));
+  if (qq == 0.0) return 1;
+  r0 = qq / a;
+  r1 = c / qq;
+  return 2;
+}
+
+
+// Roots of t^3 + A t^2 + B t + C.
+int solveCubicMonic(float A, float B, float C, out float r[3]) {
+  float Q = (A * A - 3.0 * B) / 9.0;
+  float R = (2.0 * A * A * A - 9.0 * A * B + 27.0 * C) / 54.0;
+  float Q3 = Q * Q * Q;
+  r[0] = 0.0; r[1] = 0.0; r[2] = 0.0;
+  if (R * R < Q3) {
+    float th = acos(clamp(R / sqrt(Q3), -1.0, 1.0));
+    float m = -2.0 * sqrt(Q);
+    r[0] = m * cos(th / 3.0) - A / 3.0;
+    r[1] = m * cos(th / 3.0 + 2.0943951) - A / 3.0;
+    r[2] = m * cos(th / 3.0 - 2.0943951) - A / 3.0;
+    return 3;
+  }
+  float Aa = -sign(R) * pow(abs(R) + sqrt(R * R - Q3), 1.0 / 3.0);
+  float Bb = Aa != 0.0 ? Q / Aa : 0.0;
+  r[0] = (Aa + Bb) - A / 3.0;
+  return 1;
+}
+
+// Real roots of q[0] + ... + q[deg] t^deg; returns the count (<= 4).
+int solvePoly(float qin[5], int deg, out float roots[4]) {
+  float q[5] = qin;
+  roots[0] = 0.0; roots[1] = 0.0; roots[2] = 0.0; roots[3] = 0.0;
+  float scaleMax = 0.0;
+  for (int k = 0; k <= deg; ++k) scaleMax = max(scaleMax, abs(q[k]));
+  if (scaleMax == 0.0) return 0;
+  while (deg > 0 && abs(q[deg]) <= 1e-6 * scaleMax) --deg;
+  int n = 0;
+  if (deg <= 0) return 0;
+  if (deg == 1) {
+    roots[0] = -q[0] / q[1];
+    return 1;
+  }
+  if (deg == 2) {
+    n = solveQuadratic(q[2], q[1], q[0], roots[0], roots[1]);
+  } else if (deg == 3) {
+    float r[3];
+    n = solveCubicMonic(q[2] / q[3], q[1] / q[3], q[0] / q[3], r);
+    roots[0] = r[0]; roots[1] = r[1]; roots[2] = r[2];
+  } else {
+    float A = q[3] / q[4], B = q[2] / q[4], C = q[1] / q[4], D = q[0] / q[4];
+    float A2 = A * A;
+    float p = B - 0.375 * A2;
+    float qq = C - 0.5 * A * B + 0.125 * A2 * A;
+    float rr = D - 0.25 * A * C + 0.0625 * A2 * B - (3.0 / 256.0) * A2 * A2;
+    float shift = -0.25 * A;
+    float y[4] = float[4](0.0, 0.0, 0.0, 0.0);
+    int m = 0;
+    if (abs(qq) <= 1e-6 * max(1.0, max(abs(p), abs(rr)))) {
+      float z0, z1;
+      int nz = solveQuadratic(1.0, p, rr, z0, z1);
+      if (nz > 0 && z0 >= 0.0) { y[m++] = sqrt(z0); y[m++] = -sqrt(z0); }
+      if (nz > 1 && z1 >= 0.0) { y[m++] = sqrt(z1); y[m++] = -sqrt(z1); }
+    } else {
+      float u[3];
+      int nu = solveCubicMonic(2.0 * p, p * p - 4.0 * rr, -qq * qq, u);
+      float uu = u[0];
+      if (nu > 1) uu = max(uu, u[1]);
+      if (nu > 2) uu = max(uu, u[2]);
+      float rc[5] = float[5](-qq * qq, p * p - 4.0 * rr, 2.0 * p, 1.0, 0.0);
+      uu = max(polyPolish(rc, 3, uu), 0.0);
+      float s = sqrt(uu);
+      if (s > 0.0) {
+        float k1 = 0.5 * (p + uu - qq / s), k2 = 0.5 * (p + uu + qq / s);
+        float a0, a1, b0, b1;
+        int na = solveQuadratic(1.0, s, k1, a0, a1);
+        int nb = solveQuadratic(1.0, -s, k2, b0, b1);
+        if (na > 0) y[m++] = a0;
+        if (na > 1) y[m++] = a1;
+        if (nb > 0) y[m++] = b0;
+        if (nb > 1) y[m++] = b1;
+      }
+    }
+    for (int i = 0; i < m; ++i) roots[i] = y[i] + shift;
+    n = m;
+  }
+  for (int i = 0; i < n; ++i) roots[i] = polyPolish(q, deg, roots[i]);
+  return n;
+}
+
+// Leaf polynomial restricted to the ray o + s d: coefficients of s^0..s^4.
+void restrictLeaf(int leaf, vec3 o, vec3 d, out float q[5]) {
+  // pw[axis*5 + e] holds (o + s d)^e as a polynomial in s: coefficient k at [e][k]
+  float px[25], py[25], pz[25];
+  for (int i = 0; i < 25; ++i) { px[i] = 0.0; py[i] = 0.0; pz[i] = 0.0; }
+  px[0] = 1.0; py[0] = 1.0; pz[0] = 1.0;
+  for (int e = 1; e <= 4; ++e)
+    for (int k = 0; k <= e; ++k) {
+      px[e * 5 + k] = o.x * px[(e - 1) * 5 + k] + (k > 0 ? d.x * px[(e - 1) * 5 + k - 1] : 0.0);
+      py[e * 5 + k] = o.y * py[(e - 1) * 5 + k] + (k > 0 ? d.y * py[(e - 1) * 5 + k - 1] : 0.0);
+      pz[e * 5 + k] = o.z * pz[(e - 1) * 5 + k] + (k > 0 ? d.z * pz[(e - 1) * 5 + k - 1] : 0.0);
+    }
+  for (int k = 0; k < 5; ++k) q[k] = 0.0;
+  int count = kMonomialsUpTo[hf_leaf_degree[leaf]];
+  for (int m = 0; m < count; ++m) {
+    float c = hf_poly[leaf * 35 + m];
+    if (c == 0.0) continue;
+    ivec3 e = kMonomialExp[m];
+    float xy[5] = float[5](0.0, 0.0, 0.0, 0.0, 0.0);
+    for (int a = 0; a <= e.x; ++a)
+      for (int b = 0; b <= e.y; ++b) xy[a + b] += px[e.x * 5 + a] * py[e.y * 5 + b];
+    for (int ab = 0; ab <= e.x + e.y; ++ab)
+      for (int cz = 0; cz <= e.z; ++cz) q[ab + cz] += c * xy[ab] * pz[e.z * 5 + cz];
+  }
+}
+
+// Nearest sign change of the CSG function along o + t d in [t0, t1] (entering; or leaving
+// when seekExit). The origin is moved to the range start first: smaller coefficients, better
+// float roots.
+bool analyticHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t, out int nroots) {
+  vec3 o0 = o + t0 * d;
+  float span = t1 - t0;
+  float q[HF_LEAVES * 5];
+  float roots[HF_LEAVES * 4];
+  int n = 0;
+  for (int i = 0; i < HF_LEAVES; ++i) {
+    float qi[5];
+    restrictLeaf(i, o0, d, qi);
+    for (int k = 0; k < 5; ++k) q[i * 5 + k] = qi[k];
+    float r[4];
+    int c = solvePoly(qi, hf_leaf_degree[i], r);
+    for (int k = 0; k < c; ++k)
+      if (r[k] > 0.0 && r[k] < span) roots[n++] = r[k];
+  }
+  // insertion sort
+  for (int i = 1; i < n; ++i) {
+    float v = roots[i];
+    int j = i - 1;
+    while (j >= 0 && roots[j] > v) { roots[j + 1] = roots[j]; --j; }
+    roots[j + 1] = v;
+  }
+  nroots = n;
+  float segStart = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    float segEnd = k < n ? roots[k] : span;
+    if (k < n && segEnd <= segStart) continue;
+    float mid = 0.5 * (segStart + segEnd);
+    float v[HF_LEAVES];
+    for (int i = 0; i < HF_LEAVES; ++i) {
+      float qi[5] = float[5](q[i * 5], q[i * 5 + 1], q[i * 5 + 2], q[i * 5 + 3], q[i * 5 + 4]);
+      v[i] = polyEval(qi, 4, mid);
+    }
+    bool inside = hf_csg(v) >= 0.0;
+    if (inside != seekExit) {
+      t = t0 + segStart;
+      return true;
+    }
+    segStart = segEnd;
+  }
+  t = -1.0;
+  return false;
+}
