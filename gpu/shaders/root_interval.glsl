@@ -1,0 +1,85 @@
+// The interval method on the GPU (paper 4.1.3; CPU twin: hfc/methods/interval_ray.h): the
+// ray's t-range is bisected with an explicit stack (no recursion), nearest half first; a range
+// whose enclosure hf_interval(box) excludes 0 is dropped, one entirely inside is the hit, and
+// a range narrower than the tolerance is confirmed and refined on point values. A full stack
+// falls back to a sign search over the range that could not be split (counted, never a
+// silent miss). Needs from the model code: hf_value, hf_interval.
+uniform int u_intervalStack;  // entries used, <= 64
+
+vec2 encloseSegment(vec3 o, vec3 d, float a, float b) {
+  vec3 pa = o + a * d, pb = o + b * d;
+  return hf_interval(min(pa, pb), max(pa, pb));
+}
+
+bool insideAt(vec3 o, vec3 d, float t, float sgn) { return sgn * hf_value(o + t * d) >= 0.0; }
+
+// steps: ranges examined; stackFull: the fallback search ran.
+bool intervalHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t, out int steps,
+                 out bool stackFull) {
+  float sgn = seekExit ? -1.0 : 1.0;
+  float sa[64], sb[64];
+  int cap = clamp(u_intervalStack, 2, 64);
+  int sp = 0;
+  sa[0] = t0;
+  sb[0] = t1;
+  sp = 1;
+  steps = 0;
+  stackFull = false;
+  t = -1.0;
+  while (sp > 0) {
+    --sp;
+    float a = sa[sp], b = sb[sp];
+    ++steps;
+    vec2 e = encloseSegment(o, d, a, b);
+    if (seekExit) e = vec2(-e.y, -e.x);
+    if (e.y < 0.0) continue;
+    if (e.x >= 0.0) {
+      t = a;
+      return true;
+    }
+    if (b - a <= u_tol) {
+      if (insideAt(o, d, a, sgn)) {
+        t = a;
+        return true;
+      }
+      if (!insideAt(o, d, b, sgn)) continue;
+      for (int k = 0; k < 8; ++k) {
+        float m = 0.5 * (a + b);
+        if (insideAt(o, d, m, sgn)) b = m; else a = m;
+      }
+      t = 0.5 * (a + b);
+      return true;
+    }
+    if (sp + 2 > cap) {
+      stackFull = true;
+      if (insideAt(o, d, a, sgn)) {
+        t = a;
+        return true;
+      }
+      float prev = a;
+      for (int k = 1; k <= u_maxSteps; ++k) {
+        float tk = min(a + float(k) * u_step, b);
+        if (insideAt(o, d, tk, sgn)) {
+          float lo = prev, hi = tk;
+          for (int it = 0; it < 40 && hi - lo > u_tol; ++it) {
+            float m = 0.5 * (lo + hi);
+            if (insideAt(o, d, m, sgn)) hi = m; else lo = m;
+          }
+          t = 0.5 * (lo + hi);
+          return true;
+        }
+        prev = tk;
+        if (tk >= b) break;
+      }
+      continue;
+    }
+    float m = 0.5 * (a + b);
+    sa[sp] = m;
+    sb[sp] = b;
+    ++sp;
+    sa[sp] = a;
+    sb[sp] = m;
+    ++sp;
+  }
+  return false;
+}
