@@ -1,6 +1,7 @@
 // GLSL 4.50 from the IR: the model's value, its attributes s[1..K] and its gradient (forward
 // mode), as functions a shader pass includes. Parameters a[1..M] are the uniform array hf_a.
-// The interval and polynomial (analytic) forms are added by the methods module.
+// The interval form (hf_interval) is emitted here too; the polynomial (analytic) form is added
+// by the methods module.
 #pragma once
 
 #include <string>
@@ -12,6 +13,9 @@ namespace hfc {
 
 struct GlslOptions {
   int loopCap = kDefaultLoopCap;  // iteration cap compiled into every while loop
+                                  // (kDefaultLoopCap: each loop's own cap from the IR)
+  bool emitGradient = true;       // hf_gradient
+  bool emitInterval = true;       // hf_interval
 };
 
 // The emitted code defines (names are fixed; passes rely on them):
@@ -20,7 +24,9 @@ struct GlslOptions {
 //   float hf_value(vec3 p);                      -- f(p)
 //   void  hf_attrs(vec3 p, out float s[HF_S_DIM]); -- s after evaluating at p (from zeros)
 //   vec4  hf_gradient(vec3 p);                   -- (df/dx, df/dy, df/dz, f)
+//   vec2  hf_interval(vec3 lo, vec3 hi);         -- enclosure [x, y] of f over the box
 //   bool  hf_loop_cap_hit;                       -- global, set when a loop hit its cap
+// Helpers are prefixed hf_; coordinates beyond x[3] read as 0.
 struct GlslModel {
   std::string code;  // to be prepended (after #version) to a pass's source
   // lineMap[i] = .hf line that generated line i+1 of `code` (0: no source line)

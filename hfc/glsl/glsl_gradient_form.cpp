@@ -1,0 +1,90 @@
+// The gradient form: forward mode with vec4 duals (d/dx, d/dy, d/dz, value); the derivative
+// of every op, as the CPU gradient evaluator takes it. Helpers: prelude/dual.glsl.
+#include "hfc/glsl/glsl_form.h"
+
+namespace hfc::glsl {
+namespace {
+
+std::string call(const char* f, const std::string& a) { return std::string(f) + "(" + a + ")"; }
+std::string call(const char* f, const std::string& a, const std::string& b) {
+  return std::string(f) + "(" + a + ", " + b + ")";
+}
+// An op whose derivative is zero: the value form on the .w parts.
+std::string flat(const std::string& valueExpr) { return "hf_dc(" + valueExpr + ")"; }
+
+class GradientForm final : public Form {
+ public:
+  const char* type() const override { return "vec4"; }
+  std::string zero() const override { return "vec4(0.0)"; }
+  std::string constant(double v) const override { return "hf_dc(" + floatLiteral(v) + ")"; }
+  std::string input(int i) const override {
+    static const char* kAxis[3] = {"vec4(1.0, 0.0, 0.0, p.x)", "vec4(0.0, 1.0, 0.0, p.y)",
+                                   "vec4(0.0, 0.0, 1.0, p.z)"};
+    return i >= 0 && i < 3 ? kAxis[i] : "vec4(0.0)";
+  }
+  std::string param(int i, int aDim) const override {
+    return i >= 0 && i < aDim ? "hf_dc(hf_a[" + std::to_string(i) + "])" : "vec4(0.0)";
+  }
+  std::string scalarOf(const std::string& v) const override { return v + ".w"; }
+
+  std::string pure(Op op, const std::string& a, const std::string& b,
+                   const std::string& c) const override {
+    const std::string aw = a + ".w", bw = b + ".w";
+    switch (op) {
+      case Op::Neg: return "(-" + a + ")";
+      case Op::Add: return "(" + a + " + " + b + ")";
+      case Op::Sub: return "(" + a + " - " + b + ")";
+      case Op::Mul: return call("hf_dmul", a, b);
+      case Op::Div: return call("hf_ddiv", a, b);
+      case Op::Pow: return call("hf_dpow", a, b);
+      case Op::Square: return call("hf_dsquare", a);
+      case Op::Sqrt: return call("hf_dsqrt", a);
+      case Op::Exp: return call("hf_dexp", a);
+      case Op::Log: return call("hf_dlog", a);
+      case Op::Log10: return call("hf_dlog10", a);
+      case Op::Sin: return call("hf_dsin", a);
+      case Op::Cos: return call("hf_dcos", a);
+      case Op::Tan: return call("hf_dtan", a);
+      case Op::Asin: return call("hf_dasin", a);
+      case Op::Acos: return call("hf_dacos", a);
+      case Op::Atan: return call("hf_datan", a);
+      case Op::Atan2: return call("hf_datan2", a, b);
+      case Op::Sinh: return call("hf_dsinh", a);
+      case Op::Cosh: return call("hf_dcosh", a);
+      case Op::Tanh: return call("hf_dtanh", a);
+      case Op::Abs: return call("hf_dabs", a);
+      case Op::Min: return call("hf_dmin", a, b);
+      case Op::Max: return call("hf_dmax", a, b);
+      case Op::Floor: return flat("floor(" + aw + ")");
+      case Op::Ceil: return flat("ceil(" + aw + ")");
+      case Op::Trunc: return flat("trunc(" + aw + ")");
+      case Op::Round: return flat("hf_round(" + aw + ")");
+      case Op::Frac: return call("hf_dfrac", a);
+      case Op::Fmod: return call("hf_dfmod", a, b);
+      case Op::ROr: return call("hf_dror", a, b);
+      case Op::RAnd: return call("hf_drand", a, b);
+      case Op::RSub: return call("hf_drsub", a, b);
+      case Op::Lt: return flat("float(" + aw + " < " + bw + ")");
+      case Op::Le: return flat("float(" + aw + " <= " + bw + ")");
+      case Op::Gt: return flat("float(" + aw + " > " + bw + ")");
+      case Op::Ge: return flat("float(" + aw + " >= " + bw + ")");
+      case Op::EqEps: return flat("float(abs(" + aw + " - " + bw + ") < HF_EPS)");
+      case Op::NeEps: return flat("float(abs(" + aw + " - " + bw + ") >= HF_EPS)");
+      case Op::And: return flat("float(hf_truth(" + aw + ") && hf_truth(" + bw + "))");
+      case Op::Or: return flat("float(hf_truth(" + aw + ") || hf_truth(" + bw + "))");
+      case Op::Not: return flat("float(!hf_truth(" + aw + "))");
+      case Op::Select: return "(hf_truth(" + aw + ") ? " + b + " : " + c + ")";
+      case Op::ZeroSetHint: return a;
+      default: return "vec4(0.0) /* unsupported op */";
+    }
+  }
+};
+
+}  // namespace
+
+const Form& gradientForm() {
+  static const GradientForm f;
+  return f;
+}
+
+}  // namespace hfc::glsl

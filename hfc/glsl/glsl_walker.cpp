@@ -1,0 +1,207 @@
+// The walker: slot layout, declarations, and the instruction walk over structured regions;
+// plus the point semantics of indexed memory and control flow shared by the value and
+// gradient forms.
+#include <algorithm>
+#include <map>
+
+#include "hfc/glsl/glsl_form.h"
+
+namespace hfc::glsl {
+
+SlotLayout::SlotLayout(const Program& p)
+    : group(p.slotCount(), -1), offset(p.slotCount(), 0), xIndex(p.slotCount(), -1) {
+  // Merge the ranges [ia, ia+ib) of indexed accesses into disjoint groups.
+  std::vector<std::pair<int, int>> ranges;
+  for (const Instr& in : p.code)
+    if (in.op == Op::LoadIdx || in.op == Op::StoreIdx) ranges.push_back({in.ia, in.ia + in.ib});
+  std::sort(ranges.begin(), ranges.end());
+  for (const auto& [b, e] : ranges) {
+    if (!groupFirst.empty() && b < groupFirst.back() + groupSize.back()) {
+      groupSize.back() = std::max(groupSize.back(), e - groupFirst.back());
+    } else {
+      groupFirst.push_back(b);
+      groupSize.push_back(e - b);
+    }
+  }
+  for (size_t g = 0; g < groupFirst.size(); ++g)
+    for (int k = 0; k < groupSize[g]; ++k) {
+      group[groupFirst[g] + k] = static_cast<int>(g);
+      offset[groupFirst[g] + k] = k;
+    }
+  int nx = 0;
+  for (int s = 0; s < p.slotCount(); ++s)
+    if (p.slots[s].role == SlotRole::X) xIndex[s] = nx++;
+}
+
+std::string SlotLayout::ref(int slot) const {
+  if (group[slot] < 0) return "r" + std::to_string(slot);
+  return "m" + std::to_string(group[slot]) + "[" + std::to_string(offset[slot]) + "]";
+}
+
+int Walk::capOf(int loopId) const {
+  if (loopCap > 0) return loopCap;
+  int cap = p.code[loopId].ia;
+  return cap > 0 ? cap : kDefaultLoopCap;
+}
+
+namespace {
+
+std::string slotInit(const Walk& w, int s) {
+  int xi = w.layout.xIndex[s];
+  return xi >= 0 ? w.form.input(xi) : w.form.zero();
+}
+
+void declareSlots(Walk& w) {
+  const std::string t = w.form.type();
+  for (int s = 0; s < w.p.slotCount(); ++s)
+    if (w.layout.group[s] < 0) w.out.line(t + " " + w.slot(s) + " = " + slotInit(w, s) + ";");
+  for (size_t g = 0; g < w.layout.groupFirst.size(); ++g) {
+    std::string n = std::to_string(w.layout.groupSize[g]);
+    std::string init;
+    for (int k = 0; k < w.layout.groupSize[g]; ++k)
+      init += (k ? ", " : "") + slotInit(w, w.layout.groupFirst[g] + k);
+    w.out.line(t + " m" + std::to_string(g) + "[" + n + "] = " + t + "[" + n + "](" + init + ");");
+  }
+}
+
+// For every If and Loop: the slots stored anywhere inside its region.
+std::vector<std::vector<int>> writtenSlots(const Program& p) {
+  std::vector<std::vector<int>> written(p.code.size());
+  std::vector<int> open;
+  auto add = [&](int s) {
+    for (int r : open)
+      if (std::find(written[r].begin(), written[r].end(), s) == written[r].end())
+        written[r].push_back(s);
+  };
+  for (size_t i = 0; i < p.code.size(); ++i) {
+    const Instr& in = p.code[i];
+    switch (in.op) {
+      case Op::If:
+      case Op::Loop: open.push_back(static_cast<int>(i)); break;
+      case Op::EndIf:
+      case Op::EndLoop: open.pop_back(); break;
+      case Op::StoreVar: add(in.ia); break;
+      case Op::StoreIdx:
+        for (int k = 0; k < in.ib; ++k) add(in.ia + k);
+        break;
+      default: break;
+    }
+  }
+  for (auto& w : written) std::sort(w.begin(), w.end());
+  return written;
+}
+
+}  // namespace
+
+void walkBody(const Program& p, const Form& form, const SlotLayout& layout, int loopCap,
+              Writer& out) {
+  Walk w{p, out, layout, form, loopCap, writtenSlots(p)};
+  out.setSourceLine(0);
+  declareSlots(w);
+  struct Open {
+    int id;
+    bool hadElse;
+  };
+  std::vector<Open> regions;
+  std::vector<int> loops;
+  const std::string t = form.type();
+  for (int i = 0; i < static_cast<int>(p.code.size()); ++i) {
+    const Instr& in = p.code[i];
+    out.setSourceLine(in.loc.line);
+    auto def = [&](const std::string& expr) { out.line(t + " " + w.val(i) + " = " + expr + ";"); };
+    switch (in.op) {
+      case Op::Const: def(form.constant(in.imm)); break;
+      case Op::Input: def(form.input(in.ia)); break;
+      case Op::Param: def(form.param(in.ia, p.aDim)); break;
+      case Op::LoadVar: def(w.slot(in.ia)); break;
+      case Op::StoreVar: out.line(w.slot(in.ia) + " = " + w.val(in.a) + ";"); break;
+      case Op::LoadIdx: form.loadIdx(w, i); break;
+      case Op::StoreIdx: form.storeIdx(w, i); break;
+      case Op::If:
+        regions.push_back({i, false});
+        form.beginIf(w, i);
+        break;
+      case Op::Else:
+        regions.back().hadElse = true;
+        form.elseBranch(w, regions.back().id);
+        break;
+      case Op::EndIf:
+        form.endIf(w, regions.back().id, regions.back().hadElse);
+        regions.pop_back();
+        break;
+      case Op::Loop:
+        loops.push_back(i);
+        form.beginLoop(w, i);
+        break;
+      case Op::LoopTest: form.loopTest(w, loops.back(), i); break;
+      case Op::EndLoop:
+        form.endLoop(w, loops.back());
+        loops.pop_back();
+        break;
+      default: {
+        auto opnd = [&](ValueId v) { return v == kNoValue ? std::string() : w.val(v); };
+        def(form.pure(in.op, opnd(in.a), opnd(in.b), opnd(in.c)));
+      }
+    }
+  }
+  out.setSourceLine(0);
+}
+
+// ---- point semantics (value and gradient forms)
+
+namespace {
+std::string arrayIndex(const Walk& w, const Instr& in) {
+  int first = in.ia;
+  int g = w.layout.group[first];
+  std::string idx = "hf_index(" + w.form.scalarOf(w.val(in.a)) + ", " + std::to_string(in.ib) + ")";
+  int off = w.layout.offset[first];
+  if (off) idx = std::to_string(off) + " + " + idx;
+  return "m" + std::to_string(g) + "[" + idx + "]";
+}
+}  // namespace
+
+void Form::loadIdx(Walk& w, int id) const {
+  w.out.line(std::string(type()) + " " + w.val(id) + " = " + arrayIndex(w, w.p.code[id]) + ";");
+}
+
+void Form::storeIdx(Walk& w, int id) const {
+  const Instr& in = w.p.code[id];
+  w.out.line(arrayIndex(w, in) + " = " + w.val(in.b) + ";");
+}
+
+void Form::beginIf(Walk& w, int id) const {
+  w.out.line("if (hf_truth(" + scalarOf(w.val(w.p.code[id].a)) + ")) {");
+  w.out.indent();
+}
+
+void Form::elseBranch(Walk& w, int) const {
+  w.out.dedent();
+  w.out.line("} else {");
+  w.out.indent();
+}
+
+void Form::endIf(Walk& w, int, bool) const {
+  w.out.dedent();
+  w.out.line("}");
+}
+
+void Form::beginLoop(Walk& w, int id) const {
+  std::string n = std::to_string(id);
+  w.out.line("bool ld" + n + " = false;");
+  w.out.line("for (int it" + n + " = 0; it" + n + " < " + std::to_string(w.capOf(id)) + "; ++it" +
+             n + ") {");
+  w.out.indent();
+}
+
+void Form::loopTest(Walk& w, int loopId, int id) const {
+  w.out.line("if (!hf_truth(" + scalarOf(w.val(w.p.code[id].a)) + ")) { ld" +
+             std::to_string(loopId) + " = true; break; }");
+}
+
+void Form::endLoop(Walk& w, int loopId) const {
+  w.out.dedent();
+  w.out.line("}");
+  w.out.line("if (!ld" + std::to_string(loopId) + ") hf_loop_cap_hit = true;");
+}
+
+}  // namespace hfc::glsl

@@ -1,0 +1,34 @@
+// Line-tracked GLSL text for the emitter: every emitted line remembers the .hf line it came
+// from, which becomes GlslModel::lineMap; and the float literal spelling.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace hfc::glsl {
+
+class Writer {
+ public:
+  // One line at the current indent, mapped to the current source line.
+  void line(const std::string& text);
+  // Several lines (the prelude), unmapped, not indented.
+  void block(const std::string& text);
+  void setSourceLine(int hfLine) { hfLine_ = hfLine; }
+  void indent() { ++depth_; }
+  void dedent() { --depth_; }
+
+  const std::string& code() const { return code_; }
+  const std::vector<int>& lineMap() const { return lineMap_; }
+
+ private:
+  std::string code_;
+  std::vector<int> lineMap_;
+  int hfLine_ = 0;
+  int depth_ = 0;
+};
+
+// A GLSL float literal that parses to the float nearest to v ("%.9g" with a decimal point);
+// negative values are parenthesised; infinities and NaN are spelled through uintBitsToFloat.
+std::string floatLiteral(double v);
+
+}  // namespace hfc::glsl

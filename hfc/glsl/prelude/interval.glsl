@@ -1,0 +1,169 @@
+// hfc GLSL prelude, interval form: sound enclosures vec2(lo, hi) for every op. Results are
+// widened for float rounding; magnitudes beyond HF_BIG count as unbounded (and NaN as the
+// whole line), so no inf or NaN ever travels.
+#define HF_BIG 1e30
+#define HF_PI 3.14159265
+#define HF_TWO_PI 6.28318531
+#define HF_HALF_PI 1.57079633
+vec2 hf_iwiden(vec2 r, float rel, float absw) {
+  float lo = r.x - abs(r.x) * rel - absw;
+  float hi = r.y + abs(r.y) * rel + absw;
+  if (isnan(lo)) lo = -HF_BIG;
+  if (isnan(hi)) hi = HF_BIG;
+  return vec2(clamp(lo, -HF_BIG, HF_BIG), clamp(hi, -HF_BIG, HF_BIG));
+}
+// exact arithmetic rounds to nearest: a few ulps suffice
+vec2 hf_iw(vec2 r) { return hf_iwiden(r, 4.8e-7, 1e-30); }
+// GPU transcendental functions are less accurate
+vec2 hf_iwt(vec2 r) { return hf_iwiden(r, 1e-5, 2e-6); }
+vec2 hf_ihull(vec2 a, vec2 b) { return vec2(min(a.x, b.x), max(a.y, b.y)); }
+// 1 = true on the whole box, 0 = false on the whole box, 2 = undecided
+int hf_itruth(vec2 v) {
+  if (v.x >= HF_EPS || v.y <= -HF_EPS) return 1;
+  if (v.x > -HF_EPS && v.y < HF_EPS) return 0;
+  return 2;
+}
+vec2 hf_ibool(int t) { return t == 1 ? vec2(1.0) : (t == 0 ? vec2(0.0) : vec2(0.0, 1.0)); }
+vec2 hf_ineg(vec2 a) { return vec2(-a.y, -a.x); }
+vec2 hf_iadd(vec2 a, vec2 b) { return hf_iw(a + b); }
+vec2 hf_isub(vec2 a, vec2 b) { return hf_iw(vec2(a.x - b.y, a.y - b.x)); }
+vec2 hf_imul(vec2 a, vec2 b) {
+  vec4 p = vec4(a.x * b.x, a.x * b.y, a.y * b.x, a.y * b.y);
+  return hf_iw(vec2(min(min(p.x, p.y), min(p.z, p.w)), max(max(p.x, p.y), max(p.z, p.w))));
+}
+vec2 hf_idiv(vec2 a, vec2 b) {
+  if (b.x <= 0.0 && b.y >= 0.0) return vec2(-HF_BIG, HF_BIG);
+  vec4 q = vec4(a.x / b.x, a.x / b.y, a.y / b.x, a.y / b.y);
+  return hf_iw(vec2(min(min(q.x, q.y), min(q.z, q.w)), max(max(q.x, q.y), max(q.z, q.w))));
+}
+vec2 hf_iabs(vec2 a) {
+  if (a.x >= 0.0) return a;
+  if (a.y <= 0.0) return vec2(-a.y, -a.x);
+  return vec2(0.0, max(-a.x, a.y));
+}
+vec2 hf_isquare(vec2 a) {
+  vec2 m = hf_iabs(a);
+  return hf_iw(m * m);
+}
+// a^n, n >= 0 integer
+vec2 hf_ipowi(vec2 a, int n) {
+  if (n == 0) return vec2(1.0);
+  if ((n & 1) == 1) return hf_iwiden(vec2(hf_powi(a.x, n), hf_powi(a.y, n)), 4.8e-7 * float(n), 1e-30);
+  vec2 m = hf_iabs(a);
+  return hf_iwiden(vec2(hf_powi(m.x, n), hf_powi(m.y, n)), 4.8e-7 * float(n), 1e-30);
+}
+vec2 hf_isqrt(vec2 a) { return hf_iw(sqrt(max(a, vec2(0.0)))); }
+vec2 hf_iexp(vec2 a) { return hf_iwt(exp(a)); }
+vec2 hf_ilog(vec2 a) {
+  float lo = a.x > 0.0 ? log(a.x) : -HF_BIG;
+  float hi = a.y > 0.0 ? log(a.y) : -HF_BIG;
+  return hf_iwt(vec2(lo, hi));
+}
+vec2 hf_ilog10(vec2 a) {
+  vec2 l = hf_ilog(a);
+  return hf_iw(l * 0.434294482);
+}
+// does [lo, hi] contain c + 2 k pi for some integer k?
+bool hf_ihas(vec2 a, float c) { return c + HF_TWO_PI * ceil((a.x - c) / HF_TWO_PI) <= a.y; }
+vec2 hf_isin(vec2 a) {
+  if (a.y - a.x >= HF_TWO_PI) return vec2(-1.0, 1.0);
+  float s0 = sin(a.x), s1 = sin(a.y);
+  vec2 r = vec2(min(s0, s1), max(s0, s1));
+  if (hf_ihas(a, HF_HALF_PI)) r.y = 1.0;
+  if (hf_ihas(a, -HF_HALF_PI)) r.x = -1.0;
+  return clamp(hf_iwiden(r, 1e-5, 1e-5 + 1e-6 * max(abs(a.x), abs(a.y))), -1.0, 1.0);
+}
+vec2 hf_icos(vec2 a) {
+  if (a.y - a.x >= HF_TWO_PI) return vec2(-1.0, 1.0);
+  float c0 = cos(a.x), c1 = cos(a.y);
+  vec2 r = vec2(min(c0, c1), max(c0, c1));
+  if (hf_ihas(a, 0.0)) r.y = 1.0;
+  if (hf_ihas(a, HF_PI)) r.x = -1.0;
+  return clamp(hf_iwiden(r, 1e-5, 1e-5 + 1e-6 * max(abs(a.x), abs(a.y))), -1.0, 1.0);
+}
+vec2 hf_itan(vec2 a) {
+  if (a.y - a.x >= HF_PI) return vec2(-HF_BIG, HF_BIG);
+  float k = ceil((a.x - HF_HALF_PI) / HF_PI);
+  // a pole inside (or at the rounding edge of) the box
+  if (HF_HALF_PI + HF_PI * k <= a.y + 1e-5) return vec2(-HF_BIG, HF_BIG);
+  return hf_iwt(vec2(tan(a.x), tan(a.y)));
+}
+vec2 hf_iasin(vec2 a) { return hf_iwt(asin(clamp(a, -1.0, 1.0))); }
+vec2 hf_iacos(vec2 a) { vec2 c = acos(clamp(a, -1.0, 1.0)); return hf_iwt(vec2(c.y, c.x)); }
+vec2 hf_iatan(vec2 a) { return hf_iwt(atan(a)); }
+vec2 hf_iatan2(vec2 y, vec2 x) {
+  // the box touches the origin or crosses the branch cut (negative x axis): whole range
+  if (x.x <= 0.0 && y.x <= 0.0 && y.y >= 0.0) return vec2(-HF_PI - 1e-5, HF_PI + 1e-5);
+  vec4 c = vec4(hf_atan2(y.x, x.x), hf_atan2(y.x, x.y), hf_atan2(y.y, x.x), hf_atan2(y.y, x.y));
+  return hf_iwt(vec2(min(min(c.x, c.y), min(c.z, c.w)), max(max(c.x, c.y), max(c.z, c.w))));
+}
+vec2 hf_isinh(vec2 a) { return hf_iwt(sinh(a)); }
+vec2 hf_icosh(vec2 a) {
+  float c0 = cosh(a.x), c1 = cosh(a.y);
+  float lo = (a.x <= 0.0 && a.y >= 0.0) ? 1.0 : min(c0, c1);
+  return hf_iwt(vec2(lo, max(c0, c1)));
+}
+vec2 hf_itanh(vec2 a) { return clamp(hf_iwt(vec2(hf_tanh(a.x), hf_tanh(a.y))), -1.0, 1.0); }
+vec2 hf_imin(vec2 a, vec2 b) { return min(a, b); }
+vec2 hf_imax(vec2 a, vec2 b) { return max(a, b); }
+vec2 hf_ifloor(vec2 a) { return floor(a); }
+vec2 hf_iceil(vec2 a) { return ceil(a); }
+vec2 hf_itrunc(vec2 a) { return trunc(a); }
+vec2 hf_iround(vec2 a) { return floor(a + 0.5); }
+vec2 hf_ifrac(vec2 a) {
+  float t = trunc(a.x);
+  if (t == trunc(a.y)) return hf_iw(a - t);
+  return vec2(a.x < 0.0 ? -1.0 : 0.0, a.y > 0.0 ? 1.0 : 0.0);
+}
+vec2 hf_ifmod(vec2 a, vec2 b) {
+  if (b.x == b.y && b.x != 0.0) {
+    float k = trunc(a.x / b.x);
+    if (k == trunc(a.y / b.x)) return hf_iw(vec2(a.x - b.x * k, a.y - b.x * k));
+  }
+  float m = min(max(abs(b.x), abs(b.y)), max(abs(a.x), abs(a.y)));
+  return vec2(a.x < 0.0 ? -m : 0.0, a.y > 0.0 ? m : 0.0);
+}
+vec2 hf_ipow(vec2 a, vec2 b) {
+  if (b.x == b.y) {
+    float e = b.x;
+    if (e - floor(e) < HF_EPS) {
+      vec2 r = hf_ipowi(a, int(floor(abs(e) + 0.5)));
+      if (e < 0.0) r = hf_idiv(vec2(1.0), r);
+      // HyperFun gives exactly 0 for |a| < EPS and e > EPS
+      if (e > HF_EPS && a.x < HF_EPS && a.y > -HF_EPS) r = hf_ihull(r, vec2(0.0));
+      return r;
+    }
+    vec2 l = hf_ilog(a);
+    vec2 r = hf_iexp(hf_iw(e > 0.0 ? l * e : vec2(l.y, l.x) * e));
+    if (a.x < HF_EPS) r = hf_ihull(r, vec2(0.0));
+    return r;
+  }
+  if (a.x >= HF_EPS) return hf_iexp(hf_imul(b, hf_ilog(a)));
+  return vec2(-HF_BIG, HF_BIG);
+}
+// R-functions: ror and rand increase in both arguments, rsub increases in a, decreases in b.
+vec2 hf_iror(vec2 a, vec2 b) { return hf_iw(vec2(hf_ror(a.x, b.x), hf_ror(a.y, b.y))); }
+vec2 hf_irand(vec2 a, vec2 b) { return hf_iw(vec2(hf_rand(a.x, b.x), hf_rand(a.y, b.y))); }
+vec2 hf_irsub(vec2 a, vec2 b) { return hf_iw(vec2(hf_rsub(a.x, b.y), hf_rsub(a.y, b.x))); }
+vec2 hf_ilt(vec2 a, vec2 b) { return a.y < b.x ? vec2(1.0) : (a.x >= b.y ? vec2(0.0) : vec2(0.0, 1.0)); }
+vec2 hf_ile(vec2 a, vec2 b) { return a.y <= b.x ? vec2(1.0) : (a.x > b.y ? vec2(0.0) : vec2(0.0, 1.0)); }
+vec2 hf_ieq(vec2 a, vec2 b) {
+  vec2 d = vec2(a.x - b.y, a.y - b.x);
+  if (d.x > -HF_EPS && d.y < HF_EPS) return vec2(1.0);
+  if (d.x >= HF_EPS || d.y <= -HF_EPS) return vec2(0.0);
+  return vec2(0.0, 1.0);
+}
+vec2 hf_ine(vec2 a, vec2 b) { vec2 e = hf_ieq(a, b); return vec2(1.0 - e.y, 1.0 - e.x); }
+vec2 hf_iand(vec2 a, vec2 b) {
+  int ta = hf_itruth(a), tb = hf_itruth(b);
+  return hf_ibool((ta == 0 || tb == 0) ? 0 : ((ta == 1 && tb == 1) ? 1 : 2));
+}
+vec2 hf_ior(vec2 a, vec2 b) {
+  int ta = hf_itruth(a), tb = hf_itruth(b);
+  return hf_ibool((ta == 1 || tb == 1) ? 1 : ((ta == 0 && tb == 0) ? 0 : 2));
+}
+vec2 hf_inot(vec2 a) { int t = hf_itruth(a); return hf_ibool(t == 2 ? 2 : 1 - t); }
+vec2 hf_iselect(vec2 c, vec2 a, vec2 b) {
+  int t = hf_itruth(c);
+  return t == 1 ? a : (t == 0 ? b : hf_ihull(a, b));
+}
