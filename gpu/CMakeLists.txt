@@ -42,3 +42,39 @@ if(OSMesa_FOUND)
   target_compile_definitions(frep_gpu_context PRIVATE
     FREP_OSMESA_MODULE_PATH="$<TARGET_FILE:frep_gpu_osmesa>")
 endif()
+
+# --- shaders, embedded at build time ---
+set(shader_files
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/common.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/root_approx.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/normals.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shading.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/first_hit.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shade.frag.glsl)
+set(embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${embedded_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${embedded_cpp} -DNAMESPACE=frep::gpu -DFUNCTION=embeddedShader
+          "-DFILES=${shader_files}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${shader_files} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding the GLSL passes"
+  VERBATIM)
+
+# --- passes and the renderer ---
+add_library(frep_gpu
+  ${embedded_cpp}
+  shader_sources.cpp
+  passes/shader_program.cpp
+  passes/ray_textures.cpp
+  passes/fullscreen_pass.cpp
+  passes/scene_uniforms.cpp
+  passes/pass_chain.cpp
+  gpu_renderer.cpp)
+target_link_libraries(frep_gpu PUBLIC frep_gpu_context)
+# The IR-based factory needs hfc's GLSL emitter; until it exists only the GLSL factory is built.
+if(TARGET hfc_glsl)
+  target_sources(frep_gpu PRIVATE gpu_renderer_program.cpp)
+  target_link_libraries(frep_gpu PUBLIC hfc_glsl)
+  target_compile_definitions(frep_gpu PUBLIC FREP_HAVE_GLSL_EMITTER)
+endif()

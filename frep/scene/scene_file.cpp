@@ -248,8 +248,6 @@ Scene parseScene(const std::string& text, const std::string& fileName, Scene bas
     }
     try {
       if (key == "light" && !lightsCleared) {
-        Scene probe;
-        applySceneSetting(probe, key, value, dir);  // validate before dropping the default
         base.lights.clear();
         lightsCleared = true;
       }

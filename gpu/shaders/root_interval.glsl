@@ -4,6 +4,7 @@
 // a range narrower than the tolerance is confirmed and refined on point values. A full stack
 // falls back to a sign search over the range that could not be split (counted, never a
 // silent miss). Needs from the model code: hf_value, hf_interval.
+#include "root_approx.glsl"
 uniform int u_intervalStack;  // entries used, <= 64
 
 vec2 encloseSegment(vec3 o, vec3 d, float a, float b) {
