@@ -1,0 +1,39 @@
+// The GPU backend of frep::Renderer: the model as GLSL (hfc::emitGlsl), a GL 4.5 context chosen
+// at run time (gpu/context.h) and the pass chain of the paper's Figure 2 (gpu/passes/).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "frep/scene/renderer.h"
+#include "hfc/glsl/glsl_emitter.h"
+#include "hfc/ir/ir.h"
+
+namespace frep::gpu {
+class Context;
+}
+
+namespace frep {
+
+struct GpuOptions {
+  std::string context = "auto";  // "auto" | "egl" | "egl-device" | "osmesa" | "glfw"
+  int tileSize = 128;            // tile edge in pixels; <= 0: one draw per pass
+  // Render with this (current-able) context instead of making one, e.g. the viewer's window.
+  gpu::Context* externalContext = nullptr;
+  // Test hook: edits the emitted GLSL before it is compiled (e.g. to inject a failure).
+  std::function<void(hfc::GlslModel&)> glslHook;
+};
+
+// Throws RenderError (no GL context; shader compile failure mapped to the .hf line).
+std::unique_ptr<Renderer> makeGpuRenderer(const hfc::Program& program, const std::string& modelFile,
+                                          const GpuOptions& opts = {});
+
+// The same from GLSL already emitted (hfc::GlslModel, with HF_S_DIM = max(sDim, 1)).
+std::unique_ptr<Renderer> makeGpuRendererFromGlsl(const hfc::GlslModel& model,
+                                                  const GpuOptions& opts = {});
+
+// Bytes of texture memory per pixel the primary-ray chain uses (ray data plus colour).
+size_t gpuBytesPerPixel();
+
+}  // namespace frep

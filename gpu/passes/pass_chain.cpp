@@ -1,0 +1,33 @@
+// Running the passes in order, each reading the textures earlier ones wrote.
+#include "gpu/passes/pass_chain.h"
+
+#include "gpu/passes/scene_uniforms.h"
+
+namespace frep::gpu {
+
+void PassChain::add(const PassSpec& spec, const hfc::GlslModel& model) {
+  passes_.push_back(std::make_unique<FullScreenPass>(spec.name, model, spec.defines));
+  specs_.push_back(spec);
+}
+
+void PassChain::run(const Scene& scene, RayTextures& textures, int tile) {
+  textures.resize(scene.width, scene.height);
+  for (size_t i = 0; i < passes_.size(); ++i) {
+    const PassSpec& spec = specs_[i];
+    std::vector<PassInput> inputs;
+    for (const auto& [sampler, tex] : spec.inputs) inputs.push_back({sampler.c_str(), textures.get(tex)});
+    std::vector<GLuint> outputs;
+    for (const auto& tex : spec.outputs) outputs.push_back(textures.get(tex));
+    setSceneUniforms(passes_[i]->program(), scene);
+    passes_[i]->run(inputs, outputs, scene.width, scene.height, tile);
+  }
+}
+
+PassChain primaryChain(const hfc::GlslModel& model) {
+  PassChain chain;
+  chain.add({"first_hit", {}, {"hit", "normal"}, ""}, model);
+  chain.add({"shade", {{"u_hitTex", "hit"}, {"u_normalTex", "normal"}}, {"color"}, ""}, model);
+  return chain;
+}
+
+}  // namespace frep::gpu

@@ -1,0 +1,40 @@
+// The chain of full-screen passes a frame runs (paper Figure 2), wired by texture names: the
+// first pass finds the hit, the last writes "color", and secondary-ray passes (issue 6: shadow,
+// reflection, refraction) are inserted between them by naming what they read and write.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "frep/scene/scene.h"
+#include "gpu/passes/fullscreen_pass.h"
+#include "gpu/passes/ray_textures.h"
+
+namespace frep::gpu {
+
+struct PassSpec {
+  std::string name;                                        // gpu/shaders/<name>.frag.glsl
+  std::vector<std::pair<std::string, std::string>> inputs;  // (sampler uniform, texture name)
+  std::vector<std::string> outputs;                        // texture names, by location
+  std::string defines;                                     // extra #define lines
+};
+
+class PassChain {
+ public:
+  // Compiles the pass now (throws RenderError with the .hf line on failure).
+  void add(const PassSpec& spec, const hfc::GlslModel& model);
+  // Runs every pass in order over textures sized to the scene.
+  void run(const Scene& scene, RayTextures& textures, int tile);
+  size_t size() const { return passes_.size(); }
+
+ private:
+  std::vector<PassSpec> specs_;
+  std::vector<std::unique_ptr<FullScreenPass>> passes_;
+};
+
+// The primary-ray chain: first_hit -> (hit, normal) -> shade -> color.
+PassChain primaryChain(const hfc::GlslModel& model);
+
+}  // namespace frep::gpu

@@ -1,0 +1,63 @@
+// Uniform upload for one scene.
+#include "gpu/passes/scene_uniforms.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "frep/scene/camera.h"
+
+namespace frep::gpu {
+
+void setSceneUniforms(const ShaderProgram& p, const Scene& s) {
+  CameraFrame f = cameraFrame(s);
+  GLint size = p.location("u_size");
+  if (size >= 0) glProgramUniform2i(p.id(), size, s.width, s.height);
+  p.set("u_eye", f.eye.data());
+  p.set("u_forward", f.forward.data());
+  p.set("u_right", f.right.data());
+  p.set("u_up", f.up.data());
+  p.set("u_tanHalfFov", f.tanHalfFov);
+  p.set("u_aspect", f.aspect);
+  p.set("u_boxMin", s.boxMin.data());
+  p.set("u_boxMax", s.boxMax.data());
+
+  p.set("u_step", s.method.step);
+  p.set("u_tol", s.method.tolerance);
+  p.set("u_maxSteps", s.method.maxSteps);
+  p.set("u_normalMode", s.method.normals == NormalMode::CentralDifference ? 1 : 0);
+
+  const Material& m = s.material;
+  p.set("u_matColor", m.color.data());
+  p.set("u_ambient", m.ambient);
+  p.set("u_diffuse", m.diffuse);
+  p.set("u_specular", m.specular);
+  p.set("u_shininess", m.shininess);
+  int nl = std::min<int>(static_cast<int>(s.lights.size()), kMaxLights);
+  std::vector<float> pos, col;
+  for (int i = 0; i < nl; ++i) {
+    pos.insert(pos.end(), s.lights[i].position.begin(), s.lights[i].position.end());
+    col.insert(col.end(), s.lights[i].color.begin(), s.lights[i].color.end());
+  }
+  p.set("u_lightCount", nl);
+  p.setArray3("u_lightPos", pos.data(), nl);
+  p.setArray3("u_lightColor", col.data(), nl);
+  p.set("u_background", s.background.data());
+  p.set("u_backgroundTop", s.backgroundTop.data());
+
+  GLint a = p.location("hf_a");
+  if (a < 0) a = p.location("hf_a[0]");
+  if (a >= 0) {
+    GLint count = 0;
+    // The declared length (hf_a[HF_A_DIM]); missing parameters are 0.
+    GLuint index = GL_INVALID_INDEX;
+    const char* name = "hf_a[0]";
+    glGetUniformIndices(p.id(), 1, &name, &index);
+    if (index != GL_INVALID_INDEX) glGetActiveUniformsiv(p.id(), 1, &index, GL_UNIFORM_SIZE, &count);
+    std::vector<float> values(std::max(count, 1), 0.0f);
+    for (size_t i = 0; i < values.size() && i < s.params.size(); ++i)
+      values[i] = static_cast<float>(s.params[i]);
+    glProgramUniform1fv(p.id(), a, static_cast<GLsizei>(values.size()), values.data());
+  }
+}
+
+}  // namespace frep::gpu

@@ -1,0 +1,144 @@
+// Compiling and linking a pass with the model prepended; logs mapped back to the .hf lines.
+#include "gpu/passes/shader_program.h"
+
+#include <regex>
+#include <sstream>
+
+#include "frep/scene/renderer.h"
+#include "gpu/shader_sources.h"
+
+namespace frep::gpu {
+
+namespace {
+
+int countLines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+std::string infoLog(GLuint object, bool program) {
+  GLint len = 0;
+  if (program)
+    glGetProgramiv(object, GL_INFO_LOG_LENGTH, &len);
+  else
+    glGetShaderiv(object, GL_INFO_LOG_LENGTH, &len);
+  std::string log(len > 0 ? len : 1, '\0');
+  if (program)
+    glGetProgramInfoLog(object, len, nullptr, log.data());
+  else
+    glGetShaderInfoLog(object, len, nullptr, log.data());
+  while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+  return log;
+}
+
+#ifndef FREP_HAVE_GLSL_EMITTER
+// Used only while hfc's emitter library is absent: the same rewrite for the two usual log
+// styles ("0:12(5): error" from Mesa, "0(12) : error" from NVIDIA).
+std::string mapLogLocally(const hfc::GlslModel& m, const std::string& log, int firstLine) {
+  static const std::regex loc(R"(^\s*\d+[:(](\d+)[()])");
+  std::istringstream in(log);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    std::smatch mt;
+    if (std::regex_search(line, mt, loc)) {
+      int idx = std::stoi(mt[1]) - firstLine;
+      if (idx >= 0 && idx < static_cast<int>(m.lineMap.size()) && m.lineMap[idx] > 0)
+        line = m.file + ":" + std::to_string(m.lineMap[idx]) + ": " + line;
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+#endif
+
+GLuint compile(GLenum type, const std::string& src, const std::string& pass,
+               const hfc::GlslModel& model, int firstLine) {
+  GLuint s = glCreateShader(type);
+  const char* text = src.c_str();
+  glShaderSource(s, 1, &text, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    std::string log = infoLog(s, false);
+    glDeleteShader(s);
+    throw RenderError(shaderFailureMessage(pass, model, log, firstLine));
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string shaderFailureMessage(const std::string& pass, const hfc::GlslModel& model,
+                                 const std::string& log, int firstLine) {
+#ifdef FREP_HAVE_GLSL_EMITTER
+  std::string mapped = hfc::mapShaderLog(model, log, firstLine);
+#else
+  std::string mapped = mapLogLocally(model, log, firstLine);
+#endif
+  while (!mapped.empty() && mapped.back() == '\n') mapped.pop_back();
+  return (model.file.empty() ? std::string("model") : model.file) +
+         ": the GLSL for this model failed to compile in GPU pass '" + pass + "':\n" + mapped;
+}
+
+ShaderProgram::ShaderProgram(const std::string& pass, const hfc::GlslModel& model,
+                             const std::string& defines) {
+  std::string preamble = "#version 450 core\n" + defines;
+  if (!preamble.empty() && preamble.back() != '\n') preamble += '\n';
+  int firstLine = countLines(preamble) + 1;
+  std::string code = model.code;
+  if (!code.empty() && code.back() != '\n') code += '\n';
+  std::string frag = preamble + code + shaderSource(pass);
+  std::string vert = "#version 450 core\n" + shaderSource("fullscreen.vert.glsl");
+  hfc::GlslModel none;
+  GLuint vs = compile(GL_VERTEX_SHADER, vert, "fullscreen.vert", none, 1);
+  GLuint fs = 0;
+  try {
+    fs = compile(GL_FRAGMENT_SHADER, frag, pass, model, firstLine);
+  } catch (...) {
+    glDeleteShader(vs);
+    throw;
+  }
+  id_ = glCreateProgram();
+  glAttachShader(id_, vs);
+  glAttachShader(id_, fs);
+  glLinkProgram(id_);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    std::string log = infoLog(id_, true);
+    glDeleteProgram(id_);
+    id_ = 0;
+    throw RenderError(shaderFailureMessage(pass, model, log, firstLine));
+  }
+}
+
+ShaderProgram::~ShaderProgram() {
+  if (id_) glDeleteProgram(id_);
+}
+
+void ShaderProgram::set(const char* name, int v) const {
+  GLint l = location(name);
+  if (l >= 0) glProgramUniform1i(id_, l, v);
+}
+void ShaderProgram::set(const char* name, float v) const {
+  GLint l = location(name);
+  if (l >= 0) glProgramUniform1f(id_, l, v);
+}
+void ShaderProgram::set(const char* name, const float* v3) const {
+  GLint l = location(name);
+  if (l >= 0) glProgramUniform3fv(id_, l, 1, v3);
+}
+void ShaderProgram::setArray1(const char* name, const float* v, int count) const {
+  GLint l = location(name);
+  if (l >= 0 && count > 0) glProgramUniform1fv(id_, l, count, v);
+}
+void ShaderProgram::setArray3(const char* name, const float* v, int count) const {
+  GLint l = location(name);
+  if (l >= 0 && count > 0) glProgramUniform3fv(id_, l, count, v);
+}
+
+}  // namespace frep::gpu

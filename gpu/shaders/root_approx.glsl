@@ -1,0 +1,67 @@
+// The approximate method (paper 4.1.1, docs/ray_methods.md): uniform sign search from the box
+// entry, then safeguarded Newton on the bracket (regula falsi / bisection when Newton leaves it).
+// Written for any ray (o, d, [t0, t1]) so secondary-ray passes reuse it.
+uniform float u_step;      // sign-search step (world units along the ray)
+uniform float u_tol;       // root tolerance in t
+uniform int u_maxSteps;    // cap on sign-search steps
+
+float hfAlong(vec3 o, vec3 d, float t) { return hf_value(o + t * d); }
+
+// Root in the bracket [a, b] with fa < 0 <= fb.
+float refineRoot(vec3 o, vec3 d, float a, float fa, float b, float fb) {
+  float ratio = (b - a) / u_tol;
+  int n = ratio > 1.0 ? clamp(int(ceil(log2(ratio))), 1, 50) : 1;
+  float t = b;
+  for (int i = 0; i < n; ++i) {
+    vec4 g = hf_gradient(o + t * d);
+    float gp = dot(g.xyz, d);
+    float c = (gp != 0.0) ? t - g.w / gp : a;
+    if (gp == 0.0 || !(c > a && c < b)) {
+      float den = fb - fa;
+      c = (den != 0.0) ? a - fa * (b - a) / den : 0.5 * (a + b);
+      if (!(c > a && c < b)) c = 0.5 * (a + b);
+    }
+    float fc = hfAlong(o, d, c);
+    if (fc >= 0.0) {
+      b = c;
+      fb = fc;
+    } else {
+      a = c;
+      fa = fc;
+    }
+    t = c;
+    if (b - a < u_tol) break;
+  }
+  return t;
+}
+
+// First entry (f going from < 0 to >= 0) along o + t d in [t0, t1]. steps: sign-search steps.
+bool approxFirstHit(vec3 o, vec3 d, float t0, float t1, out float t, out int steps) {
+  float f0 = hfAlong(o, d, t0);
+  t = -1.0;
+  if (f0 >= 0.0) {
+    t = t0;
+    steps = 1;
+    return true;
+  }
+  float ta = t0, fa = f0, tb = t0, fb = f0;
+  bool found = false;
+  int k = 1;
+  for (;; ++k) {
+    float tk = min(t0 + float(k) * u_step, t1);
+    float fk = hfAlong(o, d, tk);
+    if (fk >= 0.0) {
+      tb = tk;
+      fb = fk;
+      found = true;
+      break;
+    }
+    if (tk == t1 || k >= u_maxSteps) break;
+    ta = tk;
+    fa = fk;
+  }
+  steps = k;
+  if (!found) return false;
+  t = refineRoot(o, d, ta, fa, tb, fb);
+  return true;
+}
