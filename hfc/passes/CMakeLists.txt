@@ -1,0 +1,12 @@
+# hfc_passes: the IR optimisation passes (one file per pass) and the pipeline.
+add_library(hfc_passes
+  rewrite.cpp
+  forward_stores.cpp
+  fold_constants.cpp
+  cse.cpp
+  dce.cpp
+  strip_hints.cpp
+  unroll_loops.cpp
+  optimize.cpp
+)
+target_link_libraries(hfc_passes PUBLIC hfc_ir)
