@@ -1,0 +1,179 @@
+// The emitted GLSL compiled in a real GL 4.5 context (EGL surfaceless on Mesa, EGL device on
+// NVIDIA): hf_value, hf_attrs, hf_gradient and hf_interval at a set of points, against the
+// CPU PointEvaluator (double): values and attributes within 1e-4 relative, gradients against
+// central differences, intervals enclosing the values sampled over their box. Also: the loop
+// cap, and a driver error in a deliberately broken shader mapped to its .hf line.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "hfc/eval/evaluators.h"
+#include "hfc/glsl/glsl_emitter.h"
+#include "tests/glsl/gl_harness.h"
+#include "tests/glsl/test_programs.h"
+#ifdef FREP_HAVE_COMPILE
+#include "hfc/compile.h"
+#endif
+
+namespace {
+
+using glsltest::GlHarness;
+using Pt = std::array<float, 3>;
+
+GlHarness& gl() {
+  static GlHarness h;
+  return h;
+}
+
+#define REQUIRE_GL()                                                             \
+  do {                                                                           \
+    if (!gl().ok()) GTEST_SKIP() << "no GL 4.5 context: " << gl().error();       \
+  } while (0)
+
+std::vector<Pt> testPoints(int n, unsigned seed, float range) {
+  std::vector<Pt> pts;
+  unsigned s = seed;
+  auto rnd = [&] {
+    s = s * 1664525u + 1013904223u;
+    return (static_cast<float>(s >> 8) / 16777216.0f * 2.0f - 1.0f) * range;
+  };
+  for (int i = 0; i < n; ++i) pts.push_back({rnd(), rnd(), rnd()});
+  return pts;
+}
+
+bool near(double got, double want, double rel) {
+  return std::fabs(got - want) <= rel * std::max(1.0, std::fabs(want));
+}
+
+struct Ref {
+  explicit Ref(const hfc::Program& p, std::vector<double> params)
+      : eval(p), params(std::move(params)) {}
+  hfc::PointResult at(double x, double y, double z) const {
+    const double pt[3] = {x, y, z};
+    return eval.eval(pt, params);
+  }
+  hfc::PointEvaluator eval;
+  std::vector<double> params;
+};
+
+// Checks every form of one program at the points.
+void checkProgram(const hfc::Program& prog, const std::vector<double>& params,
+                  const std::vector<Pt>& pts, float h, const std::string& name) {
+  SCOPED_TRACE(name);
+  hfc::GlslModel m = hfc::emitGlsl(prog);
+  std::vector<GlHarness::PointOut> out;
+  std::string log;
+  std::vector<float> fparams(params.begin(), params.end());
+  ASSERT_TRUE(gl().evaluate(m, pts, fparams, h, &out, &log))
+      << hfc::mapShaderLog(m, log, glsltest::evalShaderFirstLine());
+  Ref ref(prog, params);
+  int checked = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const double x = pts[i][0], y = pts[i][1], z = pts[i][2];
+    hfc::PointResult r = ref.at(x, y, z);
+    if (r.status != hfc::EvalStatus::Ok) continue;
+    ++checked;
+    const GlHarness::PointOut& o = out[i];
+    EXPECT_TRUE(near(o.value, r.value, 1e-4)) << "value at " << x << "," << y << "," << z << ": gpu "
+                                              << o.value << " cpu " << r.value;
+    for (size_t k = 0; k < std::min<size_t>(3, r.attrs.size()); ++k)
+      EXPECT_TRUE(near(o.attrs[k], r.attrs[k], 1e-4)) << "s[" << k + 1 << "] gpu " << o.attrs[k]
+                                                      << " cpu " << r.attrs[k];
+    // gradient: value and central differences of the double evaluator
+    EXPECT_TRUE(near(o.gradient[3], r.value, 1e-4)) << "gradient's value";
+    const double d = 1e-5;
+    for (int a = 0; a < 3; ++a) {
+      double e[3] = {0, 0, 0};
+      e[a] = d;
+      double fp = ref.at(x + e[0], y + e[1], z + e[2]).value;
+      double fm = ref.at(x - e[0], y - e[1], z - e[2]).value;
+      double g = (fp - fm) / (2 * d);
+      EXPECT_TRUE(near(o.gradient[a], g, 2e-4)) << "d/dx" << a + 1 << " at " << x << "," << y << ","
+                                                << z << ": gpu " << o.gradient[a] << " cpu " << g;
+    }
+    // interval: encloses f over the box (5^3 samples, corners included)
+    EXPECT_LE(o.lo, o.hi);
+    for (int a = 0; a < 5; ++a)
+      for (int b = 0; b < 5; ++b)
+        for (int c = 0; c < 5; ++c) {
+          double sx = x - h + a * h / 2, sy = y - h + b * h / 2, sz = z - h + c * h / 2;
+          hfc::PointResult s = ref.at(sx, sy, sz);
+          if (s.status != hfc::EvalStatus::Ok) continue;
+          ASSERT_TRUE(o.lo <= s.value && s.value <= o.hi)
+              << "interval [" << o.lo << ", " << o.hi << "] around " << x << "," << y << "," << z
+              << " misses f(" << sx << "," << sy << "," << sz << ") = " << s.value;
+        }
+  }
+  EXPECT_GT(checked, static_cast<int>(pts.size()) / 2);
+}
+
+TEST(GlslGl, ContextIsGl45) {
+  REQUIRE_GL();
+  std::printf("GL_RENDERER: %s\n", gl().renderer().c_str());
+  std::string log;
+  EXPECT_NE(gl().compileFragment("#version 450 core\nout vec4 c; void main() { c = vec4(1.0); }\n", &log), 0u)
+      << log;
+}
+
+TEST(GlslGl, HandBuiltProgramsMatchTheCpu) {
+  REQUIRE_GL();
+  for (const glsltest::TestProgram& t : glsltest::allPrograms())
+    checkProgram(t.program, t.params, testPoints(48, 7u, 0.9f), 0.05f, t.name);
+}
+
+TEST(GlslGl, IntervalIsTightOnASphere) {
+  REQUIRE_GL();
+  glsltest::TestProgram t = glsltest::sphereProgram();
+  std::vector<GlHarness::PointOut> out;
+  std::string log;
+  ASSERT_TRUE(gl().evaluate(hfc::emitGlsl(t.program), {{0.5f, 0.5f, 0.5f}}, {1.5f}, 0.01f, &out, &log)) << log;
+  // f = 2.25 - |p|^2 over [0.49, 0.51]^3: [2.25 - 3*0.51^2, 2.25 - 3*0.49^2]
+  EXPECT_NEAR(out[0].lo, 2.25 - 3 * 0.51 * 0.51, 1e-4);
+  EXPECT_NEAR(out[0].hi, 2.25 - 3 * 0.49 * 0.49, 1e-4);
+}
+
+TEST(GlslGl, LoopCapEndsTheLoopAndIsReported) {
+  REQUIRE_GL();
+  hfc::GlslOptions o;
+  o.loopCap = 50;
+  hfc::GlslModel m = hfc::emitGlsl(glsltest::endlessProgram().program, o);
+  std::vector<GlHarness::PointOut> out;
+  std::string log;
+  ASSERT_TRUE(gl().evaluate(m, {{0.25f, 0.0f, 0.0f}}, {}, 0.1f, &out, &log)) << log;
+  EXPECT_FLOAT_EQ(out[0].value, 50.0f - 0.25f);
+  EXPECT_TRUE(out[0].capHit);
+  EXPECT_LE(out[0].lo, 50.0f - 0.35f);
+  EXPECT_GE(out[0].hi, 50.0f - 0.15f);
+}
+
+TEST(GlslGl, DriverErrorIsMappedToTheHfLine) {
+  REQUIRE_GL();
+  hfc::GlslModel m = hfc::emitGlsl(glsltest::controlProgram().program);
+  // break the first GLSL line generated from .hf line 9
+  std::string broken;
+  size_t start = 0;
+  bool done = false;
+  for (size_t i = 0; i < m.lineMap.size(); ++i) {
+    size_t end = m.code.find('\n', start);
+    std::string line = m.code.substr(start, end - start);
+    if (!done && m.lineMap[i] == 9) {
+      line += " hf_no_such_function(1.0);";
+      done = true;
+    }
+    broken += line + "\n";
+    start = end + 1;
+  }
+  ASSERT_TRUE(done);
+  m.code = broken;
+  std::string log;
+  EXPECT_EQ(gl().compileFragment(glsltest::evalShaderSource(m), &log), 0u);
+  std::string mapped = hfc::mapShaderLog(m, log, glsltest::evalShaderFirstLine());
+  EXPECT_NE(mapped.find("control.hf:9:"), std::string::npos) << "log:\n" << log << "\nmapped:\n" << mapped;
+}
+
+}  // namespace

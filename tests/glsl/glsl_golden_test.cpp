@@ -1,0 +1,94 @@
+// Golden tests: the GLSL emitted for hand-built programs (and, once the front end exists,
+// for assets/models/sphere.hf and cup.hf) is compared with tests/glsl/golden/*.glsl.
+// FREP_UPDATE_GOLDEN=1 rewrites the files.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "hfc/glsl/glsl_emitter.h"
+#include "tests/glsl/test_programs.h"
+#ifdef FREP_HAVE_COMPILE
+#include "hfc/compile.h"
+#endif
+
+namespace {
+
+std::string readFile(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void checkGolden(const std::string& name, const std::string& code) {
+  const std::filesystem::path path = std::filesystem::path(FREP_GLSL_GOLDEN_DIR) / (name + ".glsl");
+  const char* update = std::getenv("FREP_UPDATE_GOLDEN");
+  if (update && std::string(update) == "1") {
+    std::ofstream(path, std::ios::binary) << code;
+    return;
+  }
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << " missing: run with FREP_UPDATE_GOLDEN=1";
+  const std::string want = readFile(path);
+  if (want == code) return;
+  // first differing line, for the message
+  std::istringstream a(want), b(code);
+  std::string la, lb;
+  int line = 1;
+  while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
+  FAIL() << name << ".glsl differs at line " << line << ":\n  golden: " << la << "\n  now:    " << lb
+         << "\n(FREP_UPDATE_GOLDEN=1 regenerates after an intended change)";
+}
+
+TEST(GlslGolden, HandBuiltPrograms) {
+  for (const glsltest::TestProgram& t : glsltest::allPrograms()) {
+    SCOPED_TRACE(t.name);
+    checkGolden(t.name, hfc::emitGlsl(t.program).code);
+  }
+}
+
+TEST(GlslGolden, LineMapCoversEveryLine) {
+  for (const glsltest::TestProgram& t : glsltest::allPrograms()) {
+    hfc::GlslModel m = hfc::emitGlsl(t.program);
+    size_t lines = 0;
+    for (char c : m.code) lines += c == '\n';
+    EXPECT_EQ(m.lineMap.size(), lines) << t.name;
+    int maxLine = 0;
+    for (int l : m.lineMap) maxLine = std::max(maxLine, l);
+    int maxSrc = 0;
+    for (const hfc::Instr& in : t.program.code) maxSrc = std::max(maxSrc, in.loc.line);
+    EXPECT_EQ(maxLine, maxSrc) << t.name;
+  }
+}
+
+TEST(GlslGolden, FormsCanBeLeftOut) {
+  hfc::GlslOptions o;
+  o.emitGradient = false;
+  o.emitInterval = false;
+  hfc::GlslModel m = hfc::emitGlsl(glsltest::sphereProgram().program, o);
+  EXPECT_NE(m.code.find("float hf_value(vec3 p)"), std::string::npos);
+  EXPECT_EQ(m.code.find("hf_gradient"), std::string::npos);
+  EXPECT_EQ(m.code.find("hf_interval"), std::string::npos);
+}
+
+TEST(GlslGolden, ModelFiles) {
+#ifndef FREP_HAVE_COMPILE
+  GTEST_SKIP() << "hfc_compile (the front end) is not built";
+#else
+  for (const char* stem : {"sphere", "cup"}) {
+    std::filesystem::path path = std::filesystem::path(FREP_SOURCE_DIR) / "assets/models" / (std::string(stem) + ".hf");
+    if (!std::filesystem::exists(path)) {
+      std::cout << "skipping " << path << " (absent)\n";
+      continue;
+    }
+    hfc::CompiledModel cm = hfc::compileFile(path.string());
+    ASSERT_TRUE(cm.ok) << path;
+    cm.program.file = std::string(stem) + ".hf";  // golden text independent of the checkout path
+    checkGolden(std::string("model_") + stem, hfc::emitGlsl(cm.program).code);
+  }
+#endif
+}
+
+}  // namespace
