@@ -1,6 +1,7 @@
 // GLFW window context. glfwInit is reference-counted here so several windows may coexist.
 #include "gpu/context/glfw_context.h"
 
+#define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
 namespace frep::gpu {

@@ -1,0 +1,18 @@
+# GPU renderer tests (label render), on llvmpipe here: contexts, the pass chain on a
+# hand-written sphere, shader error mapping, the benchmark models, and a GLFW window smoke test
+# under xvfb-run.
+find_package(glfw3 3.3 REQUIRED)
+
+add_executable(gpu_tests context_test.cpp sphere_render_test.cpp shader_error_test.cpp)
+target_link_libraries(gpu_tests PRIVATE frep_gpu GTest::gtest_main)
+# Rendering is done by llvmpipe on 2 cores: one test process at a time is plenty.
+gtest_discover_tests(gpu_tests PROPERTIES LABELS render ENVIRONMENT "LP_NUM_THREADS=2")
+
+add_executable(gpu_glfw_smoke glfw_smoke.cpp)
+target_link_libraries(gpu_glfw_smoke PRIVATE frep_gpu frep_gpu_context glfw)
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME gpu_glfw_window_smoke
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:gpu_glfw_smoke>)
+  set_tests_properties(gpu_glfw_window_smoke PROPERTIES LABELS render TIMEOUT 60)
+endif()

@@ -1,0 +1,127 @@
+// The GPU pass chain on a hand-written sphere: depth and normals against the closed form,
+// colour from s[1..3], parameters through hf_a, tiling invariance, EGL vs OSMesa.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gpu/gpu_renderer.h"
+#include "tests/gpu/sphere_glsl.h"
+
+namespace frep::gpu {
+namespace {
+
+Scene sphereScene(int size = 32) {
+  Scene s;
+  s.width = s.height = size;
+  s.params = {6.0, 2.5};
+  return s;
+}
+
+Frame renderWith(const hfc::GlslModel& m, const Scene& s, const std::string& context = "egl",
+                 int tile = 128, RenderInfo* infoOut = nullptr) {
+  GpuOptions o;
+  o.context = context;
+  o.tileSize = tile;
+  auto r = makeGpuRendererFromGlsl(m, o);
+  RenderInfo info;
+  Frame f = r->render(s, info);
+  if (infoOut) *infoOut = info;
+  return f;
+}
+
+void expectMatchesClosedForm(const Frame& f, const Scene& s, float normalTol) {
+  int hits = 0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      size_t i = static_cast<size_t>(y) * s.width + x;
+      float t = 0, disc = 0;
+      Vec3 n{};
+      bool hit = test::sphereHit(s, 6.0f, 2.5f, x, y, &t, &n, &disc);
+      if (std::fabs(disc) < 0.05f) continue;  // grazing rays: the sign search may step over
+      ASSERT_EQ(f.hit[i] == 1.0f, hit) << "pixel " << x << "," << y;
+      if (!hit) {
+        EXPECT_TRUE(std::isinf(f.depth[i]));
+        continue;
+      }
+      ++hits;
+      EXPECT_NEAR(f.depth[i], t, 1e-3f) << "pixel " << x << "," << y;
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(f.normal[3 * i + k], n[k], normalTol) << x << "," << y;
+      EXPECT_GE(f.steps[i], 1.0f);
+    }
+  EXPECT_GT(hits, s.width * s.height / 40);
+}
+
+TEST(GpuSphere, DepthAndNormalMatchClosedForm) {
+  Scene s = sphereScene();
+  RenderInfo info;
+  Frame f = renderWith(test::sphereGlsl(), s, "egl", 128, &info);
+  EXPECT_NE(info.device.find("egl"), std::string::npos) << info.device;
+  EXPECT_EQ(info.methodUsed, "approx");
+  EXPECT_GT(info.milliseconds, 0.0);
+  expectMatchesClosedForm(f, s, 1e-3f);
+  // The centre pixel of an auto-framed view looks at the box centre: a hit.
+  EXPECT_EQ(f.hit[(s.height / 2) * s.width + s.width / 2], 1.0f);
+}
+
+TEST(GpuSphere, CentralDifferenceNormals) {
+  Scene s = sphereScene();
+  s.method.normals = NormalMode::CentralDifference;
+  expectMatchesClosedForm(renderWith(test::sphereGlsl(), s), s, 1e-2f);
+}
+
+TEST(GpuSphere, ParameterDrivesRadius) {
+  Scene s = sphereScene();
+  s.params = {0.0, 0.0};  // radius 0: nothing to hit
+  Frame f = renderWith(test::sphereGlsl(), s);
+  for (float h : f.hit) ASSERT_EQ(h, 0.0f);
+  // Misses show the background gradient (top row brighter blue than the bottom).
+  EXPECT_GT(f.color[2], f.color[4 * (f.pixels() - 1) + 2]);
+}
+
+TEST(GpuSphere, ColourFromAttributes) {
+  Scene s = sphereScene();
+  Frame f = renderWith(test::sphereGlsl(true), s);
+  size_t c = (s.height / 2) * s.width + s.width / 2;
+  EXPECT_GT(f.color[4 * c + 0], f.color[4 * c + 1] + 0.2f);
+  EXPECT_NEAR(f.color[4 * c + 1], f.color[4 * c + 2], 1e-6f);
+  Frame plain = renderWith(test::sphereGlsl(false), s);
+  EXPECT_GT(plain.color[4 * c + 1], f.color[4 * c + 1]);  // material colour has green
+}
+
+TEST(GpuSphere, TilesDoNotChangeTheImage) {
+  Scene s = sphereScene(40);
+  Frame a = renderWith(test::sphereGlsl(), s, "egl", 0);
+  Frame b = renderWith(test::sphereGlsl(), s, "egl", 16);
+  EXPECT_EQ(a.color, b.color);
+  EXPECT_EQ(a.hit, b.hit);
+  EXPECT_EQ(a.steps, b.steps);
+}
+
+TEST(GpuSphere, NonSquareImageRowsTopDown) {
+  Scene s = sphereScene();
+  s.width = 48;
+  s.height = 24;
+  expectMatchesClosedForm(renderWith(test::sphereGlsl(), s), s, 1e-3f);
+}
+
+TEST(GpuSphere, EglAndOsmesaGiveTheSameImage) {
+  Scene s = sphereScene();
+  Frame a = renderWith(test::sphereGlsl(true), s, "egl");
+  Frame b = renderWith(test::sphereGlsl(true), s, "osmesa");
+  ASSERT_EQ(a.color.size(), b.color.size());
+  for (size_t i = 0; i < a.color.size(); ++i) ASSERT_NEAR(a.color[i], b.color[i], 1e-5f) << i;
+  EXPECT_EQ(a.hit, b.hit);
+  for (size_t i = 0; i < a.pixels(); ++i)
+    if (a.hit[i] == 1.0f) {
+      ASSERT_NEAR(a.depth[i], b.depth[i], 1e-5f);
+    }
+}
+
+TEST(GpuSphere, EglDeviceRenders) {
+  Scene s = sphereScene(16);
+  Frame f = renderWith(test::sphereGlsl(), s, "egl-device");
+  expectMatchesClosedForm(f, s, 1e-3f);
+}
+
+}  // namespace
+}  // namespace frep::gpu
