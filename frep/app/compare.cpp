@@ -12,23 +12,29 @@ namespace {
 
 bool hitAt(const Frame& f, int x, int y) { return f.hit[static_cast<size_t>(y) * f.width + x] > 0.5f; }
 
-// A pixel lies on a silhouette when an 8-neighbour has the other mask value in either image.
+// A disagreeing pixel lies on a silhouette when, in either image, its 8 neighbours (the pixel
+// itself left out) include both hit and miss pixels: the outline passes beside it. A hole or a
+// speck in a uniform neighbourhood is not on a silhouette, however it looks in the other image.
 bool onSilhouette(const Frame& a, const Frame& b, int x, int y) {
-  bool ha = hitAt(a, x, y), hb = hitAt(b, x, y);
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
-      int nx = x + dx, ny = y + dy;
-      if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= a.width || ny >= a.height) continue;
-      if (hitAt(a, nx, ny) != ha || hitAt(b, nx, ny) != hb) return true;
-    }
+  for (const Frame* f : {&a, &b}) {
+    bool seenHit = false, seenMiss = false;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        int nx = x + dx, ny = y + dy;
+        if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= a.width || ny >= a.height) continue;
+        (hitAt(*f, nx, ny) ? seenHit : seenMiss) = true;
+      }
+    if (seenHit && seenMiss) return true;
+  }
   return false;
 }
 
 double angleDeg(const float* p, const float* q) {
+  if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) return 0.0;
   double cx = p[1] * q[2] - p[2] * q[1], cy = p[2] * q[0] - p[0] * q[2], cz = p[0] * q[1] - p[1] * q[0];
   double d = p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
   double s = std::sqrt(cx * cx + cy * cy + cz * cz);
-  if (s == 0 && d == 0) return 180.0;  // a zero normal
+  if (s == 0 && d == 0) return 180.0;  // one normal is zero, the other not
   return std::atan2(s, d) * 180.0 / M_PI;
 }
 

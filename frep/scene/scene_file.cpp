@@ -242,10 +242,8 @@ Scene parseScene(const std::string& text, const std::string& fileName, Scene bas
       throw SceneError(fileName + ":" + std::to_string(lineNo) + ": " + msg);
     };
     if (key.empty()) fail("missing key before '='");
-    if (eq == std::string::npos && key != "shadows") {
-      if (setters().count(key)) fail("missing '=' after '" + key + "'");
-      fail("unknown key '" + key + "'");
-    }
+    if (!setters().count(key)) fail("unknown key '" + key + "'");
+    if (eq == std::string::npos && key != "shadows") fail("missing '=' after '" + key + "'");
     try {
       if (key == "light" && !lightsCleared) {
         base.lights.clear();

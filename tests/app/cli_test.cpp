@@ -1,0 +1,233 @@
+// End-to-end tests of build/bin/frep: exit codes, messages and output files. The render
+// tests run only for the backends this build has (FREP_TEST_GPU / FREP_TEST_CPU).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "frep/image/image_io.h"
+#include "frep/scene/camera.h"
+
+namespace frep {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CmdResult {
+  int rc = -1;
+  std::string out;  // stdout and stderr together
+};
+
+CmdResult frep(const std::string& args) {
+  std::string cmd = std::string(FREP_BIN) + " " + args + " 2>&1";
+  CmdResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  int status = pclose(p);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path tempDir(const std::string& name) {
+  fs::path d = fs::path(testing::TempDir()) / ("frep_cli_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+const fs::path kSphere = fs::path(FREP_TEST_DATA) / "sphere.hf";
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(frep("").rc, 2);
+  CmdResult r = frep("paint x.hf");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.out.find("unknown command 'paint'"), std::string::npos) << r.out;
+  r = frep("render " + q(kSphere) + " --size 12");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.out.find("--size: expected a size WxH"), std::string::npos) << r.out;
+  r = frep("render " + q(kSphere) + " --backend quantum");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.out.find("--backend: expected gpu or cpu"), std::string::npos) << r.out;
+  r = frep("render " + q(kSphere) + " --colour red");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.out.find("unknown option --colour"), std::string::npos) << r.out;
+  EXPECT_EQ(frep("render " + q(kSphere) + " --backend gpu --reference").rc, 2);
+  EXPECT_EQ(frep("compare only_one.exr").rc, 2);
+}
+
+TEST(Cli, UnreadableModelFailsWithoutOutput) {
+  fs::path d = tempDir("unreadable");
+  CmdResult r = frep("render " + q(d / "missing.hf") + " -o " + q(d / "out.png"));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find("cannot read model"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "out.png"));
+  EXPECT_TRUE(fs::is_empty(d));
+}
+
+TEST(Cli, BadOutputNameIsRefusedBeforeRendering) {
+  fs::path d = tempDir("badout");
+  CmdResult r = frep("render " + q(kSphere) + " -o " + q(d / "out.bmp"));
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.out.find("must end in .png or .exr"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::is_empty(d));
+}
+
+TEST(Cli, BadSceneValueNamesFileAndLine) {
+  fs::path d = tempDir("badscene");
+  write(d / "bad.scene", "# a scene\nsize = 64x64\ncamera.fov = wide\n");
+  CmdResult r = frep("render " + q(kSphere) + " --scene " + q(d / "bad.scene") + " -o " + q(d / "out.png"));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find((d / "bad.scene").string() + ":3: camera.fov: 'wide' is not a finite number"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(d / "out.png"));
+}
+
+TEST(Cli, SceneBesideTheModelIsUsedAutomatically) {
+  fs::path d = tempDir("autoscene");
+  fs::copy_file(kSphere, d / "ball.hf");
+  write(d / "ball.scene", "size = 32x32\nmethod = sideways\n");
+  CmdResult r = frep("render " + q(d / "ball.hf") + " -o " + q(d / "out.exr"));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find((d / "ball.scene").string() + ":2: method: unknown method 'sideways'"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(d / "out.exr"));
+}
+
+Frame sphereFrame(int w, int h) {
+  Frame f;
+  f.resize(w, h);
+  for (size_t i = 0; i < f.pixels(); ++i) f.hit[i] = (i % 5) != 0, f.depth[i] = 3, f.normal[3 * i + 1] = 1;
+  return f;
+}
+
+TEST(Cli, CompareExitCodesAndDiff) {
+  fs::path d = tempDir("compare");
+  Frame a = sphereFrame(40, 40), b = a;
+  writeExr(a, (d / "a.exr").string());
+  CmdResult same = frep("compare " + q(d / "a.exr") + " " + q(d / "a.exr"));
+  EXPECT_EQ(same.rc, 0) << same.out;
+  EXPECT_NE(same.out.find("PASS"), std::string::npos);
+  for (size_t i = 0; i < b.pixels(); i += 2) b.depth[i] = 3.01f;  // half the pixels off by 0.3%
+  writeExr(b, (d / "b.exr").string());
+  CmdResult diff = frep("compare " + q(d / "a.exr") + " " + q(d / "b.exr") + " --diff " + q(d / "d.png"));
+  EXPECT_EQ(diff.rc, 1) << diff.out;
+  EXPECT_NE(diff.out.find("FAIL"), std::string::npos);
+  EXPECT_TRUE(fs::exists(d / "d.png"));
+  CmdResult loose = frep("compare " + q(d / "a.exr") + " " + q(d / "b.exr") + " --max-depth-rel 0.01");
+  EXPECT_EQ(loose.rc, 0) << loose.out;
+  CmdResult missing = frep("compare " + q(d / "a.exr") + " " + q(d / "none.exr"));
+  EXPECT_EQ(missing.rc, 2) << missing.out;
+  EXPECT_EQ(frep("compare " + q(d / "a.exr") + " " + q(d / "a.exr") + " --depth-frac 2").rc, 2);
+}
+
+#if defined(FREP_TEST_HFC)
+TEST(Cli, ModelErrorsAreReportedWithPosition) {
+  fs::path d = tempDir("broken");
+  write(d / "broken.hf", "my_model(x[3], a[1])\n{\n  my_model = 25 - ;\n}\n");
+  CmdResult r = frep("render " + q(d / "broken.hf") + " -o " + q(d / "out.png"));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find("broken.hf:3:"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "out.png"));
+}
+#endif
+
+#if defined(FREP_TEST_HFC) && (defined(FREP_TEST_CPU) || defined(FREP_TEST_GPU))
+// The sphere of radius 5 under the default auto-framed camera: hit share, the centre pixel's
+// depth (distance to the box centre minus the radius) and its outward normal.
+void checkSphere(const fs::path& exr, int w) {
+  Frame f = readExr(exr.string());
+  ASSERT_EQ(f.width, w);
+  double hits = 0;
+  for (float h : f.hit) hits += h;
+  Scene s;
+  s.width = s.height = w;
+  CameraFrame cam = cameraFrame(s);
+  double dist = std::sqrt(dot(cam.eye, cam.eye));
+  double expectShare = M_PI * std::pow(std::tan(std::asin(5 / dist)) / cam.tanHalfFov, 2) / 4;
+  EXPECT_NEAR(hits / f.pixels(), expectShare, 0.02);
+  size_t c = static_cast<size_t>(w / 2) * w + w / 2;
+  ASSERT_EQ(f.hit[c], 1.0f);
+  Vec3 d = primaryDirection(cam, w / 2, w / 2, w, w);
+  // Ray-sphere intersection from the eye along d.
+  double b = dot(cam.eye, d), cc = dot(cam.eye, cam.eye) - 25;
+  double t = -b - std::sqrt(b * b - cc);
+  EXPECT_NEAR(f.depth[c], t, 1e-3 * t);
+  Vec3 p = addv(cam.eye, scale(d, static_cast<float>(t)));
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(f.normal[3 * c + k], p[k] / 5, 1e-2);
+  EXPECT_EQ(f.hit[0], 0.0f);
+  for (size_t i = 0; i < f.pixels(); ++i)
+    if (f.hit[i] > 0) ASSERT_TRUE(std::isfinite(f.depth[i])) << i;
+}
+
+const char* kBackend =
+#if defined(FREP_TEST_GPU)
+    "gpu";
+#else
+    "cpu";
+#endif
+
+TEST(Cli, RendersTheSphereToExrAndPng) {
+  fs::path d = tempDir("sphere");
+  CmdResult r = frep("render " + q(kSphere) + " --size 64x64 --backend " + kBackend + " -o " + q(d / "s.exr"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("method: approx"), std::string::npos) << r.out;
+  checkSphere(d / "s.exr", 64);
+  r = frep("render " + q(kSphere) + " --size 48x32 --backend " + kBackend + " -o " + q(d / "s.png"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  Image png = readImage((d / "s.png").string());
+  EXPECT_EQ(png.width, 48);
+  EXPECT_EQ(png.height, 32);
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 2);
+}
+
+TEST(Cli, FramesEndsWithOneTimingLine) {
+  CmdResult r = frep("render " + q(kSphere) + " --size 32x32 --frames 3 --backend " + kBackend);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  std::string last = r.out.substr(0, r.out.find_last_not_of('\n') + 1);
+  last = last.substr(last.rfind('\n') + 1);
+  EXPECT_TRUE(std::regex_match(last, std::regex(R"(frames=3 median_ms=[0-9.]+ fps=[0-9.]+ device=.+)")))
+      << last;
+  EXPECT_EQ(r.out.find("frames="), r.out.rfind("frames="));  // exactly one such line
+}
+
+TEST(Cli, DefaultBackendRenders) {
+  fs::path d = tempDir("default");
+  CmdResult r = frep("render " + q(kSphere) + " --size 32x32 -o " + q(d / "s.exr"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  checkSphere(d / "s.exr", 32);
+}
+#endif
+
+#if defined(FREP_TEST_HFC) && defined(FREP_TEST_CPU)
+TEST(Cli, CpuBackendRendersTheSphere) {
+  fs::path d = tempDir("cpu");
+  CmdResult r = frep("render " + q(kSphere) + " --size 64x64 --backend cpu -o " + q(d / "s.exr"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  checkSphere(d / "s.exr", 64);
+}
+#endif
+
+#if defined(FREP_TEST_HFC) && defined(FREP_TEST_GPU) && defined(FREP_TEST_CPU)
+TEST(Cli, ValidateSphereGpuAgainstCpu) {
+  CmdResult r = frep("validate " + q(kSphere) + " --size 64x64");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
+}
+#endif
+
+}  // namespace
+}  // namespace frep
