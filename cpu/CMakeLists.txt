@@ -1,0 +1,17 @@
+# cpu: the Embree CPU renderer (frep_cpu). Needs the batch evaluator (fast mode) and the point
+# and gradient evaluators (reference mode) from hfc; until those targets exist the module is
+# skipped (configuration stays valid).
+if(NOT TARGET hfc_batch OR NOT TARGET hfc_eval)
+  message(STATUS "cpu: hfc_batch or hfc_eval not there yet; frep_cpu not built")
+  return()
+endif()
+find_package(embree 3 REQUIRED)
+find_package(Threads REQUIRED)
+add_library(frep_cpu
+  approx_kernel.cpp
+  cpu_renderer.cpp
+  embree_device.cpp
+  reference_kernel.cpp
+  tile_renderer.cpp
+  user_geometry.cpp)
+target_link_libraries(frep_cpu PUBLIC hfc_ir PRIVATE hfc_batch hfc_eval embree Threads::Threads)

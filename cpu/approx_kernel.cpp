@@ -1,0 +1,262 @@
+// Sign search and safeguarded Newton over a ray batch, on the float batch evaluator
+// (docs/ray_methods.md is the specification; the GPU passes implement the same steps).
+#include "cpu/approx_kernel.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "frep/scene/camera.h"
+
+namespace frep::cpu {
+
+namespace {
+// Sign-search chunking: each evaluator call covers about kTargetPoints points, split over
+// the active lanes, between kMinChunk and kMaxChunk steps per lane. Steps past a lane's
+// hit are wasted work but never change its answer.
+constexpr int kTargetPoints = 256;
+constexpr int kMinChunk = 4;
+constexpr int kMaxChunk = 64;
+constexpr int kCapacity = kMaxLanes * kMaxChunk;
+constexpr float kCentralH = 1e-3f;
+
+enum class LaneState : unsigned char { Searching, Bracketed, HitAtStart, Miss };
+}  // namespace
+
+struct ApproxKernel::Lane {
+  LaneState state = LaneState::Searching;
+  int k = -1;               // last sign-search index evaluated
+  float tPrev = 0, fPrev = 0;
+  float a = 0, b = 0, fa = 0, fb = 0;  // bracket, f(a) < 0 <= f(b)
+};
+
+ApproxKernel::ApproxKernel(const hfc::Program& program)
+    : aDim_(program.aDim), sDim_(program.sDim), eval_(program) {
+  for (auto* v : {&px_, &py_, &pz_, &f_, &gx_, &gy_, &gz_}) v->resize(kCapacity);
+  attrs_.resize(static_cast<size_t>(std::max(sDim_, 1)) * kCapacity);
+  for (int k = 0; k < sDim_; ++k) attrPtrs_.push_back(&attrs_[static_cast<size_t>(k) * kCapacity]);
+  prepare(MethodParams{}, {});
+}
+
+void ApproxKernel::prepare(const MethodParams& method, const std::vector<double>& params) {
+  method_ = method;
+  std::vector<float> p(std::max(aDim_, 1), 0.0f);
+  for (size_t i = 0; i < p.size() && i < params.size(); ++i) p[i] = static_cast<float>(params[i]);
+  eval_.setParams(p);
+}
+
+void ApproxKernel::noteLoopCap() {
+  if (eval_.loopCapHit()) {
+    ++stats_.loopCapHits;
+    eval_.resetLoopCap();
+  }
+}
+
+void ApproxKernel::eval(int n) {
+  eval_.eval(px_.data(), py_.data(), pz_.data(), f_.data(), n);
+  noteLoopCap();
+}
+
+void ApproxKernel::evalGrad(int n) {
+  eval_.evalGrad(px_.data(), py_.data(), pz_.data(), f_.data(), gx_.data(), gy_.data(),
+                 gz_.data(), n);
+  noteLoopCap();
+}
+
+void ApproxKernel::intersect(RayBatch& rays) {
+  Lane lanes[kMaxLanes];
+  for (int i = 0; i < rays.n; ++i) {
+    rays.hit[i] = false;
+    rays.t[i] = INFINITY;
+    rays.nx[i] = rays.ny[i] = rays.nz[i] = 0.0f;
+    rays.steps[i] = 0;
+  }
+  signSearch(rays, lanes);
+  refine(rays, lanes);
+  if (method_.normals == NormalMode::CentralDifference) centralNormals(rays);
+}
+
+// Step 1 and 2 of the approximate method: f at t0, then t0 + k*step (clamped to t1) until
+// f >= 0, t1 or maxSteps.
+void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
+  const float step = method_.step;
+  const int maxSteps = method_.maxSteps;
+  int active[kMaxLanes], start[kMaxLanes], count[kMaxLanes];
+  int nActive = 0;
+  for (int i = 0; i < rays.n; ++i) active[nActive++] = i;
+  auto tAt = [&](int i, int k) {
+    return k == 0 ? rays.t0[i] : std::min(rays.t0[i] + static_cast<float>(k) * step, rays.t1[i]);
+  };
+  while (nActive > 0) {
+    const int chunk = std::clamp(kTargetPoints / nActive, kMinChunk, kMaxChunk);
+    int m = 0;
+    for (int a = 0; a < nActive; ++a) {
+      const int i = active[a];
+      start[a] = m;
+      int c = 0;
+      for (int k = lanes[i].k + 1; c < chunk; ++k) {
+        const float t = tAt(i, k);
+        px_[m] = rays.ox[i] + t * rays.dx[i];
+        py_[m] = rays.oy[i] + t * rays.dy[i];
+        pz_[m] = rays.oz[i] + t * rays.dz[i];
+        ++m;
+        ++c;
+        if (k >= 1 && (t == rays.t1[i] || k >= maxSteps)) break;
+      }
+      count[a] = c;
+    }
+    eval(m);
+    int still = 0;
+    for (int a = 0; a < nActive; ++a) {
+      const int i = active[a];
+      Lane& L = lanes[i];
+      for (int c = 0; c < count[a] && L.state == LaneState::Searching; ++c) {
+        const int k = ++L.k;
+        const float t = tAt(i, k);
+        const float f = f_[start[a] + c];
+        if (k == 0) {
+          if (f >= 0.0f) {
+            L.state = LaneState::HitAtStart;
+            rays.steps[i] = 1;
+          }
+        } else if (f >= 0.0f) {
+          L.state = LaneState::Bracketed;
+          L.a = L.tPrev, L.fa = L.fPrev, L.b = t, L.fb = f;
+          rays.steps[i] = k;
+        } else if (t == rays.t1[i] || k >= maxSteps) {
+          L.state = LaneState::Miss;
+          rays.steps[i] = k;
+          if (t != rays.t1[i]) ++stats_.maxStepMisses;
+        }
+        L.tPrev = t;
+        L.fPrev = f;
+      }
+      if (L.state == LaneState::Searching) active[still++] = i;
+    }
+    nActive = still;
+  }
+}
+
+// Step 3 (safeguarded Newton on the bracket) and step 4 (gradient normal). Every lane that
+// hit gets one evaluation of f and grad f at its current t per iteration, batched.
+void ApproxKernel::refine(RayBatch& rays, Lane* lanes) {
+  const float tol = method_.tolerance;
+  int idx[kMaxLanes], iters[kMaxLanes];
+  float t[kMaxLanes], g[kMaxLanes], gxs[kMaxLanes], gys[kMaxLanes], gzs[kMaxLanes];
+  int n = 0;
+  for (int i = 0; i < rays.n; ++i) {
+    const Lane& L = lanes[i];
+    if (L.state == LaneState::Bracketed) {
+      t[n] = L.b;
+      float q = std::ceil(std::log2((L.b - L.a) / tol));
+      iters[n] = q >= 1.0f ? static_cast<int>(std::min(q, 50.0f)) : 1;
+    } else if (L.state == LaneState::HitAtStart) {
+      t[n] = rays.t0[i];
+      iters[n] = 0;
+    } else {
+      continue;
+    }
+    idx[n++] = i;
+  }
+  if (n == 0) return;
+  auto evalAt = [&](const int* which, int m) {
+    for (int j = 0; j < m; ++j) {
+      const int q = which[j], i = idx[q];
+      px_[j] = rays.ox[i] + t[q] * rays.dx[i];
+      py_[j] = rays.oy[i] + t[q] * rays.dy[i];
+      pz_[j] = rays.oz[i] + t[q] * rays.dz[i];
+    }
+    evalGrad(m);
+    for (int j = 0; j < m; ++j) {
+      const int q = which[j];
+      g[q] = f_[j], gxs[q] = gx_[j], gys[q] = gy_[j], gzs[q] = gz_[j];
+    }
+  };
+  int live[kMaxLanes];
+  for (int q = 0; q < n; ++q) live[q] = q;
+  evalAt(live, n);
+  int nLive = 0;
+  for (int q = 0; q < n; ++q)
+    if (iters[q] > 0) live[nLive++] = q;
+  for (int it = 0; nLive > 0; ++it) {
+    for (int j = 0; j < nLive; ++j) {
+      const int q = live[j], i = idx[q];
+      const Lane& L = lanes[i];
+      const float gp = gxs[q] * rays.dx[i] + gys[q] * rays.dy[i] + gzs[q] * rays.dz[i];
+      float c = t[q] - g[q] / gp;
+      if (gp == 0.0f || !(c > L.a && c < L.b)) {
+        c = L.a - L.fa * (L.b - L.a) / (L.fb - L.fa);
+        if (!(c > L.a && c < L.b)) c = 0.5f * (L.a + L.b);
+      }
+      t[q] = c;
+    }
+    evalAt(live, nLive);
+    int still = 0;
+    for (int j = 0; j < nLive; ++j) {
+      const int q = live[j];
+      Lane& L = lanes[idx[q]];
+      if (g[q] >= 0.0f)
+        L.b = t[q], L.fb = g[q];
+      else
+        L.a = t[q], L.fa = g[q];
+      if (it + 1 < iters[q] && !(L.b - L.a < tol)) live[still++] = q;
+    }
+    nLive = still;
+  }
+  for (int q = 0; q < n; ++q) {
+    const int i = idx[q];
+    rays.hit[i] = true;
+    rays.t[i] = t[q];
+    Vec3 nrm = normalize(Vec3{-gxs[q], -gys[q], -gzs[q]});
+    if (!std::isfinite(nrm[0] + nrm[1] + nrm[2]) || dot(nrm, nrm) == 0.0f)
+      nrm = {-rays.dx[i], -rays.dy[i], -rays.dz[i]};  // no gradient: face the ray
+    rays.nx[i] = nrm[0], rays.ny[i] = nrm[1], rays.nz[i] = nrm[2];
+  }
+}
+
+// The `normals = central` option: central differences with h = 1e-3 per axis.
+void ApproxKernel::centralNormals(RayBatch& rays) {
+  int idx[kMaxLanes], n = 0;
+  for (int i = 0; i < rays.n; ++i) {
+    if (!rays.hit[i]) continue;
+    const float x = rays.ox[i] + rays.t[i] * rays.dx[i];
+    const float y = rays.oy[i] + rays.t[i] * rays.dy[i];
+    const float z = rays.oz[i] + rays.t[i] * rays.dz[i];
+    for (int k = 0; k < 6; ++k) {
+      const float h = (k & 1) ? -kCentralH : kCentralH;
+      px_[6 * n + k] = x + (k / 2 == 0 ? h : 0.0f);
+      py_[6 * n + k] = y + (k / 2 == 1 ? h : 0.0f);
+      pz_[6 * n + k] = z + (k / 2 == 2 ? h : 0.0f);
+    }
+    idx[n++] = i;
+  }
+  if (n == 0) return;
+  eval(6 * n);
+  for (int q = 0; q < n; ++q) {
+    const float* v = &f_[6 * q];
+    Vec3 grad{(v[0] - v[1]) / (2 * kCentralH), (v[2] - v[3]) / (2 * kCentralH),
+              (v[4] - v[5]) / (2 * kCentralH)};
+    Vec3 nrm = normalize(scale(grad, -1.0f));
+    const int i = idx[q];
+    if (!std::isfinite(nrm[0] + nrm[1] + nrm[2]) || dot(nrm, nrm) == 0.0f)
+      nrm = {-rays.dx[i], -rays.dy[i], -rays.dz[i]};
+    rays.nx[i] = nrm[0], rays.ny[i] = nrm[1], rays.nz[i] = nrm[2];
+  }
+}
+
+void ApproxKernel::colors(const float* xs, const float* ys, const float* zs, float* r, float* g,
+                          float* b, int n) {
+  float* const* attrPtrs = attrPtrs_.data();
+  const int sd = sDim_;
+  for (int base = 0; base < n; base += kCapacity) {
+    const int m = std::min(kCapacity, n - base);
+    eval_.evalWithAttrs(xs + base, ys + base, zs + base, f_.data(), attrPtrs, m);
+    noteLoopCap();
+    for (int j = 0; j < m; ++j) {
+      r[base + j] = sd > 0 ? attrPtrs[0][j] : 0.0f;
+      g[base + j] = sd > 1 ? attrPtrs[1][j] : 0.0f;
+      b[base + j] = sd > 2 ? attrPtrs[2][j] : 0.0f;
+    }
+  }
+}
+
+}  // namespace frep::cpu

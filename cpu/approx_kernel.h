@@ -1,0 +1,40 @@
+// The approximate method of docs/ray_methods.md on the float batch evaluator: uniform sign
+// search, then safeguarded Newton. For throughput every evaluator call covers all active
+// lanes times several sign-search steps; the result is the same as stepping one at a time.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "cpu/ray_batch.h"
+#include "hfc/batch/batch_evaluator.h"
+#include "hfc/ir/ir.h"
+
+namespace frep::cpu {
+
+class ApproxKernel : public SurfaceKernel {
+ public:
+  ApproxKernel(const hfc::Program& program);
+  void prepare(const MethodParams& method, const std::vector<double>& params) override;
+  void intersect(RayBatch& rays) override;
+  void colors(const float* xs, const float* ys, const float* zs, float* r, float* g, float* b,
+              int n) override;
+
+ private:
+  struct Lane;  // per-ray search state
+  void signSearch(RayBatch& rays, Lane* lanes);
+  void refine(RayBatch& rays, Lane* lanes);
+  void centralNormals(RayBatch& rays);
+  void eval(int n);      // f at px_/py_/pz_ into f_
+  void evalGrad(int n);  // f and gradient
+  void noteLoopCap();
+
+  MethodParams method_;
+  int aDim_, sDim_;
+  hfc::BatchEvaluator eval_;
+  std::vector<float> px_, py_, pz_, f_, gx_, gy_, gz_;
+  std::vector<float> attrs_;
+  std::vector<float*> attrPtrs_;  // attrs_ rows, one per s[k]
+};
+
+}  // namespace frep::cpu

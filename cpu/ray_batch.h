@@ -1,0 +1,52 @@
+// A batch of up to kMaxLanes rays in structure-of-arrays form, as the Embree callbacks hand
+// them to a surface kernel, and the kernel interface itself. A kernel owns one evaluator and
+// its scratch memory: one per rendering thread, never shared.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "frep/scene/scene.h"
+
+namespace frep::cpu {
+
+constexpr int kMaxLanes = 16;  // Embree's widest packet
+
+struct RayBatch {
+  int n = 0;  // lanes in use, 0..kMaxLanes
+  // Inputs: origin, unit direction and the parameter range [t0, t1] already clipped to the
+  // scene box and the ray's [tnear, tfar] (t0 <= t1 for every lane).
+  float ox[kMaxLanes], oy[kMaxLanes], oz[kMaxLanes];
+  float dx[kMaxLanes], dy[kMaxLanes], dz[kMaxLanes];
+  float t0[kMaxLanes], t1[kMaxLanes];
+  // Outputs: hit flag, ray parameter of the hit, unit outward normal, sign-search steps.
+  bool hit[kMaxLanes];
+  float t[kMaxLanes];
+  float nx[kMaxLanes], ny[kMaxLanes], nz[kMaxLanes];
+  int steps[kMaxLanes];
+};
+
+// Counters a kernel accumulates; the renderer sums them over threads.
+struct KernelStats {
+  long loopCapHits = 0;  // evaluator calls in which a while loop stopped at its cap
+  long maxStepMisses = 0;  // rays that gave up at MethodParams::maxSteps
+};
+
+class SurfaceKernel {
+ public:
+  virtual ~SurfaceKernel() = default;
+  // Method settings and run-time parameters a[1..] (missing entries are 0) for the next
+  // intersect calls; called once per frame.
+  virtual void prepare(const MethodParams& method, const std::vector<double>& params) = 0;
+  // The first entry (f rising through 0 along the ray, docs/ray_methods.md) in each lane.
+  virtual void intersect(RayBatch& rays) = 0;
+  // The model colour s[1..3] at n points (only called when the program's sDim >= 3).
+  virtual void colors(const float* xs, const float* ys, const float* zs, float* r, float* g,
+                      float* b, int n) = 0;
+  KernelStats& stats() { return stats_; }
+
+ protected:
+  KernelStats stats_;
+};
+
+}  // namespace frep::cpu

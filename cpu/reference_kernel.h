@@ -1,0 +1,37 @@
+// Reference mode: the approximate method of docs/ray_methods.md in double precision on the
+// strict point evaluator (domain errors read as "outside"), with step/8 and tolerance 1e-7,
+// Newton and normals from the exact gradient evaluator. One ray at a time: slow, and the
+// accuracy yardstick for the fast paths.
+#pragma once
+
+#include <vector>
+
+#include "cpu/ray_batch.h"
+#include "hfc/eval/evaluators.h"
+
+namespace frep::cpu {
+
+constexpr int kReferenceStepDivisor = 8;
+constexpr double kReferenceTolerance = 1e-7;
+
+class ReferenceKernel : public SurfaceKernel {
+ public:
+  ReferenceKernel(const hfc::Program& program);
+  void prepare(const MethodParams& method, const std::vector<double>& params) override;
+  void intersect(RayBatch& rays) override;
+  void colors(const float* xs, const float* ys, const float* zs, float* r, float* g, float* b,
+              int n) override;
+
+ private:
+  double f(const double* o, const double* d, double t) const;
+  void gradAt(const double* o, const double* d, double t, double& value, double* grad) const;
+  void intersectOne(RayBatch& rays, int i);
+
+  MethodParams method_;
+  int aDim_;
+  hfc::PointEvaluator point_;
+  hfc::GradientEvaluator grad_;
+  std::vector<double> params_;
+};
+
+}  // namespace frep::cpu

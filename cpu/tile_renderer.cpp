@@ -1,0 +1,137 @@
+// Tile rendering and the worker threads (see tile_renderer.h).
+#include "cpu/tile_renderer.h"
+
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "cpu/user_geometry.h"
+#include "frep/scene/shading.h"
+
+namespace frep::cpu {
+
+namespace {
+constexpr int kTilePixels = kTileSize * kTileSize;
+
+struct TileHits {
+  int n = 0;
+  int pixel[kTilePixels];
+  float x[kTilePixels], y[kTilePixels], z[kTilePixels];
+  float r[kTilePixels], g[kTilePixels], b[kTilePixels];
+  Vec3 normal[kTilePixels], dir[kTilePixels];
+};
+}  // namespace
+
+void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
+  const Scene& s = *job.scene;
+  Frame& fr = *job.frame;
+  const int w = s.width, h = s.height;
+  const int x0 = tx * kTileSize, y0 = ty * kTileSize;
+  const int x1 = std::min(x0 + kTileSize, w), y1 = std::min(y0 + kTileSize, h);
+  int steps[kTilePixels] = {};
+  TraceContext tc;
+  initTraceContext(tc, kernel, steps, kTilePixels);
+  TileHits hits;
+
+  for (int by = y0; by < y1; by += kPacketSide) {
+    for (int bx = x0; bx < x1; bx += kPacketSide) {
+      RTCRayHit16 rh;
+      alignas(64) int valid[16];
+      for (int j = 0; j < 16; ++j) {
+        const int px = bx + j % kPacketSide, py = by + j / kPacketSide;
+        valid[j] = (px < x1 && py < y1) ? -1 : 0;
+        Vec3 d = valid[j] ? primaryDirection(job.camera, px, py, w, h) : Vec3{0, 0, 1};
+        rh.ray.org_x[j] = job.camera.eye[0];
+        rh.ray.org_y[j] = job.camera.eye[1];
+        rh.ray.org_z[j] = job.camera.eye[2];
+        rh.ray.dir_x[j] = d[0], rh.ray.dir_y[j] = d[1], rh.ray.dir_z[j] = d[2];
+        rh.ray.tnear[j] = 0.0f;
+        rh.ray.tfar[j] = INFINITY;
+        rh.ray.time[j] = 0.0f;
+        rh.ray.mask[j] = 0xFFFFFFFFu;
+        rh.ray.id[j] = static_cast<unsigned>((py - y0) * kTileSize + (px - x0));
+        rh.ray.flags[j] = 0;
+        rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect16(valid, job.rtcScene, &tc.context, &rh);
+      for (int j = 0; j < 16; ++j) {
+        if (!valid[j]) continue;
+        const int px = bx + j % kPacketSide, py = by + j / kPacketSide;
+        const size_t pix = static_cast<size_t>(py) * w + px;
+        fr.steps[pix] = static_cast<float>(steps[rh.ray.id[j]]);
+        Vec3 d{rh.ray.dir_x[j], rh.ray.dir_y[j], rh.ray.dir_z[j]};
+        if (rh.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) {
+          Vec3 bg = backgroundColor(s, d);
+          fr.depth[pix] = INFINITY;
+          fr.hit[pix] = 0.0f;
+          for (int k = 0; k < 3; ++k) fr.normal[3 * pix + k] = 0.0f, fr.color[4 * pix + k] = bg[k];
+          fr.color[4 * pix + 3] = 1.0f;
+          continue;
+        }
+        const float t = rh.ray.tfar[j];
+        Vec3 n{rh.hit.Ng_x[j], rh.hit.Ng_y[j], rh.hit.Ng_z[j]};
+        fr.depth[pix] = t;
+        fr.hit[pix] = 1.0f;
+        for (int k = 0; k < 3; ++k) fr.normal[3 * pix + k] = n[k];
+        const int q = hits.n++;
+        hits.pixel[q] = static_cast<int>(pix);
+        hits.x[q] = rh.ray.org_x[j] + t * d[0];
+        hits.y[q] = rh.ray.org_y[j] + t * d[1];
+        hits.z[q] = rh.ray.org_z[j] + t * d[2];
+        hits.normal[q] = n;
+        hits.dir[q] = d;
+      }
+    }
+  }
+
+  if (hits.n == 0) return;
+  if (job.modelColor) kernel.colors(hits.x, hits.y, hits.z, hits.r, hits.g, hits.b, hits.n);
+  for (int q = 0; q < hits.n; ++q) {
+    Vec3 base = s.material.color;
+    if (job.modelColor)
+      base = {std::clamp(hits.r[q], 0.0f, 1.0f), std::clamp(hits.g[q], 0.0f, 1.0f),
+              std::clamp(hits.b[q], 0.0f, 1.0f)};
+    Vec3 c = shadeBlinnPhong(s, Vec3{hits.x[q], hits.y[q], hits.z[q]}, hits.normal[q],
+                             hits.dir[q], base);
+    const size_t pix = static_cast<size_t>(hits.pixel[q]);
+    for (int k = 0; k < 3; ++k) fr.color[4 * pix + k] = c[k];
+    fr.color[4 * pix + 3] = 1.0f;
+  }
+}
+
+void renderAllTiles(const std::vector<SurfaceKernel*>& kernels, const FrameJob& job) {
+  const int tilesX = (job.scene->width + kTileSize - 1) / kTileSize;
+  const int tilesY = (job.scene->height + kTileSize - 1) / kTileSize;
+  const int tiles = tilesX * tilesY;
+  std::atomic<int> next{0};
+  std::mutex errorMutex;
+  std::exception_ptr error;
+  auto worker = [&](SurfaceKernel* kernel) {
+    // Denormals are flushed in every rendering thread (as Embree asks); threads are ours.
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+    try {
+      for (int t = next.fetch_add(1); t < tiles; t = next.fetch_add(1))
+        renderTile(*kernel, job, t % tilesX, t / tilesX);
+    } catch (...) {
+      next = tiles;  // the others stop after their current tile
+      std::lock_guard<std::mutex> lock(errorMutex);
+      if (!error) error = std::current_exception();
+    }
+  };
+  std::vector<std::thread> threads;
+  const int n = std::min<int>(static_cast<int>(kernels.size()), tiles);
+  threads.reserve(n);
+  for (int i = 0; i < n; ++i) threads.emplace_back(worker, kernels[i]);
+  for (auto& th : threads) th.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace frep::cpu

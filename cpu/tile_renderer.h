@@ -1,0 +1,34 @@
+// Frame, tile, pixel: primary rays in coherent 4x4 packets (rtcIntersect16) per 16x16 tile,
+// then shading of the tile's hits (model colour batched through the kernel). Tiles are
+// spread over worker threads, each with FTZ/DAZ set and its own kernel.
+#pragma once
+
+#include <embree3/rtcore.h>
+
+#include <vector>
+
+#include "cpu/ray_batch.h"
+#include "frep/scene/camera.h"
+#include "frep/scene/frame.h"
+#include "frep/scene/scene.h"
+
+namespace frep::cpu {
+
+constexpr int kTileSize = 16;
+constexpr int kPacketSide = 4;  // 4x4 = 16 lanes
+
+struct FrameJob {
+  const Scene* scene = nullptr;
+  CameraFrame camera;
+  RTCScene rtcScene = nullptr;
+  Frame* frame = nullptr;      // already sized to scene->width x scene->height
+  bool modelColor = false;     // program sDim >= 3: colour from s[1..3]
+};
+
+// Renders tile (tx, ty) of the job's frame with one kernel.
+void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty);
+
+// Renders every tile, on as many threads as there are kernels (one kernel per thread).
+void renderAllTiles(const std::vector<SurfaceKernel*>& kernels, const FrameJob& job);
+
+}  // namespace frep::cpu

@@ -1,0 +1,120 @@
+// Bounds, intersect and occluded callbacks of the model geometry. Every lane of a packet
+// arrives (one primitive spans the box), so each lane is clipped to the box here; the
+// active lanes go to the kernel as one RayBatch whatever N Embree chose (1, 4, 8 or 16).
+#include "cpu/user_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "frep/scene/camera.h"
+
+namespace frep::cpu {
+
+namespace {
+
+void boundsFunc(const RTCBoundsFunctionArguments* args) {
+  const auto* box = static_cast<const ModelScene::Box*>(args->geometryUserPtr);
+  RTCBounds* b = args->bounds_o;
+  b->lower_x = box->lo[0], b->lower_y = box->lo[1], b->lower_z = box->lo[2];
+  b->upper_x = box->hi[0], b->upper_y = box->hi[1], b->upper_z = box->hi[2];
+}
+
+// Gathers the valid lanes that overlap the box into `rays`; lane[j] is the packet index.
+int gatherLanes(const int* valid, RTCRayN* ray, unsigned N, const ModelScene::Box& box,
+                RayBatch& rays, int* lane, TraceContext* tc) {
+  rays.n = 0;
+  for (unsigned i = 0; i < N; ++i) {
+    if (valid[i] != -1) continue;
+    Vec3 o{RTCRayN_org_x(ray, N, i), RTCRayN_org_y(ray, N, i), RTCRayN_org_z(ray, N, i)};
+    Vec3 d{RTCRayN_dir_x(ray, N, i), RTCRayN_dir_y(ray, N, i), RTCRayN_dir_z(ray, N, i)};
+    float t0, t1;
+    bool overlap = clipToBox(o, d, box.lo, box.hi, t0, t1);
+    t0 = std::max(t0, RTCRayN_tnear(ray, N, i));
+    t1 = std::min(t1, RTCRayN_tfar(ray, N, i));
+    if (!overlap || !(t0 <= t1)) {
+      const unsigned id = RTCRayN_id(ray, N, i);
+      if (tc->steps && id < static_cast<unsigned>(tc->stepsSize)) tc->steps[id] = 0;
+      continue;
+    }
+    const int j = rays.n++;
+    lane[j] = static_cast<int>(i);
+    rays.ox[j] = o[0], rays.oy[j] = o[1], rays.oz[j] = o[2];
+    rays.dx[j] = d[0], rays.dy[j] = d[1], rays.dz[j] = d[2];
+    rays.t0[j] = t0, rays.t1[j] = t1;
+  }
+  return rays.n;
+}
+
+void intersectFunc(const RTCIntersectFunctionNArguments* args) {
+  const auto* box = static_cast<const ModelScene::Box*>(args->geometryUserPtr);
+  auto* tc = reinterpret_cast<TraceContext*>(args->context);
+  const unsigned N = args->N;
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, N);
+  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, N);
+  RayBatch rays;
+  int lane[kMaxLanes];
+  if (gatherLanes(args->valid, ray, N, *box, rays, lane, tc) == 0) return;
+  tc->kernel->intersect(rays);
+  for (int j = 0; j < rays.n; ++j) {
+    const unsigned i = static_cast<unsigned>(lane[j]);
+    const unsigned id = RTCRayN_id(ray, N, i);
+    if (tc->steps && id < static_cast<unsigned>(tc->stepsSize)) tc->steps[id] = rays.steps[j];
+    if (!rays.hit[j] || !(rays.t[j] <= RTCRayN_tfar(ray, N, i))) continue;
+    RTCRayN_tfar(ray, N, i) = rays.t[j];
+    RTCHitN_Ng_x(hit, N, i) = rays.nx[j];
+    RTCHitN_Ng_y(hit, N, i) = rays.ny[j];
+    RTCHitN_Ng_z(hit, N, i) = rays.nz[j];
+    RTCHitN_u(hit, N, i) = static_cast<float>(rays.steps[j]);
+    RTCHitN_v(hit, N, i) = 0.0f;
+    RTCHitN_primID(hit, N, i) = args->primID;
+    RTCHitN_geomID(hit, N, i) = args->geomID;
+    RTCHitN_instID(hit, N, i, 0) = args->context->instID[0];
+  }
+}
+
+void occludedFunc(const RTCOccludedFunctionNArguments* args) {
+  const auto* box = static_cast<const ModelScene::Box*>(args->geometryUserPtr);
+  auto* tc = reinterpret_cast<TraceContext*>(args->context);
+  const unsigned N = args->N;
+  RayBatch rays;
+  int lane[kMaxLanes];
+  if (gatherLanes(args->valid, args->ray, N, *box, rays, lane, tc) == 0) return;
+  tc->kernel->intersect(rays);
+  for (int j = 0; j < rays.n; ++j)
+    if (rays.hit[j]) RTCRayN_tfar(args->ray, N, static_cast<unsigned>(lane[j])) = -INFINITY;
+}
+
+}  // namespace
+
+void initTraceContext(TraceContext& tc, SurfaceKernel& kernel, int* steps, int stepsSize,
+                      bool coherent) {
+  rtcInitIntersectContext(&tc.context);
+  tc.context.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT
+                              : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  tc.kernel = &kernel;
+  tc.steps = steps;
+  tc.stepsSize = stepsSize;
+}
+
+ModelScene::ModelScene(EmbreeDevice& device, Vec3 boxMin, Vec3 boxMax) : box_{boxMin, boxMax} {
+  scene_ = rtcNewScene(device.get());
+  device.check("creating the scene");
+  RTCGeometry geom = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_USER);
+  device.check("creating the model geometry");
+  rtcSetGeometryUserPrimitiveCount(geom, 1);
+  rtcSetGeometryUserData(geom, &box_);
+  rtcSetGeometryBoundsFunction(geom, &boundsFunc, nullptr);
+  rtcSetGeometryIntersectFunction(geom, &intersectFunc);
+  rtcSetGeometryOccludedFunction(geom, &occludedFunc);
+  rtcCommitGeometry(geom);
+  geomID_ = rtcAttachGeometry(scene_, geom);
+  rtcReleaseGeometry(geom);
+  rtcCommitScene(scene_);
+  device.check("building the scene");
+}
+
+ModelScene::~ModelScene() {
+  if (scene_) rtcReleaseScene(scene_);
+}
+
+}  // namespace frep::cpu
