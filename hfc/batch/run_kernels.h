@@ -1,0 +1,354 @@
+// The tape interpreter, compiled once per ISA (define BATCH_ISA to the namespace first).
+// Each tape instruction runs a tight loop over the kChunk lanes of its registers. Control flow
+// is masked: If computes the then/else lane masks and skips a part no lane takes; Loop runs
+// while any lane is active, up to its cap; only stores are blended by the current mask, pure
+// ops compute every lane (inactive lanes hold values nobody reads).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "hfc/batch/run_tape.h"
+#include "hfc/batch/simd_prims.h"
+
+namespace hfc::batch::BATCH_ISA {
+
+namespace {
+
+constexpr int CH = kChunk;
+static_assert(CH % W == 0, "chunk must be a multiple of the vector width");
+
+inline float hfRoundF(float x) {
+  float f = std::floor(x);
+  return x - f >= 0.5f ? f + 1.f : f;
+}
+
+// HyperFun '^' in float, one lane (general exponents only; constant ones are specialised).
+inline float powLane(float a, float b) {
+  const float eps = 1e-6f;
+  if (std::fabs(a) < eps) return b <= eps ? std::numeric_limits<float>::quiet_NaN() : 0.f;
+  if (b - std::floor(b) < eps) {
+    float nf = std::min(hfRoundF(std::fabs(b)), 1048576.f);
+    unsigned n = static_cast<unsigned>(nf);
+    float r = 1.f, p = a;
+    while (n) {
+      if (n & 1) r *= p;
+      p *= p;
+      n >>= 1;
+    }
+    return b < 0 ? 1.f / r : r;
+  }
+  if (a < 0) return std::numeric_limits<float>::quiet_NaN();
+  return std::pow(a, b);
+}
+
+inline vf vpowGeneral(vf a, vf b) {
+  vf r;
+  for (int k = 0; k < W; ++k) r[k] = powLane(a[k], b[k]);
+  return r;
+}
+inline vf vfmod(vf a, vf b) {
+  vf r;
+  for (int k = 0; k < W; ++k) r[k] = std::fmod(a[k], b[k]);
+  return r;
+}
+
+// a^n, n >= 0 uniform, by repeated squaring; flags bit0: reciprocal, bit1: |a| < eps is NaN.
+inline vf vpowInt(vf a, unsigned n, int flags) {
+  vf r = splat(1.f), p = a;
+  while (n) {
+    if (n & 1) r *= p;
+    n >>= 1;
+    if (n) p *= p;
+  }
+  if (flags & 1) r = 1.f / r;
+  vf small = (flags & 2) ? splat(std::numeric_limits<float>::quiet_NaN()) : splat(0.f);
+  return vabs(a) < 1e-6f ? small : r;
+}
+
+inline vf vpowReal(vf a, float b) {
+  vf r = vpowf(a, splat(b));
+  r = a < 0.f ? splat(std::numeric_limits<float>::quiet_NaN()) : r;
+  vf small = b <= 1e-6f ? splat(std::numeric_limits<float>::quiet_NaN()) : splat(0.f);
+  return vabs(a) < 1e-6f ? small : r;
+}
+
+inline vf rOr(vf a, vf b) { return a + b + vsqrt(a * a + b * b); }
+inline vf rAnd(vf a, vf b) { return a + b - vsqrt(a * a + b * b); }
+inline vf rSub(vf a, vf b) { return a - b - vsqrt(a * a + b * b); }
+
+// Runs the tape over one chunk whose registers are already set up.
+void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
+  const TInstr* code = t.code.data();
+  const int n = static_cast<int>(t.code.size());
+  int depth = 0;
+  int32_t* M = masks;             // M + d*CH: lanes active at depth d
+  int32_t* E = masks + (t.maxDepth + 1) * CH;  // E + d*CH: lanes of the else-part at depth d
+  int iters[64];
+  int* iter = t.maxDepth < 64 ? iters : new int[t.maxDepth + 1];
+  for (int i = 0; i < CH; i += W) stm(M + i, splati(-1));
+#define K(op, mode) (static_cast<int>(LOp::op) * 4 + (mode))
+#define PTR(r) (regs + static_cast<size_t>(r) * CH)
+#define LOOP for (int i = 0; i < CH; i += W)
+#define UNARY(OP, EXPR)                         \
+  case K(OP, 0): {                              \
+    const float* A = PTR(in.a);                 \
+    float* D = PTR(in.d);                       \
+    LOOP {                                      \
+      vf a = ld(A + i);                         \
+      st(D + i, (EXPR));                        \
+    }                                           \
+    break;                                      \
+  }
+#define BINARY(OP, EXPR)                        \
+  case K(OP, 0): {                              \
+    const float* A = PTR(in.a);                 \
+    const float* B = PTR(in.b);                 \
+    float* D = PTR(in.d);                       \
+    LOOP {                                      \
+      vf a = ld(A + i), b = ld(B + i);          \
+      st(D + i, (EXPR));                        \
+    }                                           \
+    break;                                      \
+  }                                             \
+  case K(OP, 1): {                              \
+    const float* A = PTR(in.a);                 \
+    const vf b = splat(in.fb);                  \
+    float* D = PTR(in.d);                       \
+    LOOP {                                      \
+      vf a = ld(A + i);                         \
+      st(D + i, (EXPR));                        \
+    }                                           \
+    break;                                      \
+  }                                             \
+  case K(OP, 2): {                              \
+    const vf a = splat(in.fa);                  \
+    const float* B = PTR(in.b);                 \
+    float* D = PTR(in.d);                       \
+    LOOP {                                      \
+      vf b = ld(B + i);                         \
+      st(D + i, (EXPR));                        \
+    }                                           \
+    break;                                      \
+  }
+  for (int pc = 0; pc < n; ++pc) {
+    const TInstr& in = code[pc];
+    switch (in.key) {
+      UNARY(Copy, a)
+      UNARY(Neg, -a)
+      UNARY(Square, a * a)
+      UNARY(Sqrt, vsqrt(a))
+      UNARY(Exp, vexp(a))
+      UNARY(Log, vlog(a))
+      UNARY(Log10, vlog10(a))
+      UNARY(Sin, vsin(a))
+      UNARY(Cos, vcos(a))
+      UNARY(Tan, vtan(a))
+      UNARY(Asin, vasin(a))
+      UNARY(Acos, vacos(a))
+      UNARY(Atan, vatan(a))
+      UNARY(Sinh, vsinh(a))
+      UNARY(Cosh, vcosh(a))
+      UNARY(Tanh, vtanh(a))
+      UNARY(Abs, vabs(a))
+      UNARY(Floor, vfloor(a))
+      UNARY(Ceil, vceil(a))
+      UNARY(Trunc, vtrunc(a))
+      UNARY(Frac, a - vtrunc(a))
+      UNARY(Round, vhfround(a))
+      UNARY(Not, b2f(~truth(a)))
+      UNARY(ZeroSetHint, a)
+      UNARY(PowInt, vpowInt(a, static_cast<unsigned>(in.i0), in.i1))
+      BINARY(Add, a + b)
+      BINARY(Sub, a - b)
+      BINARY(Mul, a * b)
+      BINARY(Div, a / b)
+      BINARY(Pow, vpowGeneral(a, b))
+      BINARY(Atan2, vatan2(a, b))
+      BINARY(Min, vmin(a, b))
+      BINARY(Max, vmax(a, b))
+      BINARY(Fmod, vfmod(a, b))
+      BINARY(ROr, rOr(a, b))
+      BINARY(RAnd, rAnd(a, b))
+      BINARY(RSub, rSub(a, b))
+      BINARY(Lt, b2f(a < b))
+      BINARY(Le, b2f(a <= b))
+      BINARY(Gt, b2f(a > b))
+      BINARY(Ge, b2f(a >= b))
+      BINARY(EqEps, b2f(vabs(a - b) < 1e-6f))
+      BINARY(NeEps, b2f(vabs(a - b) >= 1e-6f))
+      BINARY(And, b2f(truth(a) & truth(b)))
+      BINARY(Or, b2f(truth(a) | truth(b)))
+      case K(PowReal, 0): {
+        const float* A = PTR(in.a);
+        float* D = PTR(in.d);
+        LOOP st(D + i, vpowReal(ld(A + i), in.fb));
+        break;
+      }
+      case K(Select, 0): case K(Select, 1): case K(Select, 2): case K(Select, 3): {
+        const float* C = PTR(in.a);
+        const float* B = PTR(in.b);
+        const float* Z = PTR(in.c);
+        const int mode = in.key & 3;
+        const vf bi = splat(in.fa), ci = splat(in.fb);
+        float* D = PTR(in.d);
+        LOOP {
+          vf b = (mode & 1) ? bi : ld(B + i);
+          vf c = (mode & 2) ? ci : ld(Z + i);
+          st(D + i, blend(truth(ld(C + i)), b, c));
+        }
+        break;
+      }
+      case K(Bcast, 0): {
+        float* D = PTR(in.d);
+        const vf v = splat(in.fa);
+        LOOP st(D + i, v);
+        break;
+      }
+      case K(StoreVar, 0): case K(StoreVar, 1): {
+        float* D = PTR(in.d);
+        const float* A = PTR(in.a);
+        const vf v = splat(in.fa);
+        const bool imm = in.key & 1;
+        LOOP st(D + i, imm ? v : ld(A + i));
+        break;
+      }
+      case K(StoreVar, 2): case K(StoreVar, 3): {
+        float* D = PTR(in.d);
+        const float* A = PTR(in.a);
+        const int32_t* m = M + depth * CH;
+        const vf v = splat(in.fa);
+        const bool imm = in.key & 1;
+        LOOP st(D + i, blend(ldm(m + i), imm ? v : ld(A + i), ld(D + i)));
+        break;
+      }
+      case K(LoadIdx, 0): {
+        const float* A = PTR(in.a);
+        float* D = PTR(in.d);
+        for (int j = 0; j < CH; ++j) {
+          float e = hfRoundF(A[j]);
+          D[j] = e >= 1.f && e <= static_cast<float>(in.i1)
+                     ? regs[static_cast<size_t>(in.i0 + static_cast<int>(e) - 1) * CH + j]
+                     : std::numeric_limits<float>::quiet_NaN();
+        }
+        break;
+      }
+      case K(StoreIdx, 0): case K(StoreIdx, 1): {
+        const float* A = PTR(in.a);
+        const float* B = PTR(in.b);
+        const int32_t* m = M + depth * CH;
+        const bool imm = in.key & 1;
+        for (int j = 0; j < CH; ++j) {
+          if (!m[j]) continue;
+          float e = hfRoundF(A[j]);
+          if (e >= 1.f && e <= static_cast<float>(in.i1))
+            regs[static_cast<size_t>(in.i0 + static_cast<int>(e) - 1) * CH + j] = imm ? in.fb : B[j];
+        }
+        break;
+      }
+      case K(If, 0): {
+        const float* C = PTR(in.a);
+        const int32_t* m = M + depth * CH;
+        int32_t* mt = M + (depth + 1) * CH;
+        int32_t* me = E + (depth + 1) * CH;
+        vi acc = splati(0);
+        LOOP {
+          vi t = truth(ld(C + i)), p = ldm(m + i);
+          vi thenM = p & t;
+          stm(mt + i, thenM);
+          stm(me + i, p & ~t);
+          acc |= thenM;
+        }
+        ++depth;
+        if (!any(acc)) pc = in.i0 - 1;  // to the Else (or EndIf), which runs next
+        break;
+      }
+      case K(Else, 0): {
+        int32_t* mt = M + depth * CH;
+        const int32_t* me = E + depth * CH;
+        vi acc = splati(0);
+        LOOP {
+          vi e = ldm(me + i);
+          stm(mt + i, e);
+          acc |= e;
+        }
+        if (!any(acc)) pc = in.i0 - 1;  // to the EndIf
+        break;
+      }
+      case K(EndIf, 0): --depth; break;
+      case K(Loop, 0): {
+        ++depth;
+        std::memcpy(M + depth * CH, M + (depth - 1) * CH, CH * sizeof(int32_t));
+        iter[depth] = 0;
+        break;
+      }
+      case K(LoopTest, 0): {
+        const float* C = PTR(in.a);
+        int32_t* m = M + depth * CH;
+        vi acc = splati(0);
+        LOOP {
+          vi v = ldm(m + i) & truth(ld(C + i));
+          stm(m + i, v);
+          acc |= v;
+        }
+        bool leave = !any(acc);
+        if (!leave && ++iter[depth] > code[code[in.i0].i0].i1) {
+          capHit = true;
+          leave = true;
+        }
+        if (leave) {
+          --depth;
+          pc = in.i0;  // past the EndLoop
+        }
+        break;
+      }
+      case K(EndLoop, 0): pc = in.i0; break;  // back to the top of the body
+      default: break;
+    }
+  }
+#undef BINARY
+#undef UNARY
+#undef LOOP
+#undef PTR
+#undef K
+  if (iter != iters) delete[] iter;
+}
+
+}  // namespace
+
+void runTape(const Tape& t, RunArgs& args) {
+  alignas(64) float pad[3][CH];
+  for (int base = 0; base < args.n; base += CH) {
+    const int cnt = std::min(CH, args.n - base);
+    for (const TInstr& in : t.code) {  // inputs are always at the top of the tape
+      if (static_cast<LOp>(in.key >> 2) != LOp::Input) break;
+      float* D = args.regs + static_cast<size_t>(in.d) * CH;
+      const float* src = args.in[in.i0];
+      if (!src) {
+        std::memset(D, 0, CH * sizeof(float));
+      } else if (cnt == CH) {
+        for (int i = 0; i < CH; i += W) st(D + i, ldu(src + base + i));
+      } else {
+        std::memcpy(pad[in.i0], src + base, cnt * sizeof(float));
+        std::fill(pad[in.i0] + cnt, pad[in.i0] + CH, 0.f);
+        std::memcpy(D, pad[in.i0], CH * sizeof(float));
+      }
+    }
+    for (uint16_t r : t.zeroRegs) std::memset(args.regs + static_cast<size_t>(r) * CH, 0, CH * sizeof(float));
+    runChunk(t, args.regs, args.masks, args.capHit);
+    for (size_t k = 0; k < t.outputs.size(); ++k) {
+      float* o = args.outs[k];
+      if (!o) continue;
+      const TOutput& to = t.outputs[k];
+      if (to.reg < 0) {
+        std::fill(o + base, o + base + cnt, to.imm);
+      } else {
+        std::memcpy(o + base, args.regs + static_cast<size_t>(to.reg) * CH, cnt * sizeof(float));
+      }
+    }
+  }
+}
+
+}  // namespace hfc::batch::BATCH_ISA
