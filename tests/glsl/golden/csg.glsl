@@ -6,19 +6,16 @@ bool hf_loop_cap_hit = false;
 // hfc GLSL prelude, value form: HyperFun's operators in float (hyperfun-language.md section 5).
 #define HF_EPS 1e-6
 bool hf_truth(float v) { return abs(v) >= HF_EPS; }
-// a^n, n >= 0, by repeated multiplication (binary powering for large n).
+// a^n, n >= 0, by repeated multiplication (as the CPU: a libm power past 4096 factors). A loop
+// with a bound the compiler can see, as in binary powering, gets unrolled and costs Mesa tens
+// of seconds per shader.
 float hf_powi(float a, int n) {
+  if (n > 4096) {
+    float m = exp2(float(n) * log2(abs(a)));
+    return (a < 0.0 && (n & 1) == 1) ? -m : m;
+  }
   float r = 1.0;
-  if (n <= 32) {
-    for (int i = 0; i < n; ++i) r *= a;
-    return r;
-  }
-  float b = a;
-  while (n > 0) {
-    if ((n & 1) != 0) r *= b;
-    b *= b;
-    n >>= 1;
-  }
+  for (int i = 0; i < n; ++i) r *= a;
   return r;
 }
 float hf_pow(float a, float b) {
