@@ -36,7 +36,7 @@ HF_LIB_FN(bezierVolume, "hfBezierVolume") {
     k.error("l, m, n must be numeric constants (control-point counts)");
     return k.nan();
   }
-  int l = static_cast<int>(dl), m = static_cast<int>(dm), n = static_cast<int>(dn);
+  int l = static_cast<int>(dl), m = static_cast<int>(dm), n = static_cast<int>(dn);  // (int) as in C
   if (l < 1 || m < 1 || n < 1 || l > 21 || m > 21 || n > 21) {
     k.error("l, m, n must be between 1 and 21");
     return k.nan();
@@ -49,8 +49,8 @@ HF_LIB_FN(bezierVolume, "hfBezierVolume") {
   k.point(0, p);
   ValueId lo[3], hi[3];
   for (int i = 0; i < 3; ++i) {
-    lo[i] = k.elem(4, 2 * i);
-    hi[i] = k.elem(4, 2 * i + 1);
+    lo[i] = k.elem(4, i);  // bbox = xmin, ymin, zmin, xmax, ymax, zmax
+    hi[i] = k.elem(4, 3 + i);
   }
   ValueId u = b.div(b.sub(p[0], lo[0]), b.sub(hi[0], lo[0]));
   ValueId v = b.div(b.sub(p[2], lo[2]), b.sub(hi[2], lo[2]));  // y/z swap, as the original
