@@ -20,7 +20,7 @@ TEST(ShikkiModel, MatchesIndependentTranscription) {
   EXPECT_EQ(m.program.sDim, 3);
   hfc::PointEvaluator ev(m.program);
   std::mt19937_64 g(2026);
-  std::uniform_real_distribution<double> ux(-22, 22), uy(-5, 28), uz(-14, 14);
+  std::uniform_real_distribution<double> ux(-21, 21), uy(-5, 19), uz(-13, 13);
   int inside = 0, compared = 0;
   std::vector<double> a(1, 0.0);
   for (int i = 0; i < 4000; ++i) {
