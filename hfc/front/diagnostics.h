@@ -1,0 +1,39 @@
+// The diagnostics sink of the front end and the lowering: collects errors and warnings with
+// their position and source line; formatDiagnostic (compile.h) prints them as
+// "file:line:col: error: message" + source line + caret.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hfc/compile.h"
+#include "hfc/front/source.h"
+
+namespace hfc {
+
+class DiagSink {
+ public:
+  explicit DiagSink(const SourceText& src) : src_(src) {}
+
+  void error(SourceLoc loc, const std::string& message);
+  void warning(SourceLoc loc, const std::string& message);
+  void note(SourceLoc loc, const std::string& message);
+
+  int errorCount() const { return errors_; }
+  bool hasErrors() const { return errors_ > 0; }
+  // After this many errors the rest are dropped (one "too many errors" line is kept).
+  static constexpr int kMaxErrors = 50;
+  bool saturated() const { return errors_ >= kMaxErrors; }
+
+  const std::vector<Diagnostic>& diagnostics() const { return diags_; }
+  std::vector<Diagnostic> take() { return std::move(diags_); }
+  const SourceText& source() const { return src_; }
+
+ private:
+  void add(Diagnostic::Severity sev, SourceLoc loc, const std::string& message);
+  const SourceText& src_;
+  std::vector<Diagnostic> diags_;
+  int errors_ = 0;
+};
+
+}  // namespace hfc

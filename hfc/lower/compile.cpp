@@ -1,0 +1,106 @@
+// compile.h: source -> tokens -> AST -> (selected object) IR -> verified, optimised IR.
+#include "hfc/compile.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "hfc/lib/library.h"
+#include "hfc/front/lexer.h"
+#include "hfc/lower/front_end.h"
+#include "hfc/lower/lower.h"
+#ifdef HFC_HAVE_PASSES
+#include "hfc/passes/passes.h"
+#endif
+
+namespace hfc {
+
+FunctionSignatures libraryFunctionSignatures() {
+  return [](std::string_view name, std::vector<ParamKind>* params) {
+    const LibFunction* f = findLibFunction(name);
+    if (!f) return false;
+    if (params) {
+      params->clear();
+      for (ArgKind k : f->params) params->push_back(k == ArgKind::Array ? ParamKind::Array : ParamKind::Real);
+    }
+    return true;
+  };
+}
+
+FrontEndResult runFrontEnd(const std::string& sourceText, const std::string& fileName) {
+  FrontEndResult r;
+  r.source = std::make_unique<SourceText>(sourceText, fileName);
+  r.diags = std::make_unique<DiagSink>(*r.source);
+  FunctionSignatures sig = libraryFunctionSignatures();
+  IsFunctionName isFn = [&sig](std::string_view n) { return sig(n, nullptr); };
+  r.tokens = lexSource(*r.source, *r.diags, isFn);
+  r.module = parseModule(r.tokens, *r.diags, sig);
+  return r;
+}
+
+int selectObjectOrReport(const Module& m, const std::string& requested, DiagSink& diags) {
+  int sel = m.selectObject(requested);
+  if (sel >= 0) return sel;
+  if (m.objects.empty()) {
+    if (!diags.hasErrors()) diags.error({}, "the file defines no object");
+    return -1;
+  }
+  std::string names;
+  for (const ObjectDecl& o : m.objects) names += (names.empty() ? "" : ", ") + o.name;
+  diags.error({}, "no object named '" + requested + "' in the file (objects: " + names + ")");
+  return -1;
+}
+
+bool readFileText(const std::string& path, std::string* text, std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = "cannot open file '" + path + "'";
+    return false;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  *text = ss.str();
+  return true;
+}
+
+CompiledModel compileSource(const std::string& source, const std::string& fileName, const CompileOptions& opts) {
+  CompiledModel out;
+  FrontEndResult fe = runFrontEnd(source, fileName);
+  DiagSink& diags = *fe.diags;
+  out.program.file = fileName;
+  if (!diags.hasErrors()) {
+    int sel = selectObjectOrReport(fe.module, opts.objectName, diags);
+    if (sel >= 0) {
+      LowerOptions lo;
+      lo.loopCap = opts.loopCap;
+      if (lowerObject(fe.module, sel, out.program, diags, lo)) {
+        std::string bad = verifyProgram(out.program);
+        if (!bad.empty()) diags.error({}, "internal compiler error (lowering): " + bad);
+#ifdef HFC_HAVE_PASSES
+        if (bad.empty() && opts.optimize) {
+          optimize(out.program);
+          bad = verifyProgram(out.program);
+          if (!bad.empty()) diags.error({}, "internal compiler error (optimisation): " + bad);
+        }
+#endif
+      }
+    }
+  }
+  out.ok = !diags.hasErrors();
+  out.diagnostics = diags.take();
+  return out;
+}
+
+CompiledModel compileFile(const std::string& path, const CompileOptions& opts) {
+  std::string text, error;
+  if (!readFileText(path, &text, &error)) {
+    CompiledModel out;
+    Diagnostic d;
+    d.file = path;
+    d.message = error;
+    out.diagnostics.push_back(d);
+    return out;
+  }
+  return compileSource(text, path, opts);
+}
+
+}  // namespace hfc
