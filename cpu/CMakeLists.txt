@@ -1,6 +1,9 @@
 # cpu: the Embree CPU renderer (frep_cpu). Needs the batch evaluator (fast mode) and the point
 # and gradient evaluators (reference mode) from hfc; until those targets exist the module is
 # skipped (configuration stays valid).
+if(NOT TARGET hfc_batch AND EXISTS ${PROJECT_SOURCE_DIR}/hfc/batch/CMakeLists.txt)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/hfc/batch ${PROJECT_BINARY_DIR}/hfc/batch)  # not in hfc/ (yet)
+endif()
 if(NOT TARGET hfc_batch OR NOT TARGET hfc_eval)
   message(STATUS "cpu: hfc_batch or hfc_eval not there yet; frep_cpu not built")
   return()

@@ -1,4 +1,5 @@
-# CPU renderer tests (frep_cpu): hand-built spheres, packet widths, Embree errors.
+# CPU renderer tests (frep_cpu): hand-built spheres, packet widths, Embree errors; the
+# benchmark models once the compiler front end (hfc_lower) is there.
 if(NOT TARGET frep_cpu)
   return()
 endif()
@@ -8,3 +9,11 @@ add_executable(cpu_tests
   sphere_render_test.cpp)
 target_link_libraries(cpu_tests PRIVATE frep_cpu hfc_batch hfc_eval embree GTest::gtest_main)
 gtest_discover_tests(cpu_tests PROPERTIES LABELS "unit;render")
+
+if(TARGET hfc_lower AND TARGET frep_scene)
+  add_executable(cpu_model_tests model_render_test.cpp)
+  target_link_libraries(cpu_model_tests PRIVATE frep_cpu hfc_lower frep_scene GTest::gtest_main)
+  target_compile_definitions(cpu_model_tests PRIVATE
+    FREP_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
+  gtest_discover_tests(cpu_model_tests PROPERTIES LABELS render)
+endif()

@@ -38,7 +38,7 @@ int checkAgainstClosedForm(const Scene& s, const Frame& f, double depthTol, doub
     for (int px = 0; px < s.width; ++px) {
       const size_t i = static_cast<size_t>(py) * s.width + px;
       Vec3 d = primaryDirection(cam, px, py, s.width, s.height);
-      double t, chord;
+      double t = 0, chord = 0;
       bool exact = sphereEntry(cam.eye, d, kCentre, kRadius, t, chord);
       SCOPED_TRACE(testing::Message() << "pixel " << px << "," << py);
       if (!exact) {
