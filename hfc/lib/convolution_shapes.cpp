@@ -1,12 +1,129 @@
-// hfLib convolution arcs, triangles and meshes (hfConvArc.c, hfConvTriangle.c,
-// hfConvMesh.c). Not expanded yet: a call is a compile error naming the function.
+// hfLib convolution triangles and meshes with the Cauchy kernel (hfConvTriangle.c,
+// hfConvMesh.c): each triangle is reordered so that its longest edge is a1-a2 (the C code's
+// two rotations, as Selects), split at the foot b of the height from a3, and integrated in
+// closed form with atan. hfConvMesh reads its vertices through 1-based (int) indices, as a
+// run-time indexed load. hfConvArc is not expanded yet (a compile error naming it).
 #include "hfc/lib/lib_util.h"
 
 namespace hfc::lib {
 namespace {
+
+struct Vec {
+  ValueId v[3];
+};
+
+ValueId dist(Builder& b, const Vec& p, const Vec& q) {
+  return b.unary(Op::Sqrt, sumSq3(b, b.sub(q.v[0], p.v[0]), b.sub(q.v[1], p.v[1]), b.sub(q.v[2], p.v[2])));
+}
+Vec pick(Builder& b, ValueId cond, const Vec& p, const Vec& q) {
+  Vec r;
+  for (int i = 0; i < 3; ++i) r.v[i] = b.select(cond, p.v[i], q.v[i]);
+  return r;
+}
+
+// One triangle's term (arc1 + arc2 + arc3)/(2 q S) at point x.
+ValueId triangleTerm(Builder& b, const Vec& x, Vec a1, Vec a2, Vec a3, ValueId S) {
+  ValueId l0 = dist(b, a1, a2), l1 = dist(b, a2, a3), l2 = dist(b, a3, a1);
+  ValueId rotA = land(b, ge(b, l1, l2), gt(b, l1, l0));                                // (a2, a3, a1)
+  ValueId rotB = land(b, b.unary(Op::Not, rotA), land(b, ge(b, l2, l1), gt(b, l2, l0)));  // (a3, a1, a2)
+  Vec n1 = pick(b, rotA, a2, pick(b, rotB, a3, a1));
+  Vec n2 = pick(b, rotA, a3, pick(b, rotB, a1, a2));
+  Vec n3 = pick(b, rotA, a1, pick(b, rotB, a2, a3));
+  a1 = n1;
+  a2 = n2;
+  a3 = n3;
+  ValueId len0 = dist(b, a1, a2);
+  Vec a21, a13, bb, d, u, v;
+  for (int i = 0; i < 3; ++i) {
+    a21.v[i] = b.sub(a2.v[i], a1.v[i]);
+    a13.v[i] = b.sub(a1.v[i], a3.v[i]);
+  }
+  ValueId dot = sum3(b, b.mul(a21.v[0], a13.v[0]), b.mul(a21.v[1], a13.v[1]), b.mul(a21.v[2], a13.v[2]));
+  ValueId t = b.div(b.neg(dot), b.sq(len0));
+  for (int i = 0; i < 3; ++i) {
+    bb.v[i] = b.add(a1.v[i], b.mul(t, a21.v[i]));
+    d.v[i] = b.sub(x.v[i], bb.v[i]);
+    u.v[i] = b.sub(a2.v[i], bb.v[i]);
+    v.v[i] = b.sub(a3.v[i], bb.v[i]);
+  }
+  ValueId ul = b.unary(Op::Sqrt, sumSq3(b, u.v[0], u.v[1], u.v[2]));
+  ValueId vl = b.unary(Op::Sqrt, sumSq3(b, v.v[0], v.v[1], v.v[2]));
+  for (int i = 0; i < 3; ++i) {
+    u.v[i] = b.div(u.v[i], ul);
+    v.v[i] = b.div(v.v[i], vl);
+  }
+  ValueId d2 = sumSq3(b, d.v[0], d.v[1], d.v[2]);
+  ValueId uu = sum3(b, b.mul(d.v[0], u.v[0]), b.mul(d.v[1], u.v[1]), b.mul(d.v[2], u.v[2]));
+  ValueId vv = sum3(b, b.mul(d.v[0], v.v[0]), b.mul(d.v[1], v.v[1]), b.mul(d.v[2], v.v[2]));
+  ValueId h = dist(b, bb, a3), e1 = dist(b, bb, a1), e2 = dist(b, bb, a2);
+  ValueId one = b.constant(1.0), two = b.constant(2.0);
+  ValueId g = b.sub(vv, h);
+  ValueId m = b.add(b.mul(e2, g), b.mul(uu, h));
+  ValueId kk = b.sub(b.mul(uu, h), b.mul(e1, g));
+  ValueId C2 = b.sub(b.add(b.div(one, b.sq(S)), d2), b.sq(uu));
+  ValueId C = b.unary(Op::Sqrt, C2);
+  ValueId q = b.sub(C2, b.sq(vv));
+  ValueId w = b.add(b.sub(C2, b.mul(b.mul(two, vv), h)), b.sq(h));
+  ValueId hq = b.mul(b.sq(h), b.add(q, b.sq(uu)));
+  ValueId cross = b.mul(b.mul(b.mul(two, h), uu), g);
+  ValueId A = b.unary(Op::Sqrt, b.sub(b.add(b.mul(b.sq(e1), w), hq), b.mul(e1, cross)));
+  ValueId B = b.unary(Op::Sqrt, b.add(b.add(b.mul(b.sq(e2), w), hq), b.mul(e2, cross)));
+  ValueId nn1 = b.add(e1, uu), nn2 = b.sub(e2, uu);
+  ValueId nn3 = b.add(b.mul(e1, nn1), b.mul(vv, h));
+  ValueId nn4 = b.sub(b.mul(b.neg(e1), uu), b.mul(g, h));
+  ValueId nn5 = b.sub(b.mul(b.neg(e2), nn2), b.mul(vv, h));
+  ValueId nn6 = b.add(b.mul(b.neg(e2), uu), b.mul(g, h));
+  auto atanPair = [&](ValueId p, ValueId r, ValueId den) {
+    return b.add(b.unary(Op::Atan, b.div(p, den)), b.unary(Op::Atan, b.div(r, den)));
+  };
+  ValueId arc1 = b.div(b.mul(kk, atanPair(nn3, nn4, A)), A);
+  ValueId arc2 = b.div(b.mul(m, atanPair(nn5, nn6, B)), B);
+  ValueId arc3 = b.div(b.mul(vv, atanPair(nn1, nn2, C)), C);
+  return b.div(sum3(b, arc1, arc2, arc3), b.mul(b.mul(two, q), S));
+}
+
+Vec vertexAt(Call& k, int arr, int first) {
+  Vec r;
+  for (int i = 0; i < 3; ++i) r.v[i] = k.elem(arr, first + i);
+  return r;
+}
+
+HF_LIB_FN(convTriangle, "hfConvTriangle") {
+  if (!k.x3()) return k.sentinel();
+  Vec x = vertexAt(k, 0, 0);
+  int n = k.size(2);
+  ValueId f = b.constant(0.0);
+  for (int i = 0; i < n; ++i) {
+    Vec a1 = vertexAt(k, 1, 9 * i), a2 = vertexAt(k, 1, 9 * i + 3), a3 = vertexAt(k, 1, 9 * i + 6);
+    f = b.add(f, triangleTerm(b, x, a1, a2, a3, k.elem(2, i)));
+  }
+  return b.sub(f, k.real(3));
+}
+
+// vect[3*((int)tri[j]-1) + c], as a run-time indexed load (range-checked).
+Vec meshVertex(Call& k, Builder& b, ValueId triIndex) {
+  ValueId base = b.mul(b.constant(3.0), b.sub(b.unary(Op::Trunc, triIndex), b.constant(1.0)));
+  Vec r;
+  for (int c = 0; c < 3; ++c) r.v[c] = k.elemAt(1, b.add(base, b.constant(c)));
+  return r;
+}
+
+HF_LIB_FN(convMesh, "hfConvMesh") {
+  if (!k.x3()) return k.sentinel();
+  Vec x = vertexAt(k, 0, 0);
+  int n = k.size(3);
+  ValueId f = b.constant(0.0);
+  for (int i = 0; i < n; ++i) {
+    Vec a1 = meshVertex(k, b, k.elem(2, 3 * i));
+    Vec a2 = meshVertex(k, b, k.elem(2, 3 * i + 1));
+    Vec a3 = meshVertex(k, b, k.elem(2, 3 * i + 2));
+    f = b.add(f, triangleTerm(b, x, a1, a2, a3, k.elem(3, i)));
+  }
+  return b.sub(f, k.real(4));
+}
+
 HF_LIB_FN(convArc, "hfConvArc") { return notImplemented(k); }
-HF_LIB_FN(convTriangle, "hfConvTriangle") { return notImplemented(k); }
-HF_LIB_FN(convMesh, "hfConvMesh") { return notImplemented(k); }
+
 }  // namespace
 
 void addConvolutionShapes(Table& t) {
