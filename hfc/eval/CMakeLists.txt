@@ -3,5 +3,7 @@ add_library(hfc_eval
   control_map.cpp
   point_evaluator.cpp
   gradient_evaluator.cpp
+  interval_math.cpp
+  interval_evaluator.cpp
 )
 target_link_libraries(hfc_eval PUBLIC hfc_ir)

@@ -41,16 +41,28 @@ class PointEvaluator {
   std::unique_ptr<Impl> impl_;
 };
 
+// A closed interval [lo, hi]. lo > hi (canonically [+inf, -inf]) is the empty interval: the
+// point evaluator reports an error at every point of the box (no value exists there).
 struct Interval {
   double lo = 0.0, hi = 0.0;
+  bool empty() const { return !(lo <= hi); }
+  bool contains(double v) const { return lo <= v && v <= hi; }
 };
 
 class IntervalEvaluator {
  public:
   explicit IntervalEvaluator(const Program& p);
   ~IntervalEvaluator();
-  // Encloses f over the box x[i] in [lo, hi]; params are exact.
+  // Encloses f over the box x[i] in [lo, hi] (coordinates beyond x.size() are 0); params
+  // are exact. Sound for the strict point semantics: every value the point evaluator returns
+  // with status Ok at a point of the box lies in the result; the result is empty when no
+  // point of the box has a value, and [-inf, inf] when a loop may reach its cap.
+  // Thread-safe (per-thread scratch), no allocation per call.
   Interval eval(std::span<const Interval> x, std::span<const double> params) const;
+  // The ray segment origin + t*dir, t in [t.lo, t.hi], enclosed in a box (outward rounded)
+  // and evaluated: the building block of the interval ray method (x[1..3] only).
+  Interval evalSegment(const double origin[3], const double dir[3], Interval t,
+                       std::span<const double> params) const;
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
