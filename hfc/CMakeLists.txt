@@ -1,9 +1,9 @@
 # hfc: the HyperFun compiler. Sub-modules, each its own target:
 #   ir (IR + op table), front (lexer/parser/AST), lib (hfLib as IR builders), lower (AST->IR),
 #   passes (optimisations), eval (CPU evaluators), glsl (GLSL emitter), methods (analytic and
-#   interval ray methods), and the hfc command.
+#   interval ray methods), batch (SIMD float evaluator), and the hfc command.
 add_library(hfc_ir ir/ir.cpp)
-foreach(sub passes eval front lib lower glsl methods cli)
+foreach(sub passes eval batch front lib lower glsl methods cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
