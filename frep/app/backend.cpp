@@ -52,9 +52,9 @@ std::unique_ptr<Renderer> makeRenderer(const std::string& name, const RenderJob&
     throw AppError("the " + name + " backend is not built into this frep (target frep_" + name + ")");
 #ifdef FREP_HAVE_GPU
   if (name == "gpu") {
-    gpu::GpuOptions o;
+    GpuOptions o;
     o.context = choice.context;
-    return gpu::makeGpuRenderer(job.program, o);
+    return makeGpuRenderer(job.program, job.modelPath, o);
   }
 #endif
 #ifdef FREP_HAVE_CPU

@@ -44,7 +44,10 @@ fs::path tempDir(const std::string& name) {
   return d;
 }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) {
+  std::string s(1, '\'');  // appends: gcc 12 warns falsely on "'" + std::string
+  return s.append(p.string()).append(1, '\'');
+}
 const fs::path kSphere = fs::path(FREP_TEST_DATA) / "sphere.hf";
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
@@ -169,8 +172,9 @@ void checkSphere(const fs::path& exr, int w) {
   Vec3 p = addv(cam.eye, scale(d, static_cast<float>(t)));
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(f.normal[3 * c + k], p[k] / 5, 1e-2);
   EXPECT_EQ(f.hit[0], 0.0f);
-  for (size_t i = 0; i < f.pixels(); ++i)
+  for (size_t i = 0; i < f.pixels(); ++i) {
     if (f.hit[i] > 0) ASSERT_TRUE(std::isfinite(f.depth[i])) << i;
+  }
 }
 
 const char* kBackend =
