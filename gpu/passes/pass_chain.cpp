@@ -1,12 +1,26 @@
 // Running the passes in order, each reading the textures earlier ones wrote.
 #include "gpu/passes/pass_chain.h"
 
+#include <cstdlib>
+
 #include "gpu/passes/scene_uniforms.h"
 
 namespace frep::gpu {
 
+int modelSDim(const hfc::GlslModel& model) {
+  const std::string key = "#define HF_S_DIM ";
+  size_t at = model.code.find(key);
+  return at == std::string::npos ? 1 : std::atoi(model.code.c_str() + at + key.size());
+}
+
 void PassChain::add(const PassSpec& spec, const hfc::GlslModel& model) {
-  passes_.push_back(std::make_unique<FullScreenPass>(spec.name, model, spec.defines));
+  if (spec.needsModel) {
+    passes_.push_back(std::make_unique<FullScreenPass>(spec.name, model, spec.defines));
+  } else {
+    hfc::GlslModel none;
+    none.file = model.file;
+    passes_.push_back(std::make_unique<FullScreenPass>(spec.name, none, spec.defines + "#define HF_S_DIM 1\n"));
+  }
   specs_.push_back(spec);
 }
 
@@ -26,7 +40,9 @@ void PassChain::run(const Scene& scene, RayTextures& textures, int tile) {
 PassChain primaryChain(const hfc::GlslModel& model) {
   PassChain chain;
   chain.add({"first_hit", {}, {"hit", "normal"}, ""}, model);
-  chain.add({"shade", {{"u_hitTex", "hit"}, {"u_normalTex", "normal"}}, {"color"}, ""}, model);
+  // The shade pass calls the model only for its colour s[1..3].
+  bool colour = modelSDim(model) >= 3;
+  chain.add({"shade", {{"u_hitTex", "hit"}, {"u_normalTex", "normal"}}, {"color"}, "", colour}, model);
   return chain;
 }
 

@@ -19,7 +19,11 @@ struct PassSpec {
   std::vector<std::pair<std::string, std::string>> inputs;  // (sampler uniform, texture name)
   std::vector<std::string> outputs;                        // texture names, by location
   std::string defines;                                     // extra #define lines
+  bool needsModel = true;  // false: the model's code is left out (faster compiles)
 };
+
+// HF_S_DIM as the emitted code defines it (1 when absent).
+int modelSDim(const hfc::GlslModel& model);
 
 class PassChain {
  public:

@@ -6,9 +6,13 @@ vec3 surfaceNormal(vec3 p) {
   vec3 g;
   if (u_normalMode == 1) {
     const float h = 1e-3;
-    g = vec3(hf_value(p + vec3(h, 0.0, 0.0)) - hf_value(p - vec3(h, 0.0, 0.0)),
-             hf_value(p + vec3(0.0, h, 0.0)) - hf_value(p - vec3(0.0, h, 0.0)),
-             hf_value(p + vec3(0.0, 0.0, h)) - hf_value(p - vec3(0.0, 0.0, h))) / (2.0 * h);
+    float v[6];
+    for (int i = 0; i < 6; ++i) {  // one call site: +x, -x, +y, -y, +z, -z
+      vec3 e = vec3(0.0);
+      e[i / 2] = (i % 2 == 0) ? h : -h;
+      v[i] = hf_value(p + e);
+    }
+    g = vec3(v[0] - v[1], v[2] - v[3], v[4] - v[5]) / (2.0 * h);
   } else {
     g = hf_gradient(p).xyz;
   }

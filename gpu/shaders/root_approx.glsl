@@ -36,19 +36,14 @@ float refineRoot(vec3 o, vec3 d, float a, float fa, float b, float fb) {
 }
 
 // First entry (f going from < 0 to >= 0) along o + t d in [t0, t1]. steps: sign-search steps.
+// k = 0 is the box entry itself (inside there: hit at t0, steps = 1). One call site of
+// hf_value for the whole search: Mesa inlines every call, and big models compile slowly.
 bool approxFirstHit(vec3 o, vec3 d, float t0, float t1, out float t, out int steps) {
-  float f0 = hfAlong(o, d, t0);
-  t = -1.0;
-  if (f0 >= 0.0) {
-    t = t0;
-    steps = 1;
-    return true;
-  }
-  float ta = t0, fa = f0, tb = t0, fb = f0;
+  float ta = t0, fa = 0.0, tb = t0, fb = 0.0;
   bool found = false;
-  int k = 1;
+  int k = 0;
   for (;; ++k) {
-    float tk = min(t0 + float(k) * u_step, t1);
+    float tk = k == 0 ? t0 : min(t0 + float(k) * u_step, t1);
     float fk = hfAlong(o, d, tk);
     if (fk >= 0.0) {
       tb = tk;
@@ -56,9 +51,15 @@ bool approxFirstHit(vec3 o, vec3 d, float t0, float t1, out float t, out int ste
       found = true;
       break;
     }
-    if (tk == t1 || k >= u_maxSteps) break;
+    if (k > 0 && (tk == t1 || k >= u_maxSteps)) break;
     ta = tk;
     fa = fk;
+  }
+  t = -1.0;
+  if (k == 0) {
+    t = t0;
+    steps = 1;
+    return true;
   }
   steps = k;
   if (!found) return false;

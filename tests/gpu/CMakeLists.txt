@@ -16,3 +16,12 @@ if(XVFB_RUN)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:gpu_glfw_smoke>)
   set_tests_properties(gpu_glfw_window_smoke PROPERTIES LABELS render TIMEOUT 60)
 endif()
+
+# The benchmark models need the compiler front end and the scene files.
+if(TARGET hfc_lower AND TARGET hfc_glsl AND TARGET frep_scene)
+  add_executable(gpu_model_tests model_render_test.cpp)
+  target_link_libraries(gpu_model_tests PRIVATE frep_gpu hfc_lower frep_scene GTest::gtest_main)
+  target_compile_definitions(gpu_model_tests PRIVATE
+    FREP_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets/models")
+  gtest_discover_tests(gpu_model_tests PROPERTIES LABELS render ENVIRONMENT "LP_NUM_THREADS=2")
+endif()
