@@ -118,3 +118,8 @@ void addColourMaps(Table& t);
     return fnName##Body(k, b);                                                            \
   }                                                                                       \
   static ValueId fnName##Body(::hfc::lib::Call& k, ::hfc::Builder& b)
+
+namespace hfc::lib {
+// Perlin noise3 with frep's fixed tables (perlin.cpp), for reuse by other attribute maps.
+ValueId perlinNoise3(Builder& b, const ValueId p[3]);
+}  // namespace hfc::lib
