@@ -20,6 +20,7 @@ enum class DomainErr : unsigned char {
   Tan,         // "Cannot compute tan for this argument"
   IndexRange,  // "Array index out of range"
   Uninit,      // "Not initialized variable"
+  Unhandled,   // an op this evaluator does not implement (a bug; see the op-coverage test)
 };
 
 // The reference's wording of each run-time error.
@@ -35,6 +36,7 @@ inline const char* domainErrText(DomainErr e) {
     case DomainErr::Tan: return "Cannot compute tan for this argument";
     case DomainErr::IndexRange: return "Array index out of range";
     case DomainErr::Uninit: return "Not initialized variable";
+    case DomainErr::Unhandled: return "unhandled op";
   }
   return "error";
 }
@@ -157,7 +159,7 @@ inline double hfPureOp(Op op, double a, double b, double c, DomainErr& err) {
     case Op::Not: return hfTruth(a) ? 0.0 : 1.0;
     case Op::Select: return hfTruth(a) ? b : c;
     case Op::ZeroSetHint: return a;
-    default: return 0.0;
+    default: err = DomainErr::Unhandled; return 0.0;
   }
 }
 

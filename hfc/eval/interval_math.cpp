@@ -181,7 +181,10 @@ I pow(const I& a, const I& b) {
   }
   // Exponent interval: the integral branch uses a^floor(b), the real one a^b.
   if (!isEmpty(pos)) {
-    double tl = std::floor(b.lo), th = b.hi;
+    // Exponents used: b itself (real branch) and the integers k whose band [k, k + EPS)
+    // meets b (integral branch): t in [min(b.lo, kmin), b.hi].
+    double kmin = b.lo - std::floor(b.lo) < kEps ? std::floor(b.lo) : std::ceil(b.lo);
+    double tl = kmin <= b.hi ? std::min(b.lo, kmin) : b.lo, th = b.hi;
     double c[4] = {std::exp(tl * std::log(pos.lo)), std::exp(tl * std::log(pos.hi)),
                    std::exp(th * std::log(pos.lo)), std::exp(th * std::log(pos.hi))};
     double lg = std::max(std::fabs(std::log(pos.lo)), std::fabs(std::log(pos.hi)));
@@ -253,12 +256,18 @@ I fmod(const I& a, const I& b) {
     double B = std::max(std::fabs(b.lo), std::fabs(b.hi));
     return {-B, B};
   }
-  if (b.lo == b.hi && (a.lo >= 0 || a.hi <= 0)) {
-    double rl = std::fmod(a.lo, b.lo), rh = std::fmod(a.hi, b.lo);
-    double scale = std::max(std::fabs(a.lo), std::fabs(a.hi));
-    if (std::fabs(b.lo) > 1e3 * kUlp * scale && rl <= rh &&
-        std::fabs((rh - rl) - (a.hi - a.lo)) <= 4 * kUlp * scale)
-      return {rl, rh};  // one period: fmod is x - q*b, exact
+  if (a.lo >= 0 || a.hi <= 0) {
+    // fmod(a, b) = sign(a) * (|a| - k*|b|) with k = trunc(|a|/|b|): when k is the same over
+    // the whole box, the result is that linear function (fmod itself is exact).
+    I A = a.lo >= 0 ? a : I{-a.hi, -a.lo};
+    double Bl = std::min(std::fabs(b.lo), std::fabs(b.hi)), Bh = std::max(std::fabs(b.lo), std::fabs(b.hi));
+    double k0 = std::trunc(A.lo / Bh * (1 - 4 * kUlp)), k1 = std::trunc(A.hi / Bl * (1 + 4 * kUlp));
+    if (k0 == k1 && k0 < 1e15) {
+      I r = sub(A, mul(point(k0), I{Bl, Bh}));
+      r.lo = std::max(r.lo, 0.0);
+      r.hi = std::min(r.hi, Bh);
+      return a.lo >= 0 ? r : I{-r.hi, -r.lo};
+    }
   }
   double B = std::max(std::fabs(b.lo), std::fabs(b.hi));
   if (a.lo >= 0) return {0, std::min(a.hi, B)};
