@@ -1,0 +1,108 @@
+// Colour maps: look-up tables (first matching interval), the checkerboard, and the
+// RGB <-> HSV conversions against transcriptions of the hfA_* C functions.
+#include "lib_harness.h"
+
+namespace hfc::test {
+namespace {
+
+using V = std::vector<double>;
+
+V lookUpRef(double t, int nOut, const V& attrs, const V& map, bool smooth) {
+  int n = static_cast<int>(map.size());
+  V out(nOut);
+  if (t < map[0]) {
+    for (int j = 0; j < nOut; ++j) out[j] = attrs[j];
+    return out;
+  }
+  for (int i = 0; i < n - 1; ++i)
+    if (t >= map[i] && t < map[i + 1]) {
+      double l = (t - map[i]) / (map[i + 1] - map[i]);
+      for (int j = 0; j < nOut; ++j)
+        out[j] = smooth ? (1 - l) * attrs[nOut * i + j] + l * attrs[nOut * (i + 1) + j] : attrs[nOut * i + j];
+      return out;
+    }
+  for (int j = 0; j < nOut; ++j) out[j] = attrs[nOut * (n - 1) + j];
+  return out;
+}
+
+TEST(LibColourMaps, LookUpTables) {
+  Rng r;
+  V map = {0, 0.3, 0.6, 1};
+  for (int it = 0; it < 200; ++it) {
+    V attrs = r.vec(12, 0, 1);
+    double t = r.uni(-0.3, 1.3);
+    for (bool smooth : {false, true}) {
+      LibCall k(3, 3);
+      k.real(t).s().array(attrs, "attrs").array(map, "map");
+      PointResult res = evalAt(k.build(smooth ? "hfa_smoothlookuptable" : "hfa_lookuptable"), {0, 0, 0});
+      ASSERT_EQ(res.status, EvalStatus::Ok) << res.error;
+      EXPECT_EQ(res.value, 1.0);
+      V want = lookUpRef(t, 3, attrs, map, smooth);
+      for (int j = 0; j < 3; ++j) EXPECT_TRUE(near(res.attrs[j], want[j])) << t;
+    }
+  }
+}
+
+TEST(LibColourMaps, CheckerBoard) {
+  Rng r;
+  V block = {1, 0.5, 2}, gap = {0.5, 0.25, 1}, cb = {1, 0, 0}, cg = {0, 0, 1};
+  for (int it = 0; it < 300; ++it) {
+    V p = r.vec(3, -5, 5);
+    LibCall k(3, 3);
+    k.x().array(block, "block").array(gap, "gap").s().array(cb, "cb").array(cg, "cg");
+    PointResult res = evalAt(k.build("hfa_checkerboard"), p);
+    bool in = true;
+    for (int i = 0; i < 3; ++i) {
+      double per = gap[i] + block[i], lo = per * std::floor(p[i] / per);
+      in = in && p[i] > lo && p[i] < lo + block[i];
+    }
+    EXPECT_EQ(res.attrs, in ? cb : cg);
+  }
+}
+
+V rgbToHsv(double r, double g, double b) {
+  double mn = std::min(r, std::min(g, b)), mx = std::max(r, std::max(g, b)), d = mx - mn;
+  double s = mx > 0 ? d / mx : 0, h = 0;
+  if (d > 0) {
+    if (mx == r && mx != g) h += (g - b) / d;
+    if (mx == g && mx != b) h += 2 + (b - r) / d;
+    if (mx == b && mx != r) h += 4 + (r - g) / d;
+    h *= 60;
+  }
+  return {h, s, mx};
+}
+V hsvToRgb(double h, double s, double v) {
+  while (h < 0) h += 360;
+  while (h > 360) h -= 360;
+  double r, g, b;
+  if (h < 120) r = (120 - h) / 60, g = h / 60, b = 0;
+  else if (h < 240) r = 0, g = (240 - h) / 60, b = (h - 120) / 60;
+  else r = (h - 240) / 60, g = 0, b = (360 - h) / 60;
+  r = std::min(r, 1.0), g = std::min(g, 1.0), b = std::min(b, 1.0);
+  return {(1 - s + s * r) * v, (1 - s + s * g) * v, (1 - s + s * b) * v};
+}
+
+V convert(const char* name, const V& in) {
+  LibCall k(3, 3);
+  k.array(in, "in").s();
+  PointResult res = evalAt(k.build(name), {0, 0, 0});
+  EXPECT_EQ(res.status, EvalStatus::Ok) << res.error;
+  return res.attrs;
+}
+
+TEST(LibColourMaps, RgbHsv) {
+  Rng r;
+  for (int it = 0; it < 200; ++it) {
+    V c = r.vec(3, 0, 1);
+    if (it % 10 == 0) c[1] = c[0];  // ties
+    V want = rgbToHsv(c[0], c[1], c[2]), got = convert("hfa_rgbtohsv", c);
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(near(got[i], want[i]));
+    V hsv = {r.uni(-800, 800), r.uni(0, 1), r.uni(0, 1)};
+    want = hsvToRgb(hsv[0], hsv[1], hsv[2]);
+    got = convert("hfa_hsvtorgb", hsv);
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(near(got[i], want[i]));
+  }
+}
+
+}  // namespace
+}  // namespace hfc::test
