@@ -1,6 +1,8 @@
 // DiagSink and formatDiagnostic: one diagnostic = position, message, source line, caret.
 #include "hfc/front/diagnostics.h"
 
+#include <algorithm>
+
 namespace hfc {
 
 void DiagSink::add(Diagnostic::Severity sev, SourceLoc loc, const std::string& message) {
@@ -25,6 +27,13 @@ void DiagSink::add(Diagnostic::Severity sev, SourceLoc loc, const std::string& m
 void DiagSink::error(SourceLoc loc, const std::string& m) { add(Diagnostic::Severity::Error, loc, m); }
 void DiagSink::warning(SourceLoc loc, const std::string& m) { add(Diagnostic::Severity::Warning, loc, m); }
 void DiagSink::note(SourceLoc loc, const std::string& m) { add(Diagnostic::Severity::Note, loc, m); }
+
+void DiagSink::sortByPosition() {
+  std::stable_sort(diags_.begin(), diags_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    if (a.loc.line != b.loc.line) return a.loc.line < b.loc.line;
+    return a.loc.col < b.loc.col;
+  });
+}
 
 std::string formatDiagnostic(const Diagnostic& d) {
   const char* sev = d.severity == Diagnostic::Severity::Error     ? "error"

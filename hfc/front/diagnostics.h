@@ -26,6 +26,8 @@ class DiagSink {
   bool saturated() const { return errors_ >= kMaxErrors; }
 
   const std::vector<Diagnostic>& diagnostics() const { return diags_; }
+  // Orders by position (lexical errors are found before the parser's); stable.
+  void sortByPosition();
   std::vector<Diagnostic> take() { return std::move(diags_); }
   const SourceText& source() const { return src_; }
 

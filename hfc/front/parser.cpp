@@ -229,7 +229,26 @@ std::vector<StmtId> Parser::parseStatements(int depth) {
   return out;
 }
 
+// After an error inside an if/while statement: skip to the end of that statement (its
+// matching endif/endloop and ';'), so its remaining body does not cascade into more errors.
+void Parser::syncPastBlock() {
+  int open = 1;
+  while (kind() != Tok::End && kind() != Tok::RBrace) {
+    Tok k = kind();
+    if (k == Tok::KwIf || k == Tok::KwWhile) ++open;
+    next();
+    if (k == Tok::KwEndIf || k == Tok::KwEndLoop) {
+      if (--open == 0) {
+        if (kind() == Tok::Semicolon) next();
+        return;
+      }
+    }
+  }
+}
+
 StmtId Parser::parseStatement(int depth) {
+  const size_t start = pos_;
+  const bool block = kind() == Tok::KwIf || kind() == Tok::KwWhile;
   try {
     if (depth > limits_.maxNesting) fail("if/while statements nested too deeply");
     switch (kind()) {
@@ -255,7 +274,19 @@ StmtId Parser::parseStatement(int depth) {
     }
     return parseScalarAssign();
   } catch (ParseAbort&) {
-    syncToSemicolon();
+    // A block whose header failed: skip the whole block. (Errors inside its body were
+    // recovered there, so an abort that reaches here is in the header or its terminator.)
+    if (block && pos_ >= start) {
+      Tok k = kind();
+      if (k == Tok::KwEndIf || k == Tok::KwEndLoop) {
+        next();
+        if (kind() == Tok::Semicolon) next();
+      } else {
+        syncPastBlock();
+      }
+    } else {
+      syncToSemicolon();
+    }
     return kNoNode;
   }
 }

@@ -33,6 +33,7 @@ class Parser {
   [[noreturn]] void failAt(SourceLoc loc, const std::string& message);
   void expect(Tok k, const std::string& message);  // consumes it
   void syncToSemicolon();                          // skip past the next ';' (stops at '}' / end)
+  void syncPastBlock();                            // skip past the matching endif/endloop ';'
 
   // ---- program structure (parser.cpp)
   void parseObject();

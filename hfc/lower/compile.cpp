@@ -34,6 +34,7 @@ FrontEndResult runFrontEnd(const std::string& sourceText, const std::string& fil
   IsFunctionName isFn = [&sig](std::string_view n) { return sig(n, nullptr); };
   r.tokens = lexSource(*r.source, *r.diags, isFn);
   r.module = parseModule(r.tokens, *r.diags, sig);
+  r.diags->sortByPosition();
   return r;
 }
 
