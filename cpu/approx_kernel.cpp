@@ -25,7 +25,7 @@ enum class LaneState : unsigned char { Searching, Bracketed, HitAtStart, Miss };
 struct ApproxKernel::Lane {
   LaneState state = LaneState::Searching;
   int k = -1;               // last sign-search index evaluated
-  float tPrev = 0, fPrev = 0;
+  float fPrev = 0;          // f at t_k
   float a = 0, b = 0, fa = 0, fb = 0;  // bracket, f(a) < 0 <= f(b)
 };
 
@@ -52,11 +52,15 @@ void ApproxKernel::noteLoopCap() {
 }
 
 void ApproxKernel::eval(int n) {
+  stats_.points += n;
+  ++stats_.calls;
   eval_.eval(px_.data(), py_.data(), pz_.data(), f_.data(), n);
   noteLoopCap();
 }
 
 void ApproxKernel::evalGrad(int n) {
+  stats_.points += n;
+  ++stats_.calls;
   eval_.evalGrad(px_.data(), py_.data(), pz_.data(), f_.data(), gx_.data(), gy_.data(),
                  gz_.data(), n);
   noteLoopCap();
@@ -71,66 +75,86 @@ void ApproxKernel::intersect(RayBatch& rays) {
     rays.steps[i] = 0;
   }
   signSearch(rays, lanes);
+  for (int i = 0; i < rays.n; ++i) stats_.searchSteps += rays.steps[i];
   refine(rays, lanes);
   if (method_.normals == NormalMode::CentralDifference) centralNormals(rays);
 }
 
 // Step 1 and 2 of the approximate method: f at t0, then t0 + k*step (clamped to t1) until
-// f >= 0, t1 or maxSteps.
+// f >= 0, t1 or maxSteps. t_k = min(t0 + k*step, t1) for every k, k = 0 included (t0 <= t1).
+// Written as plain loops over each lane's block of points so the compiler vectorises them:
+// the bookkeeping must cost less than the evaluation it feeds.
 void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
   const float step = method_.step;
-  const int maxSteps = method_.maxSteps;
-  int active[kMaxLanes], start[kMaxLanes], count[kMaxLanes];
+  const int maxSteps = std::max(method_.maxSteps, 1);
+  int active[kMaxLanes], start[kMaxLanes], count[kMaxLanes], last[kMaxLanes];
   int nActive = 0;
-  for (int i = 0; i < rays.n; ++i) active[nActive++] = i;
-  auto tAt = [&](int i, int k) {
-    return k == 0 ? rays.t0[i] : std::min(rays.t0[i] + static_cast<float>(k) * step, rays.t1[i]);
-  };
+  for (int i = 0; i < rays.n; ++i) {
+    // last[i]: the first k >= 1 with t_k == t1, capped at maxSteps.
+    const float t0 = rays.t0[i], t1 = rays.t1[i];
+    float q = std::ceil((t1 - t0) / step);
+    int k = q < 1.0f ? 1 : (q > static_cast<float>(maxSteps) ? maxSteps + 1 : static_cast<int>(q));
+    while (k > 1 && t0 + static_cast<float>(k - 1) * step >= t1) --k;
+    while (k <= maxSteps && t0 + static_cast<float>(k) * step < t1) ++k;
+    last[i] = std::min(k, maxSteps);
+    active[nActive++] = i;
+  }
   while (nActive > 0) {
     const int chunk = std::clamp(kTargetPoints / nActive, kMinChunk, kMaxChunk);
     int m = 0;
     for (int a = 0; a < nActive; ++a) {
       const int i = active[a];
-      start[a] = m;
-      int c = 0;
-      for (int k = lanes[i].k + 1; c < chunk; ++k) {
-        const float t = tAt(i, k);
-        px_[m] = rays.ox[i] + t * rays.dx[i];
-        py_[m] = rays.oy[i] + t * rays.dy[i];
-        pz_[m] = rays.oz[i] + t * rays.dz[i];
-        ++m;
-        ++c;
-        if (k >= 1 && (t == rays.t1[i] || k >= maxSteps)) break;
+      const int k0 = lanes[i].k + 1;
+      const int c = std::min(chunk, last[i] - k0 + 1);
+      const float t0 = rays.t0[i], t1 = rays.t1[i];
+      const float ox = rays.ox[i], oy = rays.oy[i], oz = rays.oz[i];
+      const float dx = rays.dx[i], dy = rays.dy[i], dz = rays.dz[i];
+      float* px = &px_[m];
+      float* py = &py_[m];
+      float* pz = &pz_[m];
+      for (int j = 0; j < c; ++j) {
+        const float t = std::min(t0 + static_cast<float>(k0 + j) * step, t1);
+        px[j] = ox + t * dx;
+        py[j] = oy + t * dy;
+        pz[j] = oz + t * dz;
       }
+      start[a] = m;
       count[a] = c;
+      m += c;
     }
     eval(m);
     int still = 0;
     for (int a = 0; a < nActive; ++a) {
       const int i = active[a];
       Lane& L = lanes[i];
-      for (int c = 0; c < count[a] && L.state == LaneState::Searching; ++c) {
-        const int k = ++L.k;
-        const float t = tAt(i, k);
-        const float f = f_[start[a] + c];
+      const float* f = &f_[start[a]];
+      const int c = count[a], k0 = L.k + 1;
+      int j = 0;
+      while (j < c && !(f[j] >= 0.0f)) ++j;
+      auto tAt = [&](int k) { return std::min(rays.t0[i] + static_cast<float>(k) * step, rays.t1[i]); };
+      if (j < c) {
+        const int k = k0 + j;
+        rays.steps[i] = std::max(k, 1);
         if (k == 0) {
-          if (f >= 0.0f) {
-            L.state = LaneState::HitAtStart;
-            rays.steps[i] = 1;
-          }
-        } else if (f >= 0.0f) {
+          L.state = LaneState::HitAtStart;
+        } else {
           L.state = LaneState::Bracketed;
-          L.a = L.tPrev, L.fa = L.fPrev, L.b = t, L.fb = f;
-          rays.steps[i] = k;
-        } else if (t == rays.t1[i] || k >= maxSteps) {
-          L.state = LaneState::Miss;
-          rays.steps[i] = k;
-          if (t != rays.t1[i]) ++stats_.maxStepMisses;
+          L.a = tAt(k - 1);
+          L.fa = j > 0 ? f[j - 1] : L.fPrev;
+          L.b = tAt(k);
+          L.fb = f[j];
         }
-        L.tPrev = t;
-        L.fPrev = f;
+        continue;
       }
-      if (L.state == LaneState::Searching) active[still++] = i;
+      L.k = k0 + c - 1;
+      L.fPrev = f[c - 1];
+      if (L.k >= last[i]) {
+        L.state = LaneState::Miss;
+        rays.steps[i] = std::max(L.k, 1);
+        if (tAt(L.k) != rays.t1[i]) ++stats_.maxStepMisses;
+        continue;
+      }
+      active[still++] = i;
     }
     nActive = still;
   }

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <thread>
 
@@ -79,8 +81,22 @@ class CpuRenderer : public Renderer {
     renderAllTiles(kernels, job);
     device_->check("tracing");
 
-    info.loopCapHits = 0;
-    for (auto& k : kernels_) info.loopCapHits += k->stats().loopCapHits;
+    KernelStats sum;
+    for (auto& k : kernels_) {
+      const KernelStats& st = k->stats();
+      sum.loopCapHits += st.loopCapHits;
+      sum.maxStepMisses += st.maxStepMisses;
+      sum.points += st.points;
+      sum.searchSteps += st.searchSteps;
+      sum.calls += st.calls;
+    }
+    info.loopCapHits = sum.loopCapHits;
+    if (std::getenv("FREP_CPU_STATS"))  // a debugging aid: where the evaluations go
+      std::fprintf(stderr,
+                   "frep cpu: %ld points in %ld evaluator calls (%.1f per call), %ld sign-search "
+                   "steps needed, %ld rays stopped at maxSteps\n",
+                   sum.points, sum.calls, sum.calls ? double(sum.points) / sum.calls : 0.0,
+                   sum.searchSteps, sum.maxStepMisses);
     info.stackOverflows = 0;
     info.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
