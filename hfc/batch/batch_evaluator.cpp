@@ -33,10 +33,14 @@ struct BatchEvaluator::Impl {
 
   const Tape& tape(LirMode m) {
     auto& t = tapes[static_cast<int>(m)];
-    if (!t) {
-      t = buildTape(lowerToLir(prog, params, m));
-      size_t rf = static_cast<size_t>(t->regCount) * kChunk;
-      size_t mi = 2 * static_cast<size_t>(t->maxDepth + 1) * kChunk;
+    if (!t) t = buildTape(lowerToLir(prog, params, m));
+    return *t;
+  }
+
+  void reserve(const Tape& t, int chunk) {
+    {
+      size_t rf = static_cast<size_t>(t.regCount) * chunk;
+      size_t mi = 2 * static_cast<size_t>(t.maxDepth + 1) * chunk;
       if (rf > regFloats) {
         std::free(regs);
         regs = static_cast<float*>(std::aligned_alloc(64, std::max<size_t>(rf, 1) * sizeof(float)));
@@ -48,13 +52,14 @@ struct BatchEvaluator::Impl {
         maskInts = mi;
       }
     }
-    return *t;
   }
 
   void exec(LirMode m, const float* xs, const float* ys, const float* zs, float* const* outs, int n) {
     if (n <= 0) return;
     const Tape& t = tape(m);
     RunArgs a;
+    a.chunk = chooseChunk(n, t);
+    reserve(t, a.chunk);
     a.in[0] = xs;
     a.in[1] = ys;
     a.in[2] = zs;

@@ -17,8 +17,6 @@ namespace hfc::batch::BATCH_ISA {
 
 namespace {
 
-constexpr int CH = kChunk;
-static_assert(CH % W == 0, "chunk must be a multiple of the vector width");
 
 inline float hfRoundF(float x) {
   float f = std::floor(x);
@@ -80,6 +78,7 @@ inline vf rAnd(vf a, vf b) { return a + b - vsqrt(a * a + b * b); }
 inline vf rSub(vf a, vf b) { return a - b - vsqrt(a * a + b * b); }
 
 // Runs the tape over one chunk whose registers are already set up.
+template <int CH>
 void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
   const TInstr* code = t.code.data();
   const int n = static_cast<int>(t.code.size());
@@ -316,9 +315,9 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
   if (iter != iters) delete[] iter;
 }
 
-}  // namespace
-
-void runTape(const Tape& t, RunArgs& args) {
+template <int CH>
+void runTapeCh(const Tape& t, RunArgs& args) {
+  static_assert(CH % W == 0, "chunk must be a multiple of the vector width");
   alignas(64) float pad[3][CH];
   for (int base = 0; base < args.n; base += CH) {
     const int cnt = std::min(CH, args.n - base);
@@ -337,7 +336,7 @@ void runTape(const Tape& t, RunArgs& args) {
       }
     }
     for (uint16_t r : t.zeroRegs) std::memset(args.regs + static_cast<size_t>(r) * CH, 0, CH * sizeof(float));
-    runChunk(t, args.regs, args.masks, args.capHit);
+    runChunk<CH>(t, args.regs, args.masks, args.capHit);
     for (size_t k = 0; k < t.outputs.size(); ++k) {
       float* o = args.outs[k];
       if (!o) continue;
@@ -348,6 +347,18 @@ void runTape(const Tape& t, RunArgs& args) {
         std::memcpy(o + base, args.regs + static_cast<size_t>(to.reg) * CH, cnt * sizeof(float));
       }
     }
+  }
+}
+
+}  // namespace
+
+void runTape(const Tape& t, RunArgs& args) {
+  switch (args.chunk) {
+    case 16: runTapeCh<16>(t, args); break;
+    case 64: runTapeCh<64>(t, args); break;
+    case 256: runTapeCh<256>(t, args); break;
+    case 512: runTapeCh<512>(t, args); break;
+    default: runTapeCh<128>(t, args); break;
   }
 }
 

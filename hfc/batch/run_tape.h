@@ -9,15 +9,21 @@
 
 namespace hfc::batch {
 
-// Lanes per register: a chunk of points evaluated together by each tape instruction.
-constexpr int kChunk = 128;
+// Lanes per register: a chunk of points evaluated together by each tape instruction. Chosen
+// per call (chooseChunk): no wider than the call's n needs, and narrow enough that the
+// registers stay in L1/L2. Each size is a separate instantiation of the interpreter.
+constexpr int kChunkSizes[] = {16, 64, 128, 256, 512};
+constexpr int kMaxChunk = 512;
+int chooseChunk(int n, const Tape& t);  // FREP_BATCH_CHUNK=N forces one of kChunkSizes
+void forceChunk(int chunk);              // the same from code (benchmarks); 0 = automatic
 
 struct RunArgs {
   const float* in[3] = {nullptr, nullptr, nullptr};  // x, y, z (null: 0)
   float* const* outs = nullptr;                      // one array per tape output (null: skip)
   int n = 0;
-  float* regs = nullptr;     // tape.regCount * kChunk floats, 64-byte aligned
-  int32_t* masks = nullptr;  // 2 * (tape.maxDepth + 1) * kChunk, 64-byte aligned
+  int chunk = 128;           // one of kChunkSizes
+  float* regs = nullptr;     // tape.regCount * chunk floats, 64-byte aligned
+  int32_t* masks = nullptr;  // 2 * (tape.maxDepth + 1) * chunk, 64-byte aligned
   bool capHit = false;       // set when some loop stopped at its cap
 };
 
