@@ -88,8 +88,14 @@ inline Dual dualOp(Op op, const Dual& a, const Dual& b, const Dual& c, DomainErr
     case Op::Cosh: scale(r, std::sinh(a.v), a); break;
     case Op::Tanh: scale(r, 1.0 - r.v * r.v, a); break;
     case Op::Abs: scale(r, a.v > 0 ? 1.0 : (a.v < 0 ? -1.0 : 0.0), a); break;
-    case Op::Min: copyD(r, a.v < b.v ? a : b); break;
-    case Op::Max: copyD(r, a.v > b.v ? a : b); break;
+    case Op::Min:  // at a tie the mean of both derivatives (symmetric: smooth blends stay exact)
+      if (a.v == b.v) lin(r, 0.5, a, 0.5, b);
+      else copyD(r, a.v < b.v ? a : b);
+      break;
+    case Op::Max:
+      if (a.v == b.v) lin(r, 0.5, a, 0.5, b);
+      else copyD(r, a.v > b.v ? a : b);
+      break;
     case Op::Frac: copyD(r, a); break;
     case Op::Fmod: lin(r, 1.0, a, -hfTrunc(a.v / b.v), b); break;
     case Op::ROr:

@@ -9,3 +9,11 @@ list(TRANSFORM eval_tests APPEND .cpp)
 add_executable(eval_tests ${eval_tests})
 target_link_libraries(eval_tests PRIVATE hfc_eval GTest::gtest_main)
 gtest_discover_tests(eval_tests PROPERTIES LABELS unit)
+
+# Agreement on the real conformance models: needs the compiler front end (hfc_lower).
+if(TARGET hfc_lower)
+  add_executable(eval_model_tests model_agreement_test.cpp)
+  target_link_libraries(eval_model_tests PRIVATE hfc_lower hfc_passes hfc_eval GTest::gtest_main)
+  target_compile_definitions(eval_model_tests PRIVATE FREP_SHARED_DIR="${FREP_SHARED_DIR}")
+  gtest_discover_tests(eval_model_tests PROPERTIES LABELS conformance)
+endif()

@@ -135,7 +135,8 @@ TEST(GradientEval, SubgradientsAtKinks) {
   std::vector<double> x = {0, 1, 1};
   GradientResult g = ge.eval(x, {});
   EXPECT_EQ(g.grad[0], 0.0);
-  EXPECT_EQ(g.grad[1] + g.grad[2], 1.0);  // one of the two
+  EXPECT_EQ(g.grad[1], 0.5);  // a tie: the mean of both sides
+  EXPECT_EQ(g.grad[2], 0.5);
 }
 
 TEST(GradientEval, ControlFlowFollowsPointValue) {
