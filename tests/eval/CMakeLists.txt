@@ -14,6 +14,7 @@ gtest_discover_tests(eval_tests PROPERTIES LABELS unit)
 if(TARGET hfc_lower)
   add_executable(eval_model_tests model_agreement_test.cpp)
   target_link_libraries(eval_model_tests PRIVATE hfc_lower hfc_passes hfc_eval GTest::gtest_main)
-  target_compile_definitions(eval_model_tests PRIVATE FREP_SHARED_DIR="${FREP_SHARED_DIR}")
+  target_compile_definitions(eval_model_tests PRIVATE FREP_SHARED_DIR="${FREP_SHARED_DIR}"
+                            FREP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
   gtest_discover_tests(eval_model_tests PROPERTIES LABELS conformance)
 endif()

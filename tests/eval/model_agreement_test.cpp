@@ -57,10 +57,14 @@ bool close(double a, double b, double rel) {
   return std::fabs(a - b) <= rel * std::max(1.0, std::fabs(b));
 }
 
-TEST(ModelAgreement, ConformanceModels) {
-  std::vector<ModelCase> cases = loadCases();
-  if (cases.empty()) GTEST_SKIP() << "no conformance cases under " << FREP_SHARED_DIR;
+struct Counts {
   int models = 0, intervalChecks = 0, gradientChecks = 0;
+};
+
+void checkModels(const std::vector<ModelCase>& cases, Counts& n) {
+  int& models = n.models;
+  int& intervalChecks = n.intervalChecks;
+  int& gradientChecks = n.gradientChecks;
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(-1, 1);
   for (const ModelCase& c : cases) {
@@ -134,10 +138,41 @@ TEST(ModelAgreement, ConformanceModels) {
       }
     }
   }
-  EXPECT_GT(models, 10);
-  EXPECT_GT(intervalChecks, 1000);
-  EXPECT_GT(gradientChecks, 500);
-  std::printf("%d models, %d interval checks, %d gradient checks\n", models, intervalChecks, gradientChecks);
+}
+
+TEST(ModelAgreement, ConformanceModels) {
+  std::vector<ModelCase> cases = loadCases();
+  if (cases.empty()) GTEST_SKIP() << "no conformance cases under " << FREP_SHARED_DIR;
+  Counts n;
+  checkModels(cases, n);
+  EXPECT_GT(n.models, 10);
+  EXPECT_GT(n.intervalChecks, 1000);
+  EXPECT_GT(n.gradientChecks, 500);
+  std::printf("%d models, %d interval checks, %d gradient checks\n", n.models, n.intervalChecks,
+              n.gradientChecks);
+}
+
+// The project's own models (assets/models), at random points in two cubes.
+TEST(ModelAgreement, AssetModels) {
+  fs::path dir = fs::path(FREP_SOURCE_DIR) / "assets" / "models";
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "no " << dir;
+  std::vector<ModelCase> cases;
+  std::mt19937 rng(7);
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".hf") continue;
+    ModelCase c{e.path().stem().string(), e.path(), {}};
+    for (double r : {1.5, 6.0}) {
+      std::uniform_real_distribution<double> u(-r, r);
+      for (int k = 0; k < 25; ++k) c.points.push_back({u(rng), u(rng), u(rng), 0});
+    }
+    cases.push_back(std::move(c));
+  }
+  Counts n;
+  checkModels(cases, n);
+  EXPECT_EQ(n.models, static_cast<int>(cases.size()));
+  EXPECT_GT(n.intervalChecks, 100);
+  std::printf("%d models, %d interval checks, %d gradient checks\n", n.models, n.intervalChecks,
+              n.gradientChecks);
 }
 
 }  // namespace
