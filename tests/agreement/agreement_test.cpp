@@ -1,0 +1,211 @@
+// Agreement of the four evaluators on every conformance model that compiles
+// (${FREP_SHARED_DIR}/conformance/cases), at many random points and at the cases' own points:
+//   * batch (float) = point (double) within 1e-4 relative, unless the point value itself moves
+//     by as much when the inputs move by float rounding (cancellation, branch edges);
+//   * the interval result over small boxes around a point contains the point value;
+//   * GradientEvaluator and batch evalGrad match central differences where f is smooth there.
+// Points where point mode reports a domain error or the loop cap are skipped.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hfc/batch/batch_evaluator.h"
+#include "hfc/compile.h"
+#include "hfc/eval/evaluators.h"
+
+namespace hfc::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string casesDir() { return std::string(FREP_SHARED_DIR) + "/conformance/cases"; }
+
+std::vector<std::string> caseNames() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  if (!fs::is_directory(casesDir(), ec)) return names;
+  for (const auto& e : fs::directory_iterator(casesDir(), ec))
+    if (e.path().extension() == ".hf") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The case's own sample points (first three coordinates), if its .expect lists values.
+std::vector<std::array<double, 3>> casePoints(const std::string& name) {
+  std::vector<std::array<double, 3>> pts;
+  std::ifstream f(casesDir() + "/" + name + ".expect");
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("parse-error", 0) == 0) continue;
+    std::istringstream is(line);
+    std::array<double, 3> p{};
+    if (is >> p[0] >> p[1] >> p[2]) pts.push_back(p);
+  }
+  return pts;
+}
+
+struct Sample {
+  double x[3];
+  double value;
+};
+
+class Agreement : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    if (GetParam().empty()) GTEST_SKIP() << "no conformance cases at " << casesDir();
+    const std::string path = casesDir() + "/" + GetParam() + ".hf";
+    model_ = compileFile(path);
+    if (!model_.ok) GTEST_SKIP() << GetParam() << " does not compile (a parse-error case)";
+    // The case's points and random ones in boxes of several sizes around the origin.
+    std::vector<std::array<double, 3>> pts = casePoints(GetParam());
+    std::mt19937 rng(42);
+    for (double r : {1.0, 3.0, 10.0}) {
+      std::uniform_real_distribution<float> u(static_cast<float>(-r), static_cast<float>(r));
+      for (int i = 0; i < 100; ++i) pts.push_back({u(rng), u(rng), u(rng)});
+    }
+    // Float coordinates, so batch and point see the same point.
+    PointEvaluator pe(model_.program);
+    for (auto& p : pts) {
+      Sample s;
+      for (int k = 0; k < 3; ++k) s.x[k] = static_cast<float>(p[k]);
+      PointResult r = pe.eval(s.x, params());
+      if (r.status != EvalStatus::Ok || !std::isfinite(r.value)) continue;
+      s.value = r.value;
+      samples_.push_back(s);
+    }
+  }
+  std::vector<double> params() const { return std::vector<double>(std::max(model_.program.aDim, 1), 0.0); }
+
+  // Largest change of the point value when each coordinate moves by float rounding; +inf
+  // when a neighbour has no value.
+  double sensitivity(const PointEvaluator& pe, const Sample& s) const {
+    double worst = 0;
+    for (int k = 0; k < 3; ++k)
+      for (double sgn : {-1.0, 1.0}) {
+        double y[3] = {s.x[0], s.x[1], s.x[2]};
+        y[k] += sgn * 4 * std::max(std::fabs(y[k]), 1e-3) * 6e-8;
+        PointResult r = pe.eval(y, params());
+        if (r.status != EvalStatus::Ok) return INFINITY;
+        worst = std::max(worst, std::fabs(r.value - s.value));
+      }
+    return worst;
+  }
+
+  CompiledModel model_;
+  std::vector<Sample> samples_;
+};
+
+TEST_P(Agreement, BatchEqualsPoint) {
+  const int n = static_cast<int>(samples_.size());
+  if (n == 0) GTEST_SKIP() << "no point with a value";
+  std::vector<float> xs(n), ys(n), zs(n), out(n);
+  for (int i = 0; i < n; ++i) {
+    xs[i] = static_cast<float>(samples_[i].x[0]);
+    ys[i] = static_cast<float>(samples_[i].x[1]);
+    zs[i] = static_cast<float>(samples_[i].x[2]);
+  }
+  BatchEvaluator be(model_.program);
+  be.eval(xs.data(), ys.data(), zs.data(), out.data(), n);
+  PointEvaluator pe(model_.program);
+  int bad = 0;
+  for (int i = 0; i < n; ++i) {
+    const Sample& s = samples_[i];
+    double err = std::fabs(out[i] - s.value);
+    if (err <= 1e-4 * std::max(1.0, std::fabs(s.value))) continue;
+    if (err <= 1e-4 * std::max(1.0, std::fabs(s.value)) + 50 * sensitivity(pe, s)) continue;
+    if (bad++ < 5)
+      ADD_FAILURE() << GetParam() << " at (" << s.x[0] << ", " << s.x[1] << ", " << s.x[2]
+                    << "): batch " << out[i] << ", point " << s.value;
+  }
+  EXPECT_EQ(bad, 0) << GetParam() << ": " << bad << " of " << n << " points disagree";
+}
+
+TEST_P(Agreement, IntervalContainsPointValue) {
+  IntervalEvaluator ie(model_.program);
+  int bad = 0;
+  for (const Sample& s : samples_)
+    for (double r : {1e-4, 1e-2, 0.3}) {
+      Interval box[3];
+      for (int k = 0; k < 3; ++k) box[k] = {s.x[k] - r, s.x[k] + r};
+      Interval iv = ie.eval(box, params());
+      if (iv.contains(s.value)) continue;
+      if (bad++ < 5)
+        ADD_FAILURE() << GetParam() << " box radius " << r << " at (" << s.x[0] << ", " << s.x[1]
+                      << ", " << s.x[2] << "): [" << iv.lo << ", " << iv.hi << "] misses " << s.value;
+    }
+  EXPECT_EQ(bad, 0);
+}
+
+TEST_P(Agreement, GradientsMatchCentralDifferences) {
+  PointEvaluator pe(model_.program);
+  GradientEvaluator ge(model_.program);
+  BatchEvaluator be(model_.program);
+  int smooth = 0, bad = 0;
+  for (const Sample& s : samples_) {
+    // Smooth here when central differences with two step sizes agree and so do the one-sided
+    // ones (symmetric kinks such as |x| at 0 fool central differences alone).
+    double g1[3], g2[3];
+    bool ok = true;
+    for (int k = 0; k < 3 && ok; ++k) {
+      double f0 = s.value, fwd = 0, bwd = 0;
+      for (int pass = 0; pass < 2 && ok; ++pass) {
+        double h = (pass ? 1e-4 : 1e-5) * std::max(1.0, std::fabs(s.x[k]));
+        double a[3] = {s.x[0], s.x[1], s.x[2]}, b[3] = {s.x[0], s.x[1], s.x[2]};
+        a[k] += h;
+        b[k] -= h;
+        PointResult ra = pe.eval(a, params()), rb = pe.eval(b, params());
+        ok = ra.status == EvalStatus::Ok && rb.status == EvalStatus::Ok;
+        (pass ? g2 : g1)[k] = (ra.value - rb.value) / (2 * h);
+        if (pass == 0) {
+          fwd = (ra.value - f0) / h;
+          bwd = (f0 - rb.value) / h;
+        }
+      }
+      if (ok) ok = std::fabs(g1[k] - g2[k]) <= 1e-4 * (1 + std::fabs(g1[k])) &&
+                   std::fabs(fwd - bwd) <= 1e-3 * (1 + std::fabs(g1[k]));
+    }
+    if (!ok) continue;
+    ++smooth;
+    GradientResult gr = ge.eval(s.x, params());
+    float x = static_cast<float>(s.x[0]), y = static_cast<float>(s.x[1]), z = static_cast<float>(s.x[2]);
+    float v, gx, gy, gz;
+    be.evalGrad(&x, &y, &z, &v, &gx, &gy, &gz, 1);
+    const float bg[3] = {gx, gy, gz};
+    double scale = 1 + std::fabs(g1[0]) + std::fabs(g1[1]) + std::fabs(g1[2]);
+    for (int k = 0; k < 3; ++k) {
+      bool gOk = gr.status == EvalStatus::Ok && std::fabs(gr.grad[k] - g1[k]) <= 1e-4 * scale;
+      bool bOk = std::fabs(bg[k] - g1[k]) <= 1e-2 * scale;
+      if ((!gOk || !bOk) && bad++ < 5)
+        ADD_FAILURE() << GetParam() << " d/dx" << k + 1 << " at (" << s.x[0] << ", " << s.x[1]
+                      << ", " << s.x[2] << "): central " << g1[k] << ", GradientEvaluator "
+                      << gr.grad[k] << ", batch " << bg[k];
+    }
+  }
+  EXPECT_EQ(bad, 0) << GetParam() << ": " << smooth << " smooth points";
+}
+
+std::vector<std::string> paramNames() {
+  std::vector<std::string> n = caseNames();
+  if (n.empty()) n.push_back("");  // one placeholder so the suite can skip with a message
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(Conformance, Agreement, ::testing::ValuesIn(paramNames()),
+                         [](const ::testing::TestParamInfo<std::string>& i) {
+                           std::string s = i.param.empty() ? "no_cases" : i.param;
+                           for (char& c : s)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return s;
+                         });
+
+}  // namespace
+}  // namespace hfc::test
