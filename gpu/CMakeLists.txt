@@ -48,6 +48,8 @@ set(shader_files
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/common.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/root_approx.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/root_interval.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/root_analytic.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/normals.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shading.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/first_hit.frag.glsl
@@ -70,11 +72,6 @@ add_library(frep_gpu
   passes/fullscreen_pass.cpp
   passes/scene_uniforms.cpp
   passes/pass_chain.cpp
+  gpu_methods.cpp
   gpu_renderer.cpp)
-target_link_libraries(frep_gpu PUBLIC frep_gpu_context)
-# The IR-based factory needs hfc's GLSL emitter; until it exists only the GLSL factory is built.
-if(TARGET hfc_glsl)
-  target_sources(frep_gpu PRIVATE gpu_renderer_program.cpp)
-  target_link_libraries(frep_gpu PUBLIC hfc_glsl)
-  target_compile_definitions(frep_gpu PUBLIC FREP_HAVE_GLSL_EMITTER)
-endif()
+target_link_libraries(frep_gpu PUBLIC frep_gpu_context hfc_glsl hfc_methods)

@@ -1,20 +1,28 @@
-// GpuRenderer: context + pass chain + read-back into a frep::Frame.
+// GpuRenderer: context + one pass chain per root method (compiled on first use) + read-back
+// into a frep::Frame.
 #include "gpu/gpu_renderer.h"
 
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <optional>
 
 #include "gpu/context.h"
+#include "gpu/gpu_methods.h"
 #include "gpu/passes/pass_chain.h"
 
 namespace frep {
 
 namespace {
 
+using gpu::RootMethod;
+
 class GpuRenderer : public Renderer {
  public:
-  GpuRenderer(hfc::GlslModel model, const GpuOptions& opts) : opts_(opts), model_(std::move(model)) {
-    if (opts_.glslHook) opts_.glslHook(model_);
+  // program: when present, the GLSL for each method is emitted from it; otherwise `glsl` is the
+  // only model (approximate method, or interval when it defines hf_interval).
+  GpuRenderer(std::optional<hfc::Program> program, hfc::GlslModel glsl, const GpuOptions& opts)
+      : opts_(opts), program_(std::move(program)), glsl_(std::move(glsl)) {
     context_ = opts_.externalContext;
     if (!context_) {
       try {
@@ -25,7 +33,7 @@ class GpuRenderer : public Renderer {
       context_ = owned_.get();
     }
     context_->makeCurrent();
-    chain_ = std::make_unique<gpu::PassChain>(gpu::primaryChain(model_));
+    chainFor(RootMethod::Approx, {});  // compile errors show here, not at the first frame
   }
 
   ~GpuRenderer() override {
@@ -35,59 +43,70 @@ class GpuRenderer : public Renderer {
       return;  // GL objects die with the context
     }
     textures_.reset();
-    chain_.reset();
+    chains_.clear();
   }
 
   Frame render(const Scene& scene, RenderInfo& info) override {
     auto start = std::chrono::steady_clock::now();
     if (scene.width <= 0 || scene.height <= 0) throw RenderError("image size must be positive");
-    switch (scene.method.method) {
-      case Method::Approx:
-        info.methodUsed = "approx";
-        info.methodReason = "";
-        break;
-      case Method::Auto:
-        info.methodUsed = "approx";
-        info.methodReason = "the GPU backend implements the approximate method";
-        break;
-      default:
-        throw RenderError("the GPU backend has only the approximate method (--method approx)");
-    }
     context_->makeCurrent();
+    gpu::MethodChoice choice = gpu::chooseMethod(scene, program_ ? &*program_ : nullptr, glsl_);
+    info.methodUsed = gpu::methodName(choice.method);
+    info.methodReason = choice.reason;
+    gpu::PassChain& chain = chainFor(choice.method, choice.analyticCode);
+    if (choice.method == RootMethod::Analytic) gpu::setAnalyticUniforms(chain, choice.analyticPoly);
     if (!textures_) textures_ = std::make_unique<gpu::RayTextures>();
-    chain_->run(scene, *textures_, opts_.tileSize);
-    Frame f = readBack(scene.width, scene.height);
+    chain.run(scene, *textures_, opts_.tileSize);
+    Frame f = readBack(scene.width, scene.height, info);
     auto end = std::chrono::steady_clock::now();
     info.device = context_->glRenderer() + " (" + context_->kind() + ", " + context_->glVersion() + ")";
     info.milliseconds = std::chrono::duration<double, std::milli>(end - start).count();
     info.loopCapHits = 0;
-    info.stackOverflows = 0;
     return f;
   }
 
  private:
-  Frame readBack(int w, int h) {
+  gpu::PassChain& chainFor(RootMethod method, const std::string& analyticCode) {
+    auto it = chains_.find(method);
+    if (it != chains_.end() && it->second.analyticCode == analyticCode) return *it->second.chain;
+    hfc::GlslModel model = program_ ? gpu::emitForMethod(*program_, method, analyticCode) : glsl_;
+    if (opts_.glslHook) opts_.glslHook(model);
+    Built b{analyticCode, std::make_unique<gpu::PassChain>(gpu::primaryChain(model, method))};
+    auto& slot = chains_[method] = std::move(b);
+    return *slot.chain;
+  }
+
+  Frame readBack(int w, int h, RenderInfo& info) {
     std::vector<float> hit = textures_->readTopDown("hit");
     std::vector<float> nrm = textures_->readTopDown("normal");
     std::vector<float> col = textures_->readTopDown("color");
     Frame f;
     f.resize(w, h);
     f.color = std::move(col);
+    info.stackOverflows = 0;
     for (size_t i = 0; i < f.pixels(); ++i) {
       bool isHit = hit[4 * i + 3] >= 0.0f;
       f.hit[i] = isHit ? 1.0f : 0.0f;
       f.depth[i] = isHit ? hit[4 * i + 3] : INFINITY;
       for (int k = 0; k < 3; ++k) f.normal[3 * i + k] = isHit ? nrm[4 * i + k] : 0.0f;
-      f.steps[i] = nrm[4 * i + 3];
+      float steps = nrm[4 * i + 3];
+      if (steps < 0) ++info.stackOverflows;  // interval: the full-stack fallback ran
+      f.steps[i] = std::fabs(steps);
     }
     return f;
   }
 
+  struct Built {
+    std::string analyticCode;
+    std::unique_ptr<gpu::PassChain> chain;
+  };
+
   GpuOptions opts_;
-  hfc::GlslModel model_;
+  std::optional<hfc::Program> program_;
+  hfc::GlslModel glsl_;
   std::unique_ptr<gpu::Context> owned_;
   gpu::Context* context_ = nullptr;
-  std::unique_ptr<gpu::PassChain> chain_;
+  std::map<RootMethod, Built> chains_;
   std::unique_ptr<gpu::RayTextures> textures_;
 };
 
@@ -95,7 +114,14 @@ class GpuRenderer : public Renderer {
 
 std::unique_ptr<Renderer> makeGpuRendererFromGlsl(const hfc::GlslModel& model,
                                                   const GpuOptions& opts) {
-  return std::make_unique<GpuRenderer>(model, opts);
+  return std::make_unique<GpuRenderer>(std::nullopt, model, opts);
+}
+
+std::unique_ptr<Renderer> makeGpuRenderer(const hfc::Program& program, const std::string& modelFile,
+                                          const GpuOptions& opts) {
+  hfc::Program p = program;
+  if (!modelFile.empty()) p.file = modelFile;
+  return std::make_unique<GpuRenderer>(p, hfc::GlslModel{}, opts);
 }
 
 size_t gpuBytesPerPixel() { return 3 * 16; }  // hit + normal (ray data, 32) + color (16)

@@ -10,7 +10,10 @@ namespace frep::gpu {
 
 namespace {
 
-void expand(const std::string& name, std::set<std::string>& seen, std::string& out) {
+void expand(const std::string& requested, const IncludeAliases& aliases,
+            std::set<std::string>& seen, std::string& out) {
+  auto alias = aliases.find(requested);
+  const std::string& name = alias == aliases.end() ? requested : alias->second;
   if (!seen.insert(name).second) return;
   std::string_view text = embeddedShader(name);
   if (text.empty()) throw RenderError("internal: no embedded shader named '" + name + "'");
@@ -22,7 +25,7 @@ void expand(const std::string& name, std::set<std::string>& seen, std::string& o
       size_t q0 = line.find('"', p), q1 = line.rfind('"');
       if (q0 == std::string::npos || q1 <= q0)
         throw RenderError("internal: bad #include in " + name + ": " + line);
-      expand(line.substr(q0 + 1, q1 - q0 - 1), seen, out);
+      expand(line.substr(q0 + 1, q1 - q0 - 1), aliases, seen, out);
       continue;
     }
     out += line;
@@ -32,10 +35,10 @@ void expand(const std::string& name, std::set<std::string>& seen, std::string& o
 
 }  // namespace
 
-std::string shaderSource(const std::string& name) {
+std::string shaderSource(const std::string& name, const IncludeAliases& aliases) {
   std::set<std::string> seen;
   std::string out;
-  expand(name, seen, out);
+  expand(name, aliases, seen, out);
   return out;
 }
 

@@ -8,8 +8,8 @@
 namespace frep::gpu {
 
 FullScreenPass::FullScreenPass(std::string name, const hfc::GlslModel& model,
-                               const std::string& defines)
-    : name_(std::move(name)), program_(name_ + ".frag.glsl", model, defines) {
+                               const std::string& defines, const IncludeAliases& aliases)
+    : name_(std::move(name)), program_(name_ + ".frag.glsl", model, defines, aliases) {
   glCreateVertexArrays(1, &vao_);  // core profile: a VAO must be bound even without attributes
   glCreateFramebuffers(1, &fbo_);
 }

@@ -20,7 +20,8 @@ struct PassInput {
 
 class FullScreenPass {
  public:
-  FullScreenPass(std::string name, const hfc::GlslModel& model, const std::string& defines = "");
+  FullScreenPass(std::string name, const hfc::GlslModel& model, const std::string& defines = "",
+                 const IncludeAliases& aliases = {});
   ~FullScreenPass();
   FullScreenPass(const FullScreenPass&) = delete;
   FullScreenPass& operator=(const FullScreenPass&) = delete;

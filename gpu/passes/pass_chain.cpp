@@ -15,11 +15,11 @@ int modelSDim(const hfc::GlslModel& model) {
 
 void PassChain::add(const PassSpec& spec, const hfc::GlslModel& model) {
   if (spec.needsModel) {
-    passes_.push_back(std::make_unique<FullScreenPass>(spec.name, model, spec.defines));
+    passes_.push_back(std::make_unique<FullScreenPass>(spec.name, model, spec.defines, spec.aliases));
   } else {
     hfc::GlslModel none;
     none.file = model.file;
-    passes_.push_back(std::make_unique<FullScreenPass>(spec.name, none, spec.defines + "#define HF_S_DIM 1\n"));
+    passes_.push_back(std::make_unique<FullScreenPass>(spec.name, none, spec.defines + "#define HF_S_DIM 1\n", spec.aliases));
   }
   specs_.push_back(spec);
 }
@@ -37,12 +37,26 @@ void PassChain::run(const Scene& scene, RayTextures& textures, int tile) {
   }
 }
 
-PassChain primaryChain(const hfc::GlslModel& model) {
+PassChain primaryChain(const hfc::GlslModel& model, RootMethod method) {
   PassChain chain;
-  chain.add({"first_hit", {}, {"hit", "normal"}, ""}, model);
+  PassSpec first{"first_hit", {}, {"hit", "normal"}, "", true, {}};
+  switch (method) {
+    case RootMethod::Approx:
+      first.aliases["root_method.glsl"] = "root_approx.glsl";
+      break;
+    case RootMethod::Interval:
+      first.defines = "#define HF_METHOD_INTERVAL 1\n";
+      first.aliases["root_method.glsl"] = "root_interval.glsl";
+      break;
+    case RootMethod::Analytic:
+      first.defines = "#define HF_METHOD_ANALYTIC 1\n";
+      first.aliases["root_method.glsl"] = "root_analytic.glsl";
+      break;
+  }
+  chain.add(first, model);
   // The shade pass calls the model only for its colour s[1..3].
   bool colour = modelSDim(model) >= 3;
-  chain.add({"shade", {{"u_hitTex", "hit"}, {"u_normalTex", "normal"}}, {"color"}, "", colour}, model);
+  chain.add({"shade", {{"u_hitTex", "hit"}, {"u_normalTex", "normal"}}, {"color"}, "", colour, {}}, model);
   return chain;
 }
 

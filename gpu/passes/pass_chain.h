@@ -20,7 +20,11 @@ struct PassSpec {
   std::vector<std::string> outputs;                        // texture names, by location
   std::string defines;                                     // extra #define lines
   bool needsModel = true;  // false: the model's code is left out (faster compiles)
+  IncludeAliases aliases;  // e.g. root_method.glsl -> root_interval.glsl
 };
+
+// Which root search the first-hit pass compiles (gpu/shaders/root_*.glsl).
+enum class RootMethod { Approx, Interval, Analytic };
 
 // HF_S_DIM as the emitted code defines it (1 when absent).
 int modelSDim(const hfc::GlslModel& model);
@@ -32,13 +36,15 @@ class PassChain {
   // Runs every pass in order over textures sized to the scene.
   void run(const Scene& scene, RayTextures& textures, int tile);
   size_t size() const { return passes_.size(); }
+  FullScreenPass& pass(size_t i) { return *passes_[i]; }
 
  private:
   std::vector<PassSpec> specs_;
   std::vector<std::unique_ptr<FullScreenPass>> passes_;
 };
 
-// The primary-ray chain: first_hit -> (hit, normal) -> shade -> color.
-PassChain primaryChain(const hfc::GlslModel& model);
+// The primary-ray chain: first_hit -> (hit, normal) -> shade -> color. The model code must
+// hold what the method needs (interval: hf_interval; analytic: hfc::emitAnalyticGlsl's part).
+PassChain primaryChain(const hfc::GlslModel& model, RootMethod method = RootMethod::Approx);
 
 }  // namespace frep::gpu

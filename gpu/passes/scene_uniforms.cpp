@@ -24,6 +24,7 @@ void setSceneUniforms(const ShaderProgram& p, const Scene& s) {
   p.set("u_step", s.method.step);
   p.set("u_tol", s.method.tolerance);
   p.set("u_maxSteps", s.method.maxSteps);
+  p.set("u_intervalStack", s.method.intervalStack);
   p.set("u_normalMode", s.method.normals == NormalMode::CentralDifference ? 1 : 0);
 
   const Material& m = s.material;

@@ -1,9 +1,6 @@
 // Compiling and linking a pass with the model prepended; logs mapped back to the .hf lines.
 #include "gpu/passes/shader_program.h"
 
-#include <regex>
-#include <sstream>
-
 #include "frep/scene/renderer.h"
 #include "gpu/shader_sources.h"
 
@@ -32,25 +29,6 @@ std::string infoLog(GLuint object, bool program) {
   return log;
 }
 
-#ifndef FREP_HAVE_GLSL_EMITTER
-// Used only while hfc's emitter library is absent: the same rewrite for the two usual log
-// styles ("0:12(5): error" from Mesa, "0(12) : error" from NVIDIA).
-std::string mapLogLocally(const hfc::GlslModel& m, const std::string& log, int firstLine) {
-  static const std::regex loc(R"(^\s*\d+[:(](\d+)[()])");
-  std::istringstream in(log);
-  std::string line, out;
-  while (std::getline(in, line)) {
-    std::smatch mt;
-    if (std::regex_search(line, mt, loc)) {
-      int idx = std::stoi(mt[1]) - firstLine;
-      if (idx >= 0 && idx < static_cast<int>(m.lineMap.size()) && m.lineMap[idx] > 0)
-        line = m.file + ":" + std::to_string(m.lineMap[idx]) + ": " + line;
-    }
-    out += line + "\n";
-  }
-  return out;
-}
-#endif
 
 GLuint compile(GLenum type, const std::string& src, const std::string& pass,
                const hfc::GlslModel& model, int firstLine) {
@@ -72,24 +50,20 @@ GLuint compile(GLenum type, const std::string& src, const std::string& pass,
 
 std::string shaderFailureMessage(const std::string& pass, const hfc::GlslModel& model,
                                  const std::string& log, int firstLine) {
-#ifdef FREP_HAVE_GLSL_EMITTER
   std::string mapped = hfc::mapShaderLog(model, log, firstLine);
-#else
-  std::string mapped = mapLogLocally(model, log, firstLine);
-#endif
   while (!mapped.empty() && mapped.back() == '\n') mapped.pop_back();
   return (model.file.empty() ? std::string("model") : model.file) +
          ": the GLSL for this model failed to compile in GPU pass '" + pass + "':\n" + mapped;
 }
 
 ShaderProgram::ShaderProgram(const std::string& pass, const hfc::GlslModel& model,
-                             const std::string& defines) {
+                             const std::string& defines, const IncludeAliases& aliases) {
   std::string preamble = "#version 450 core\n" + defines;
   if (!preamble.empty() && preamble.back() != '\n') preamble += '\n';
   int firstLine = countLines(preamble) + 1;
   std::string code = model.code;
   if (!code.empty() && code.back() != '\n') code += '\n';
-  std::string frag = preamble + code + shaderSource(pass);
+  std::string frag = preamble + code + shaderSource(pass, aliases);
   std::string vert = "#version 450 core\n" + shaderSource("fullscreen.vert.glsl");
   hfc::GlslModel none;
   GLuint vs = compile(GL_VERTEX_SHADER, vert, "fullscreen.vert", none, 1);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gpu/gl.h"
+#include "gpu/shader_sources.h"
 #include "hfc/glsl/glsl_emitter.h"
 
 namespace frep::gpu {
@@ -14,7 +15,7 @@ class ShaderProgram {
  public:
   // pass: embedded fragment file, e.g. "first_hit.frag.glsl"; defines: extra "#define" lines.
   ShaderProgram(const std::string& pass, const hfc::GlslModel& model,
-                const std::string& defines = "");
+                const std::string& defines = "", const IncludeAliases& aliases = {});
   ~ShaderProgram();
   ShaderProgram(const ShaderProgram&) = delete;
   ShaderProgram& operator=(const ShaderProgram&) = delete;

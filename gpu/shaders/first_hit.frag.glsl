@@ -2,25 +2,45 @@
 // passes after it. 32 bytes per pixel in two RGBA32F targets:
 //   o_hit    = (hit point xyz, t)       t = -1 on a miss
 //   o_normal = (unit normal xyz, steps) normal 0 on a miss; steps = sign-search steps
+//              (interval: ranges popped, negative when the full-stack fallback ran;
+//              analytic: candidate roots)
+// root_method.glsl is the method's root search (the pass chain maps it to root_approx.glsl,
+// root_interval.glsl or root_analytic.glsl).
 #include "common.glsl"
-#include "root_approx.glsl"
+#include "root_method.glsl"
 #include "normals.glsl"
 
 layout(location = 0) out vec4 o_hit;
 layout(location = 1) out vec4 o_normal;
+
+bool firstHit(vec3 o, vec3 d, float t0, float t1, out float t, out float steps) {
+  int n = 0;
+#if defined(HF_METHOD_INTERVAL)
+  bool stackFull = false;
+  bool hit = intervalHit(o, d, t0, t1, false, t, n, stackFull);
+  steps = stackFull ? -float(max(n, 1)) : float(n);
+#elif defined(HF_METHOD_ANALYTIC)
+  bool hit = analyticHit(o, d, t0, t1, false, t, n);
+  steps = float(n);
+#else
+  bool hit = approxFirstHit(o, d, t0, t1, t, n);
+  steps = float(n);
+#endif
+  return hit;
+}
 
 void main() {
   ivec2 px = pixelCoord();
   vec3 o = u_eye;
   vec3 d = primaryDirection(px);
   float t0, t1, t;
-  int steps = 0;
-  if (clipToBox(o, d, t0, t1) && approxFirstHit(o, d, t0, t1, t, steps)) {
+  float steps = 0.0;
+  if (clipToBox(o, d, t0, t1) && firstHit(o, d, t0, t1, t, steps)) {
     vec3 p = o + t * d;
     o_hit = vec4(p, t);
-    o_normal = vec4(surfaceNormal(p), float(steps));
+    o_normal = vec4(surfaceNormal(p), steps);
   } else {
     o_hit = vec4(0.0, 0.0, 0.0, -1.0);
-    o_normal = vec4(0.0, 0.0, 0.0, float(steps));
+    o_normal = vec4(0.0, 0.0, 0.0, steps);
   }
 }

@@ -104,3 +104,66 @@ TEST(GpuModelError, GlslFailureReportsHfLine) {
 
 }  // namespace
 }  // namespace frep::gpu
+
+namespace frep::gpu {
+namespace {
+
+// The interval and analytic first-hit passes (root_interval.glsl, root_analytic.glsl) agree
+// with the approximate one where they both hit.
+void expectMethodsAgree(const std::string& name, Method method, const std::string& expectUsed) {
+  std::string path = modelPath(name);
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not written yet";
+  hfc::CompiledModel cm = hfc::compileFile(path);
+  ASSERT_TRUE(cm.ok);
+  GpuOptions o;
+  o.context = "egl";
+  auto r = makeGpuRenderer(cm.program, path, o);
+  Scene s = sceneFor(path);
+  s.width = s.height = 48;
+  s.method.method = Method::Approx;
+  RenderInfo info;
+  Frame a = r->render(s, info);
+  s.method.method = method;
+  Frame b = r->render(s, info);
+  EXPECT_EQ(info.methodUsed, expectUsed) << info.methodReason;
+  // The sign search may step over thin features the exact methods find: allow a few pixels.
+  size_t same = 0, both = 0, close = 0;
+  for (size_t i = 0; i < a.pixels(); ++i) {
+    same += a.hit[i] == b.hit[i];
+    if (a.hit[i] == 1.0f && b.hit[i] == 1.0f) {
+      ++both;
+      close += std::fabs(a.depth[i] - b.depth[i]) < 2e-2f;
+    }
+  }
+  EXPECT_GT(double(same) / a.pixels(), 0.98) << name;
+  EXPECT_GT(double(close) / both, 0.98) << name;
+  EXPECT_GT(both, a.pixels() / 50) << name;
+}
+
+TEST(GpuMethods, IntervalMatchesApproxOnSphere) { expectMethodsAgree("sphere", Method::Interval, "interval"); }
+TEST(GpuMethods, AnalyticMatchesApproxOnSphere) { expectMethodsAgree("sphere", Method::Analytic, "analytic"); }
+TEST(GpuMethods, AutoPicksAnalyticForCup) { expectMethodsAgree("cup", Method::Auto, "analytic"); }
+TEST(GpuMethods, IntervalOnNoiseCsg) { expectMethodsAgree("noise_csg", Method::Interval, "interval"); }
+
+TEST(GpuMethods, AnalyticRefusedForNoise) {
+  std::string path = modelPath("noise_csg");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not written yet";
+  hfc::CompiledModel cm = hfc::compileFile(path);
+  ASSERT_TRUE(cm.ok);
+  GpuOptions o;
+  o.context = "egl";
+  auto r = makeGpuRenderer(cm.program, path, o);
+  Scene s = sceneFor(path);
+  s.width = s.height = 8;
+  s.method.method = Method::Analytic;
+  RenderInfo info;
+  try {
+    r->render(s, info);
+    FAIL() << "rendered";
+  } catch (const RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("analytic"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace frep::gpu

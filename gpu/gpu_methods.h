@@ -1,0 +1,37 @@
+// Which root search a frame uses on the GPU (approx, interval, analytic; auto picks analytic
+// when the model is a CSG of polynomials of degree <= 4, else approx) and the GLSL each needs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "frep/scene/scene.h"
+#include "gpu/passes/pass_chain.h"
+#include "hfc/glsl/glsl_emitter.h"
+#include "hfc/ir/ir.h"
+
+namespace frep::gpu {
+
+struct MethodChoice {
+  RootMethod method = RootMethod::Approx;
+  std::string reason;
+  std::string analyticCode;        // hfc::emitAnalyticGlsl (analytic only)
+  std::vector<float> analyticPoly;  // the hf_poly uniform (analytic only)
+};
+
+// program may be null (a renderer made from GLSL): then only approx, and interval when the
+// GLSL defines hf_interval. Throws RenderError when the requested method cannot apply.
+MethodChoice chooseMethod(const Scene& scene, const hfc::Program* program,
+                          const hfc::GlslModel& glsl);
+
+const char* methodName(RootMethod m);
+
+// The model code for a method: the value and gradient forms always, the interval form for
+// interval only (it is large and slows compiles), the analytic part appended for analytic.
+hfc::GlslModel emitForMethod(const hfc::Program& program, RootMethod method,
+                             const std::string& analyticCode);
+
+// Uploads hf_poly to the first-hit pass (coefficients depend on a[]).
+void setAnalyticUniforms(PassChain& chain, const std::vector<float>& poly);
+
+}  // namespace frep::gpu
