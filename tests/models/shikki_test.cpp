@@ -43,21 +43,39 @@ TEST(ShikkiModel, MatchesIndependentTranscription) {
   EXPECT_GT(inside, 40);  // the pieces occupy a visible share of the box
 }
 
-// Points on each piece: colours are the documented lacquer colours.
-TEST(ShikkiModel, ColoursPerPiece) {
+// The colour of each piece where a ray first meets the surface: red lacquer outside,
+// black in the cup bowl and on the table, a gold band on the pot and the cup's rim.
+TEST(ShikkiModel, ColoursOnTheSurface) {
   hfc::CompiledModel m = hfc::compileFile(model("shikki.hf"));
   ASSERT_TRUE(m.ok);
   hfc::PointEvaluator ev(m.program);
   std::vector<double> a(1, 0.0);
-  auto colourAt = [&](double x, double y, double z) {
-    std::vector<double> p = {x, y, z};
-    return ev.eval(p, a).attrs;
+  auto f = [&](double t, const double* o, const double* d) {
+    std::vector<double> p = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
+    return ev.eval(p, a);
   };
-  std::vector<double> tableTop = colourAt(0, -0.2, 0);  // inside the table top
-  EXPECT_LT(tableTop[0], 0.1);                          // black
-  std::vector<double> stand = colourAt(-9, 8, 0);       // the stand's block
-  EXPECT_GT(stand[0], 0.5);                             // red
-  EXPECT_LT(stand[1], 0.1);
+  // March to the first sign change, bisect, return the colour just inside.
+  auto hitColour = [&](std::vector<double> o, std::vector<double> d) {
+    double t0 = 0, step = 0.01;
+    while (f(t0 + step, o.data(), d.data()).value < 0 && t0 < 60) t0 += step;
+    double lo = t0, hi = t0 + step;
+    for (int i = 0; i < 60; ++i) {
+      double mid = 0.5 * (lo + hi);
+      (f(mid, o.data(), d.data()).value < 0 ? lo : hi) = mid;
+    }
+    return f(hi, o.data(), d.data()).attrs;
+  };
+  const std::vector<double> red = {0.55, 0.06, 0.04}, black = {0.04, 0.03, 0.03}, gold = {0.83, 0.65, 0.22};
+  auto expectColour = [](const std::vector<double>& got, const std::vector<double>& want, const char* what) {
+    ASSERT_EQ(got.size(), 3u) << what;
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], want[i], 1e-9) << what;
+  };
+  expectColour(hitColour({-21, 2, 0}, {1, 0, 0}), red, "stand, outer wall");
+  expectColour(hitColour({0, 5, -9}, {0, -1, 0}), black, "table, tray floor");
+  expectColour(hitColour({-9, 25, -1.1}, {0, -1, 0}), black, "cup, inside the bowl");
+  expectColour(hitColour({-9, 16.8, -13}, {0, 0, 1}), gold, "cup, rim band");
+  expectColour(hitColour({11, 4, -13}, {0, 0, 1}), gold, "sake pot, band");
+  expectColour(hitColour({11, 2, -13}, {0, 0, 1}), red, "sake pot, body below the band");
 }
 
 }  // namespace
