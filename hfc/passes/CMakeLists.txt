@@ -7,6 +7,7 @@ add_library(hfc_passes
   dce.cpp
   strip_hints.cpp
   unroll_loops.cpp
+  if_convert.cpp
   optimize.cpp
 )
 target_link_libraries(hfc_passes PUBLIC hfc_ir)

@@ -11,6 +11,7 @@ void optimize(Program& p) {
     changed |= eliminateCommonSubexpressions(p);
     changed |= eliminateDeadCode(p);
     changed |= unrollLoops(p);
+    changed |= convertIfs(p);
     if (!changed) break;
   }
 }

@@ -8,8 +8,9 @@
 
 namespace hfc {
 
-// The standard pipeline: forwarding/promotion, folding, CSE, DCE (and bounded unrolling of
-// loops with a compile-time trip count), iterated to a fixed point. Keeps ZeroSetHint intact.
+// The standard pipeline: forwarding/promotion, folding, CSE, DCE, bounded unrolling of loops
+// with a compile-time trip count and if-conversion of small branches, iterated to a fixed
+// point. Keeps ZeroSetHint intact.
 void optimize(Program& p);
 
 // Individual passes (each returns true when it changed the program).
@@ -20,6 +21,8 @@ bool eliminateCommonSubexpressions(Program& p);
 // what optimize() does); false drops it too (for evaluation tapes that do not report errors).
 bool eliminateDeadCode(Program& p, bool keepTraps = true);
 bool unrollLoops(Program& p, int maxTripCount = 64, int maxInstructions = 20000);
+// Small If regions of non-trapping pure ops and stores -> Select (straight-line code).
+bool convertIfs(Program& p, int maxOps = 24);
 
 // For evaluation tapes only: replaces ZeroSetHint(a, b) by a (then DCE drops b). The analytic
 // recogniser needs the hint, so optimize() never calls this.

@@ -80,7 +80,9 @@ void checkModels(const std::vector<ModelCase>& cases, Counts& n) {
     prepareEvaluationTape(tape);
     ASSERT_EQ(verifyProgram(m1.program), "");
     ASSERT_EQ(verifyProgram(tape), "");
-    EXPECT_LE(m1.program.code.size(), p0.code.size());
+    if (!p0.hasControlFlow()) {
+      EXPECT_LE(m1.program.code.size(), p0.code.size());  // (unrolling may grow the others)
+    }
     PointEvaluator e0(p0), e1(m1.program), et(tape);
     IntervalEvaluator ie(m1.program);
     GradientEvaluator ge(m1.program);

@@ -147,8 +147,11 @@ TEST(Passes, CseRespectsRegions) {
   m.b.endIf();
   Program p0 = m.finish(m.b.load(r));
   Program p = p0;
-  optimize(p);
+  eliminateCommonSubexpressions(p);
   EXPECT_EQ(countOp(p, Op::Sin), 2);
+  expectSameSemantics(p0, p);
+  optimize(p);  // if-conversion makes both arms straight-line: now one sin
+  EXPECT_EQ(countOp(p, Op::Sin), 1);
   expectSameSemantics(p0, p);
 }
 
@@ -260,6 +263,96 @@ TEST(Passes, LoopSemanticsPreserved) {
   optimize(p);
   EXPECT_LT(p.code.size(), p0.code.size());
   expectSameSemantics(p0, p, 300, 20.0);  // includes loop-cap points
+}
+
+// i = 0; s = x2; while i < bound loop s = s * 0.5 + x1; i = i + 1; endloop
+Program countLoop(double bound, int cap, bool dataBound = false) {
+  ModelBuilder m;
+  int i = m.b.newSlot("i"), s = m.b.newSlot("s");
+  m.b.store(i, m.b.constant(0));
+  m.b.store(s, m.x(1));
+  m.b.beginLoop(cap);
+  ValueId b = dataBound ? m.b.add(m.x(2), m.b.constant(bound)) : m.b.constant(bound);
+  m.b.loopTest(m.b.binary(Op::Lt, m.b.load(i), b));
+  m.b.store(s, m.b.add(m.b.mul(m.b.load(s), m.b.constant(0.5)), m.x(0)));
+  m.b.store(i, m.b.add(m.b.load(i), m.b.constant(1)));
+  m.b.endLoop();
+  return m.finish(m.b.load(s));
+}
+
+TEST(Passes, UnrollKnownTripCount) {
+  Program p0 = countLoop(5, 100);
+  Program p = p0;
+  ASSERT_TRUE(unrollLoops(p));
+  EXPECT_EQ(countOp(p, Op::Loop), 0);
+  expectSameSemantics(p0, p);
+  optimize(p);
+  EXPECT_FALSE(p.hasControlFlow());
+  EXPECT_EQ(countOp(p, Op::LoadVar), 0);
+  EXPECT_EQ(countOp(p, Op::Mul), 5);
+  expectSameSemantics(p0, p);
+  // Zero iterations.
+  Program z0 = countLoop(0, 100), z = z0;
+  optimize(z);
+  EXPECT_FALSE(z.hasControlFlow());
+  expectSameSemantics(z0, z);
+}
+
+TEST(Passes, UnrollRespectsCapAndLimits) {
+  Program c0 = countLoop(5, 3), c = c0;  // the point mode reports the cap: keep the loop
+  optimize(c);
+  EXPECT_EQ(countOp(c, Op::Loop), 1);
+  PointEvaluator ev(c);
+  std::vector<double> x = {1, 1, 1};
+  EXPECT_EQ(ev.eval(x, {}).status, EvalStatus::LoopCap);
+  Program d0 = countLoop(2, 100, true), d = d0;  // data-dependent bound
+  optimize(d);
+  EXPECT_EQ(countOp(d, Op::Loop), 1);
+  expectSameSemantics(d0, d, 300, 4.0);
+  Program l0 = countLoop(1000, 100000), l = l0;  // beyond maxTripCount
+  optimize(l);
+  EXPECT_EQ(countOp(l, Op::Loop), 1);
+}
+
+// if x1 > 0.5 then px = x1 - 1 else py = x2 * 2 endif
+Program smallIf(bool trapping, bool initialised) {
+  ModelBuilder m;
+  int px = m.b.newSlot("px"), py = m.b.newSlot("py");
+  if (initialised) {
+    m.b.store(px, m.x(0));
+    m.b.store(py, m.x(1));
+  }
+  m.b.beginIf(m.b.binary(Op::Gt, m.x(0), m.b.constant(0.5)));
+  ValueId v = trapping ? m.b.div(m.b.constant(1), m.x(2)) : m.b.sub(m.x(0), m.b.constant(1));
+  m.b.store(px, v);
+  m.b.beginElse();
+  m.b.store(py, m.b.mul(m.x(1), m.b.constant(2)));
+  m.b.endIf();
+  return m.finish(m.b.add(m.b.load(px), m.b.load(py)));
+}
+
+TEST(Passes, IfConversion) {
+  Program p0 = smallIf(false, true), p = p0;
+  forwardStores(p);  // the arms' loads of x become the inputs
+  ASSERT_TRUE(convertIfs(p));
+  expectSameSemantics(p0, p);
+  optimize(p);
+  EXPECT_FALSE(p.hasControlFlow());
+  EXPECT_EQ(countOp(p, Op::Select), 2);
+  EXPECT_EQ(countOp(p, Op::LoadVar), 0);
+  expectSameSemantics(p0, p);
+  // A branch that may trap stays a branch (1/x3 is only evaluated where x1 > 0.5).
+  Program t0 = smallIf(true, true), t = t0;
+  forwardStores(t);
+  EXPECT_FALSE(convertIfs(t));
+  optimize(t);
+  EXPECT_TRUE(t.hasControlFlow());
+  expectSameSemantics(t0, t);
+  // A slot that may be uninitialised before the If keeps its error path.
+  Program u0 = smallIf(false, false), u = u0;
+  optimize(u);
+  EXPECT_TRUE(u.hasControlFlow());
+  expectSameSemantics(u0, u);
 }
 
 }  // namespace

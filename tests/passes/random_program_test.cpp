@@ -21,6 +21,7 @@ TEST(RandomPrograms, EachPassPreservesSemantics) {
       {"cse", eliminateCommonSubexpressions},
       {"dce", [](Program& p) { return eliminateDeadCode(p); }},
       {"unroll", [](Program& p) { return unrollLoops(p); }},
+      {"ifconvert", [](Program& p) { return convertIfs(p); }},
       {"optimize", [](Program& p) { optimize(p); return true; }},
   };
   size_t before = 0, after = 0, okPoints = 0, allPoints = 0;
