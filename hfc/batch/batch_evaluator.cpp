@@ -25,6 +25,7 @@ struct BatchEvaluator::Impl {
   float* regs = nullptr;
   int32_t* masks = nullptr;
   size_t regFloats = 0, maskInts = 0;
+  std::vector<float*> attrOuts;  // evalWithAttrs' output table, kept to avoid allocating per call
 
   ~Impl() {
     std::free(regs);
@@ -98,7 +99,8 @@ void BatchEvaluator::eval(const float* xs, const float* ys, const float* zs, flo
 void BatchEvaluator::evalWithAttrs(const float* xs, const float* ys, const float* zs, float* out,
                                    float* const* attrs, int n) {
   const int k = static_cast<int>(impl_->prog.attrSlots.size());
-  std::vector<float*> outs(1 + k);
+  std::vector<float*>& outs = impl_->attrOuts;
+  outs.assign(1 + k, nullptr);
   outs[0] = out;
   for (int i = 0; i < k; ++i) outs[1 + i] = attrs ? attrs[i] : nullptr;
   impl_->exec(LirMode::Attrs, xs, ys, zs, outs.data(), n);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -77,11 +78,58 @@ inline vf rOr(vf a, vf b) { return a + b + vsqrt(a * a + b * b); }
 inline vf rAnd(vf a, vf b) { return a + b - vsqrt(a * a + b * b); }
 inline vf rSub(vf a, vf b) { return a - b - vsqrt(a * a + b * b); }
 
+#define HFB_UNARY_OPS(X) \
+  X(Copy, a) \
+  X(Neg, -a) \
+  X(Square, a * a) \
+  X(Sqrt, vsqrt(a)) \
+  X(Exp, vexp(a)) \
+  X(Log, vlog(a)) \
+  X(Log10, vlog10(a)) \
+  X(Sin, vsin(a)) \
+  X(Cos, vcos(a)) \
+  X(Tan, vtan(a)) \
+  X(Asin, vasin(a)) \
+  X(Acos, vacos(a)) \
+  X(Atan, vatan(a)) \
+  X(Sinh, vsinh(a)) \
+  X(Cosh, vcosh(a)) \
+  X(Tanh, vtanh(a)) \
+  X(Abs, vabs(a)) \
+  X(Floor, vfloor(a)) \
+  X(Ceil, vceil(a)) \
+  X(Trunc, vtrunc(a)) \
+  X(Frac, a - vtrunc(a)) \
+  X(Round, vhfround(a)) \
+  X(Not, b2f(~truth(a))) \
+  X(ZeroSetHint, a) \
+  X(PowInt, vpowInt(a, static_cast<unsigned>(in.i0), in.i1))
+#define HFB_BINARY_OPS(X) \
+  X(Add, a + b) \
+  X(Sub, a - b) \
+  X(Mul, a * b) \
+  X(Div, a / b) \
+  X(Pow, vpowGeneral(a, b)) \
+  X(Atan2, vatan2(a, b)) \
+  X(Min, vmin(a, b)) \
+  X(Max, vmax(a, b)) \
+  X(Fmod, vfmod(a, b)) \
+  X(ROr, rOr(a, b)) \
+  X(RAnd, rAnd(a, b)) \
+  X(RSub, rSub(a, b)) \
+  X(Lt, b2f(a < b)) \
+  X(Le, b2f(a <= b)) \
+  X(Gt, b2f(a > b)) \
+  X(Ge, b2f(a >= b)) \
+  X(EqEps, b2f(vabs(a - b) < 1e-6f)) \
+  X(NeEps, b2f(vabs(a - b) >= 1e-6f)) \
+  X(And, b2f(truth(a) & truth(b))) \
+  X(Or, b2f(truth(a) | truth(b)))
+
 // Runs the tape over one chunk whose registers are already set up.
 template <int CH>
 void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
-  const TInstr* code = t.code.data();
-  const int n = static_cast<int>(t.code.size());
+  const TInstr* code = t.code.data();  // ends with the End sentinel (key 0)
   int depth = 0;
   int32_t* M = masks;             // M + d*CH: lanes active at depth d
   int32_t* E = masks + (t.maxDepth + 1) * CH;  // E + d*CH: lanes of the else-part at depth d
@@ -91,18 +139,21 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
 #define K(op, mode) (static_cast<int>(LOp::op) * 4 + (mode))
 #define PTR(r) (regs + static_cast<size_t>(r) * CH)
 #define LOOP for (int i = 0; i < CH; i += W)
+// Threaded dispatch (GCC labels as values): every handler ends with its own indirect jump,
+// which the branch predictor learns per handler, and the End sentinel (key 0) stops.
+#define NEXT goto *tbl[code[++pc].key]
 #define UNARY(OP, EXPR)                         \
-  case K(OP, 0): {                              \
+  L_##OP##_0: {                                 \
     const float* A = PTR(in.a);                 \
     float* D = PTR(in.d);                       \
     LOOP {                                      \
       vf a = ld(A + i);                         \
       st(D + i, (EXPR));                        \
     }                                           \
-    break;                                      \
+    NEXT;                                       \
   }
 #define BINARY(OP, EXPR)                        \
-  case K(OP, 0): {                              \
+  L_##OP##_0: {                                 \
     const float* A = PTR(in.a);                 \
     const float* B = PTR(in.b);                 \
     float* D = PTR(in.d);                       \
@@ -110,9 +161,9 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
       vf a = ld(A + i), b = ld(B + i);          \
       st(D + i, (EXPR));                        \
     }                                           \
-    break;                                      \
+    NEXT;                                       \
   }                                             \
-  case K(OP, 1): {                              \
+  L_##OP##_1: {                                 \
     const float* A = PTR(in.a);                 \
     const vf b = splat(in.fb);                  \
     float* D = PTR(in.d);                       \
@@ -120,9 +171,9 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
       vf a = ld(A + i);                         \
       st(D + i, (EXPR));                        \
     }                                           \
-    break;                                      \
+    NEXT;                                       \
   }                                             \
-  case K(OP, 2): {                              \
+  L_##OP##_2: {                                 \
     const vf a = splat(in.fa);                  \
     const float* B = PTR(in.b);                 \
     float* D = PTR(in.d);                       \
@@ -130,63 +181,53 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
       vf b = ld(B + i);                         \
       st(D + i, (EXPR));                        \
     }                                           \
-    break;                                      \
+    NEXT;                                       \
   }
-  for (int pc = 0; pc < n; ++pc) {
-    const TInstr& in = code[pc];
-    switch (in.key) {
-      UNARY(Copy, a)
-      UNARY(Neg, -a)
-      UNARY(Square, a * a)
-      UNARY(Sqrt, vsqrt(a))
-      UNARY(Exp, vexp(a))
-      UNARY(Log, vlog(a))
-      UNARY(Log10, vlog10(a))
-      UNARY(Sin, vsin(a))
-      UNARY(Cos, vcos(a))
-      UNARY(Tan, vtan(a))
-      UNARY(Asin, vasin(a))
-      UNARY(Acos, vacos(a))
-      UNARY(Atan, vatan(a))
-      UNARY(Sinh, vsinh(a))
-      UNARY(Cosh, vcosh(a))
-      UNARY(Tanh, vtanh(a))
-      UNARY(Abs, vabs(a))
-      UNARY(Floor, vfloor(a))
-      UNARY(Ceil, vceil(a))
-      UNARY(Trunc, vtrunc(a))
-      UNARY(Frac, a - vtrunc(a))
-      UNARY(Round, vhfround(a))
-      UNARY(Not, b2f(~truth(a)))
-      UNARY(ZeroSetHint, a)
-      UNARY(PowInt, vpowInt(a, static_cast<unsigned>(in.i0), in.i1))
-      BINARY(Add, a + b)
-      BINARY(Sub, a - b)
-      BINARY(Mul, a * b)
-      BINARY(Div, a / b)
-      BINARY(Pow, vpowGeneral(a, b))
-      BINARY(Atan2, vatan2(a, b))
-      BINARY(Min, vmin(a, b))
-      BINARY(Max, vmax(a, b))
-      BINARY(Fmod, vfmod(a, b))
-      BINARY(ROr, rOr(a, b))
-      BINARY(RAnd, rAnd(a, b))
-      BINARY(RSub, rSub(a, b))
-      BINARY(Lt, b2f(a < b))
-      BINARY(Le, b2f(a <= b))
-      BINARY(Gt, b2f(a > b))
-      BINARY(Ge, b2f(a >= b))
-      BINARY(EqEps, b2f(vabs(a - b) < 1e-6f))
-      BINARY(NeEps, b2f(vabs(a - b) >= 1e-6f))
-      BINARY(And, b2f(truth(a) & truth(b)))
-      BINARY(Or, b2f(truth(a) | truth(b)))
-      case K(PowReal, 0): {
+#define REG_UNARY(OP, EXPR) tbl[K(OP, 0)] = &&L_##OP##_0;
+#define REG_BINARY(OP, EXPR) \
+  tbl[K(OP, 0)] = &&L_##OP##_0; tbl[K(OP, 1)] = &&L_##OP##_1; tbl[K(OP, 2)] = &&L_##OP##_2;
+  constexpr int kKeys = static_cast<int>(LOp::Count) * 4;
+  static void* tbl[kKeys];
+  static std::atomic<bool> ready{false};
+  if (!ready.load(std::memory_order_acquire)) {
+    for (int k = 0; k < kKeys; ++k) tbl[k] = &&L_skip;
+    HFB_UNARY_OPS(REG_UNARY)
+    HFB_BINARY_OPS(REG_BINARY)
+    tbl[K(PowReal, 0)] = &&L_PowReal_0;
+    tbl[K(Select, 0)] = &&L_Select_0;
+    tbl[K(Select, 1)] = &&L_Select_1;
+    tbl[K(Select, 2)] = &&L_Select_2;
+    tbl[K(Select, 3)] = &&L_Select_3;
+    tbl[K(Bcast, 0)] = &&L_Bcast_0;
+    tbl[K(StoreVar, 0)] = &&L_StoreVar_0;
+    tbl[K(StoreVar, 1)] = &&L_StoreVar_1;
+    tbl[K(StoreVar, 2)] = &&L_StoreVar_2;
+    tbl[K(StoreVar, 3)] = &&L_StoreVar_3;
+    tbl[K(LoadIdx, 0)] = &&L_LoadIdx_0;
+    tbl[K(StoreIdx, 0)] = &&L_StoreIdx_0;
+    tbl[K(StoreIdx, 1)] = &&L_StoreIdx_1;
+    tbl[K(If, 0)] = &&L_If_0;
+    tbl[K(Else, 0)] = &&L_Else_0;
+    tbl[K(EndIf, 0)] = &&L_EndIf_0;
+    tbl[K(Loop, 0)] = &&L_Loop_0;
+    tbl[K(LoopTest, 0)] = &&L_LoopTest_0;
+    tbl[K(EndLoop, 0)] = &&L_EndLoop_0;
+    tbl[0] = &&L_end;  // Const never reaches a tape: its key marks the end
+    ready.store(true, std::memory_order_release);
+  }
+  int pc = 0;
+  goto *tbl[code[0].key];
+  {
+#define in (code[pc])
+    HFB_UNARY_OPS(UNARY)
+    HFB_BINARY_OPS(BINARY)
+      L_PowReal_0: {
         const float* A = PTR(in.a);
         float* D = PTR(in.d);
         LOOP st(D + i, vpowReal(ld(A + i), in.fb));
-        break;
+        NEXT;
       }
-      case K(Select, 0): case K(Select, 1): case K(Select, 2): case K(Select, 3): {
+      L_Select_0: L_Select_1: L_Select_2: L_Select_3: {
         const float* C = PTR(in.a);
         const float* B = PTR(in.b);
         const float* Z = PTR(in.c);
@@ -198,32 +239,32 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
           vf c = (mode & 2) ? ci : ld(Z + i);
           st(D + i, blend(truth(ld(C + i)), b, c));
         }
-        break;
+        NEXT;
       }
-      case K(Bcast, 0): {
+      L_Bcast_0: {
         float* D = PTR(in.d);
         const vf v = splat(in.fa);
         LOOP st(D + i, v);
-        break;
+        NEXT;
       }
-      case K(StoreVar, 0): case K(StoreVar, 1): {
+      L_StoreVar_0: L_StoreVar_1: {
         float* D = PTR(in.d);
         const float* A = PTR(in.a);
         const vf v = splat(in.fa);
         const bool imm = in.key & 1;
         LOOP st(D + i, imm ? v : ld(A + i));
-        break;
+        NEXT;
       }
-      case K(StoreVar, 2): case K(StoreVar, 3): {
+      L_StoreVar_2: L_StoreVar_3: {
         float* D = PTR(in.d);
         const float* A = PTR(in.a);
         const int32_t* m = M + depth * CH;
         const vf v = splat(in.fa);
         const bool imm = in.key & 1;
         LOOP st(D + i, blend(ldm(m + i), imm ? v : ld(A + i), ld(D + i)));
-        break;
+        NEXT;
       }
-      case K(LoadIdx, 0): {
+      L_LoadIdx_0: {
         const float* A = PTR(in.a);
         float* D = PTR(in.d);
         for (int j = 0; j < CH; ++j) {
@@ -232,9 +273,9 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
                      ? regs[static_cast<size_t>(in.i0 + static_cast<int>(e) - 1) * CH + j]
                      : std::numeric_limits<float>::quiet_NaN();
         }
-        break;
+        NEXT;
       }
-      case K(StoreIdx, 0): case K(StoreIdx, 1): {
+      L_StoreIdx_0: L_StoreIdx_1: {
         const float* A = PTR(in.a);
         const float* B = PTR(in.b);
         const int32_t* m = M + depth * CH;
@@ -245,9 +286,9 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
           if (e >= 1.f && e <= static_cast<float>(in.i1))
             regs[static_cast<size_t>(in.i0 + static_cast<int>(e) - 1) * CH + j] = imm ? in.fb : B[j];
         }
-        break;
+        NEXT;
       }
-      case K(If, 0): {
+      L_If_0: {
         const float* C = PTR(in.a);
         const int32_t* m = M + depth * CH;
         int32_t* mt = M + (depth + 1) * CH;
@@ -262,9 +303,9 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
         }
         ++depth;
         if (!any(acc)) pc = in.i0 - 1;  // to the Else (or EndIf), which runs next
-        break;
+        NEXT;
       }
-      case K(Else, 0): {
+      L_Else_0: {
         int32_t* mt = M + depth * CH;
         const int32_t* me = E + depth * CH;
         vi acc = splati(0);
@@ -274,16 +315,16 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
           acc |= e;
         }
         if (!any(acc)) pc = in.i0 - 1;  // to the EndIf
-        break;
+        NEXT;
       }
-      case K(EndIf, 0): --depth; break;
-      case K(Loop, 0): {
+      L_EndIf_0: --depth; NEXT;
+      L_Loop_0: {
         ++depth;
         std::memcpy(M + depth * CH, M + (depth - 1) * CH, CH * sizeof(int32_t));
         iter[depth] = 0;
-        break;
+        NEXT;
       }
-      case K(LoopTest, 0): {
+      L_LoopTest_0: {
         const float* C = PTR(in.a);
         int32_t* m = M + depth * CH;
         vi acc = splati(0);
@@ -301,14 +342,19 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
           --depth;
           pc = in.i0;  // past the EndLoop
         }
-        break;
+        NEXT;
       }
-      case K(EndLoop, 0): pc = in.i0; break;  // back to the top of the body
-      default: break;
-    }
+      L_EndLoop_0: pc = in.i0; NEXT;  // back to the top of the body
+  L_skip:
+    NEXT;
+#undef in
   }
+L_end:
 #undef BINARY
 #undef UNARY
+#undef REG_BINARY
+#undef REG_UNARY
+#undef NEXT
 #undef LOOP
 #undef PTR
 #undef K

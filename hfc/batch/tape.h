@@ -78,7 +78,7 @@ struct TOutput {
 };
 
 struct Tape {
-  std::vector<TInstr> code;
+  std::vector<TInstr> code;        // ends with a sentinel whose key is 0
   std::vector<TOutput> outputs;
   std::vector<uint16_t> zeroRegs;  // slot registers cleared at the start of every chunk
   int regCount = 0;

@@ -308,6 +308,7 @@ Tape buildTape(Lir lir) {
   }
   // Each LoopTest must have found its EndLoop; nested loops' tests were patched first because
   // inner EndLoops come first, and a patched test is never re-patched (i0 != 0).
+  t.code.push_back(TInstr{});  // End sentinel: key 0 (Const never reaches a tape)
   t.regCount = std::max(nextReg, t.regCount);
   if (t.regCount > 65535) throw std::runtime_error("batch evaluator: too many registers");
   for (const LOutput& o : lir.outputs) {
