@@ -173,7 +173,9 @@ void checkSphere(const fs::path& exr, int w) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(f.normal[3 * c + k], p[k] / 5, 1e-2);
   EXPECT_EQ(f.hit[0], 0.0f);
   for (size_t i = 0; i < f.pixels(); ++i) {
-    if (f.hit[i] > 0) ASSERT_TRUE(std::isfinite(f.depth[i])) << i;
+    if (f.hit[i] > 0) {
+      ASSERT_TRUE(std::isfinite(f.depth[i])) << i;
+    }
   }
 }
 

@@ -197,3 +197,28 @@ TEST(SceneFile, LoadAndFindBesideTheModel) {
 
 }  // namespace
 }  // namespace frep
+
+namespace frep {
+namespace {
+
+// Every scene shipped in assets/scenes parses and belongs to a model in assets/models.
+TEST(SceneFile, ShippedScenesParse) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(FREP_ASSETS_DIR) / "scenes";
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".scene") continue;
+    ++n;
+    Scene s = loadSceneFile(e.path().string());
+    EXPECT_EQ(s.width, 256) << e.path();
+    EXPECT_FALSE(s.camera.autoFrame) << e.path();
+    fs::path model = fs::path(FREP_ASSETS_DIR) / "models" / e.path().stem();
+    model += ".hf";
+    EXPECT_TRUE(fs::exists(model)) << model;
+    EXPECT_EQ(findSceneFor(model.string()), e.path().lexically_normal().string());
+  }
+  EXPECT_GE(n, 5);  // the five benchmark models at least
+}
+
+}  // namespace
+}  // namespace frep
