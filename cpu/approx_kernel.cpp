@@ -10,13 +10,14 @@
 namespace frep::cpu {
 
 namespace {
-// Sign-search chunking: each evaluator call covers about kTargetPoints points, split over
-// the active lanes, between kMinChunk and kMaxChunk steps per lane. Steps past a lane's
-// hit are wasted work but never change its answer.
+// Sign-search chunking: each evaluator call covers kTargetPoints points (the batch
+// evaluator runs whole chunks of 16..512 lanes, so a short call costs as much as a full one),
+// split over the active lanes, at most kMaxChunk steps per lane. Steps past a lane's hit
+// are wasted work but never change its answer.
 constexpr int kTargetPoints = 256;
 constexpr int kMinChunk = 4;
-constexpr int kMaxChunk = 64;
-constexpr int kCapacity = kMaxLanes * kMaxChunk;
+constexpr int kMaxChunk = 256;
+constexpr int kCapacity = kMaxLanes * 64 > kTargetPoints ? kMaxLanes * 64 : kTargetPoints;
 constexpr float kCentralH = 1e-3f;
 
 enum class LaneState : unsigned char { Searching, Bracketed, HitAtStart, Miss };
@@ -51,8 +52,16 @@ void ApproxKernel::noteLoopCap() {
   }
 }
 
+// The lanes the batch evaluator runs for n points when its chunk fits (16, 64, ..., 512).
+static long paddedLanes(int n) {
+  for (int c : {16, 64, 128, 256, 512})
+    if (n <= c) return c;
+  return (n + 511) / 512 * 512L;
+}
+
 void ApproxKernel::eval(int n) {
   stats_.points += n;
+  stats_.paddedPoints += paddedLanes(n);
   ++stats_.calls;
   eval_.eval(px_.data(), py_.data(), pz_.data(), f_.data(), n);
   noteLoopCap();
@@ -60,6 +69,7 @@ void ApproxKernel::eval(int n) {
 
 void ApproxKernel::evalGrad(int n) {
   stats_.points += n;
+  stats_.paddedPoints += paddedLanes(n);
   ++stats_.calls;
   eval_.evalGrad(px_.data(), py_.data(), pz_.data(), f_.data(), gx_.data(), gy_.data(),
                  gz_.data(), n);
@@ -100,12 +110,25 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
     active[nActive++] = i;
   }
   while (nActive > 0) {
-    const int chunk = std::clamp(kTargetPoints / nActive, kMinChunk, kMaxChunk);
+    // Split kTargetPoints over the active lanes (no lane past its last step); what a lane
+    // near its end cannot take goes to the others, so every call is a full evaluator chunk.
+    int budget = kTargetPoints;
+    const int share = std::max(kTargetPoints / nActive, kMinChunk);
+    for (int a = 0; a < nActive; ++a) {
+      const int i = active[a];
+      count[a] = std::min(std::min(share, budget), last[i] - lanes[i].k);
+      budget -= count[a];
+    }
+    for (int a = 0; a < nActive && budget > 0; ++a) {
+      const int i = active[a];
+      const int extra = std::min(budget, std::min(kMaxChunk, last[i] - lanes[i].k) - count[a]);
+      if (extra > 0) count[a] += extra, budget -= extra;
+    }
     int m = 0;
     for (int a = 0; a < nActive; ++a) {
       const int i = active[a];
       const int k0 = lanes[i].k + 1;
-      const int c = std::min(chunk, last[i] - k0 + 1);
+      const int c = count[a];
       const float t0 = rays.t0[i], t1 = rays.t1[i];
       const float ox = rays.ox[i], oy = rays.oy[i], oz = rays.oz[i];
       const float dx = rays.dx[i], dy = rays.dy[i], dz = rays.dz[i];
@@ -119,7 +142,6 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
         pz[j] = oz + t * dz;
       }
       start[a] = m;
-      count[a] = c;
       m += c;
     }
     eval(m);
@@ -129,6 +151,10 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
       Lane& L = lanes[i];
       const float* f = &f_[start[a]];
       const int c = count[a], k0 = L.k + 1;
+      if (c == 0) {
+        active[still++] = i;
+        continue;
+      }
       int j = 0;
       while (j < c && !(f[j] >= 0.0f)) ++j;
       auto tAt = [&](int k) { return std::min(rays.t0[i] + static_cast<float>(k) * step, rays.t1[i]); };

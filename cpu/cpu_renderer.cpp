@@ -87,15 +87,16 @@ class CpuRenderer : public Renderer {
       sum.loopCapHits += st.loopCapHits;
       sum.maxStepMisses += st.maxStepMisses;
       sum.points += st.points;
+      sum.paddedPoints += st.paddedPoints;
       sum.searchSteps += st.searchSteps;
       sum.calls += st.calls;
     }
     info.loopCapHits = sum.loopCapHits;
     if (std::getenv("FREP_CPU_STATS"))  // a debugging aid: where the evaluations go
       std::fprintf(stderr,
-                   "frep cpu: %ld points in %ld evaluator calls (%.1f per call), %ld sign-search "
-                   "steps needed, %ld rays stopped at maxSteps\n",
-                   sum.points, sum.calls, sum.calls ? double(sum.points) / sum.calls : 0.0,
+                   "frep cpu: %ld points (%ld with chunk padding) in %ld evaluator calls, %ld "
+                   "sign-search steps needed, %ld rays stopped at maxSteps\n",
+                   sum.points, sum.paddedPoints, sum.calls,
                    sum.searchSteps, sum.maxStepMisses);
     info.stackOverflows = 0;
     info.milliseconds =

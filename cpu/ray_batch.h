@@ -31,6 +31,7 @@ struct KernelStats {
   long loopCapHits = 0;  // evaluator calls in which a while loop stopped at its cap
   long maxStepMisses = 0;  // rays that gave up at MethodParams::maxSteps
   long points = 0;         // points evaluated (all evaluator calls)
+  long paddedPoints = 0;   // the same rounded up to the evaluator's chunk sizes
   long searchSteps = 0;    // sign-search steps the method needed (sum of steps)
   long calls = 0;          // evaluator calls
 };

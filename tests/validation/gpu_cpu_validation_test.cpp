@@ -1,0 +1,113 @@
+// GPU (here llvmpipe) against CPU (Embree) on the five benchmark models at 128x128, through
+// the layers of frep::Frame (frep/app/compare.h), with issue 4's thresholds: hit-mask
+// disagreements at most 0.1% of pixels and only on silhouettes; depth relative error at most
+// 1e-4 on 99.9% of the pixels both hit; normals within 1 degree on 99%. Each backend's error
+// against the CPU reference mode is reported (not gated) on a smaller image.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "cpu/cpu_renderer.h"
+#include "frep/app/compare.h"
+#include "frep/scene/scene_file.h"
+#include "gpu/gpu_renderer.h"
+#include "hfc/compile.h"
+
+namespace frep::validation {
+namespace {
+
+struct Model {
+  hfc::Program program;
+  std::string path;
+  Scene scene;
+};
+
+Model loadModel(const std::string& name, int size) {
+  Model m;
+  m.path = std::string(FREP_ASSETS_DIR) + "/models/" + name + ".hf";
+  hfc::CompiledModel cm = hfc::compileFile(m.path);
+  std::string diags;
+  for (const auto& d : cm.diagnostics) diags += hfc::formatDiagnostic(d);
+  EXPECT_TRUE(cm.ok) << diags;
+  m.program = cm.program;
+  std::string scenePath = findSceneFor(m.path);
+  if (!scenePath.empty()) m.scene = loadSceneFile(scenePath);
+  if (name == "metamorphosis" && m.scene.params.empty()) m.scene.params = {0.5};
+  m.scene.modelPath = m.path;
+  m.scene.width = m.scene.height = size;
+  return m;
+}
+
+bool renderGpu(const Model& m, Frame& out, std::string& why) {
+  try {
+    GpuOptions o;
+    o.context = "egl";
+    auto r = makeGpuRenderer(m.program, m.path, o);
+    RenderInfo info;
+    out = r->render(m.scene, info);
+    return true;
+  } catch (const RenderError& e) {
+    why = e.what();
+    return false;
+  }
+}
+
+Frame renderCpu(const Model& m, bool reference) {
+  CpuOptions o;
+  o.reference = reference;
+  auto r = makeCpuRenderer(m.program, o);
+  RenderInfo info;
+  return r->render(m.scene, info);
+}
+
+class GpuVsCpu : public testing::TestWithParam<const char*> {};
+
+TEST_P(GpuVsCpu, LayersAgree) {
+  Model m = loadModel(GetParam(), 128);
+  ASSERT_FALSE(m.program.code.empty());
+  Frame gpu;
+  std::string why;
+  if (!renderGpu(m, gpu, why)) GTEST_SKIP() << "no GPU renderer here: " << why;
+  Frame cpu = renderCpu(m, false);
+  CompareThresholds t;  // the defaults are issue 4's thresholds
+  CompareResult r = compareFrames(gpu, cpu, t);
+  std::printf("[%s] GPU vs CPU 128x128:\n%s", GetParam(), formatReport(r, t).c_str());
+  EXPECT_TRUE(r.maskOk) << "hit masks: " << r.maskDiff << " disagreements, "
+                        << r.maskDiffSilhouette << " on silhouettes";
+  EXPECT_TRUE(r.depthOk) << r.depthOver << " pixels over the depth bound";
+  EXPECT_TRUE(r.normalOk) << r.normalOver << " pixels over the normal bound";
+  EXPECT_EQ(r.nonFinite, 0);
+  RecordProperty("mask_diff", std::to_string(r.maskDiff));
+  RecordProperty("depth_over", std::to_string(r.depthOver));
+  RecordProperty("normal_over", std::to_string(r.normalOver));
+  RecordProperty("color_over", std::to_string(r.colorOver));
+}
+
+// Reported, not gated: how far each fast path is from the double-precision reference.
+TEST_P(GpuVsCpu, AgainstReferenceReported) {
+  Model m = loadModel(GetParam(), 32);
+  ASSERT_FALSE(m.program.code.empty());
+  Frame ref = renderCpu(m, true);
+  Frame cpu = renderCpu(m, false);
+  CompareThresholds t;
+  CompareResult rc = compareFrames(cpu, ref, t);
+  std::printf("[%s] CPU vs reference 32x32:\n%s", GetParam(), formatReport(rc, t).c_str());
+  RecordProperty("cpu_vs_ref_depth_max", std::to_string(rc.depth.value));
+  Frame gpu;
+  std::string why;
+  if (renderGpu(m, gpu, why)) {
+    CompareResult rg = compareFrames(gpu, ref, t);
+    std::printf("[%s] GPU vs reference 32x32:\n%s", GetParam(), formatReport(rg, t).c_str());
+    RecordProperty("gpu_vs_ref_depth_max", std::to_string(rg.depth.value));
+  }
+  EXPECT_EQ(ref.pixels(), cpu.pixels());
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, GpuVsCpu,
+                         testing::Values("cup", "metamorphosis", "fractal", "noise_csg", "shikki"),
+                         [](const testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
+
+}  // namespace
+}  // namespace frep::validation
