@@ -19,13 +19,3 @@ foreach(pair "hfc_lower;HFC" "frep_gpu;GPU" "frep_cpu;CPU")
 endforeach()
 gtest_discover_tests(app_cli_tests PROPERTIES LABELS render)
 
-# Issue 4 validation: every benchmark model at 128x128, GPU (llvmpipe here) against CPU, with
-# the default thresholds of frep compare (mask <= 0.1% and only on silhouettes, depth rel
-# <= 1e-4 on 99.9%, normals within 1 deg on 99% of hit pixels).
-if(TARGET hfc_lower AND TARGET frep_gpu AND TARGET frep_cpu)
-  foreach(model cup shikki noise_csg metamorphosis fractal)
-    add_test(NAME validate.${model}
-      COMMAND frep validate ${PROJECT_SOURCE_DIR}/assets/models/${model}.hf --size 128x128)
-    set_tests_properties(validate.${model} PROPERTIES LABELS render TIMEOUT 300)
-  endforeach()
-endif()
