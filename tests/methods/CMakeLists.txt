@@ -1,4 +1,12 @@
-# Unit tests of the ray methods (solvers, analytic recognition and hits).
+# Unit tests of the ray methods (solvers, analytic recognition and hits, interval bisection,
+# method choice on real models).
 add_executable(methods_tests solvers_test.cpp analytic_test.cpp interval_ray_test.cpp)
 target_link_libraries(methods_tests PRIVATE hfc_methods GTest::gtest_main)
 gtest_discover_tests(methods_tests PROPERTIES LABELS unit)
+
+if(TARGET hfc_lower AND TARGET hfc_eval)
+  add_executable(methods_model_tests analytic_models_test.cpp)
+  target_link_libraries(methods_model_tests PRIVATE hfc_methods hfc_lower hfc_eval GTest::gtest_main)
+  target_compile_definitions(methods_model_tests PRIVATE FREP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  gtest_discover_tests(methods_model_tests PROPERTIES LABELS unit)
+endif()
