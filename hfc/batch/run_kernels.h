@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -141,7 +142,7 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
 #define LOOP for (int i = 0; i < CH; i += W)
 // Threaded dispatch (GCC labels as values): every handler ends with its own indirect jump,
 // which the branch predictor learns per handler, and the End sentinel (key 0) stops.
-#define NEXT goto *tbl[code[++pc].key]
+#define NEXT goto *H[++pc]
 #define UNARY(OP, EXPR)                         \
   L_##OP##_0: {                                 \
     const float* A = PTR(in.a);                 \
@@ -215,8 +216,15 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
     tbl[0] = &&L_end;  // Const never reaches a tape: its key marks the end
     ready.store(true, std::memory_order_release);
   }
+  // Handler addresses resolved once per tape and chunk size: one load less per dispatch.
+  std::vector<const void*>& hv = t.handlers[std::countr_zero(static_cast<unsigned>(CH)) & 7];
+  if (hv.size() != t.code.size()) {
+    hv.resize(t.code.size());
+    for (size_t i = 0; i < t.code.size(); ++i) hv[i] = tbl[t.code[i].key];
+  }
+  const void* const* H = hv.data();
   int pc = 0;
-  goto *tbl[code[0].key];
+  goto *H[0];
   {
 #define in (code[pc])
     HFB_UNARY_OPS(UNARY)

@@ -85,6 +85,9 @@ struct Tape {
   int maxDepth = 0;                // deepest If/Loop nesting
   int opCount = 0;                 // arithmetic instructions (for lane-op figures)
   bool hasControl = false;
+  // Interpreter handler address of every instruction, per chunk-size instantiation (filled
+  // by the interpreter on first use; a tape belongs to one evaluator, hence one thread).
+  mutable std::vector<const void*> handlers[8];
 };
 
 // Program -> Lir. Mode Value: outputs = {result}; Attrs: {result, s[1..K]};
