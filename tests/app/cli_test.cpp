@@ -24,8 +24,9 @@ struct CmdResult {
   std::string out;  // stdout and stderr together
 };
 
-CmdResult frep(const std::string& args) {
-  std::string cmd = std::string(FREP_BIN) + " " + args + " 2>&1";
+// Runs `envPrefix FREP_BIN args` through the shell.
+CmdResult frep(const std::string& args, const std::string& envPrefix = "") {
+  std::string cmd = envPrefix + FREP_BIN + " " + args + " 2>&1";
   CmdResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -228,6 +229,24 @@ TEST(Cli, CpuBackendRendersTheSphere) {
 #endif
 
 #if defined(FREP_TEST_HFC) && defined(FREP_TEST_GPU) && defined(FREP_TEST_CPU)
+// No EGL vendor library (glvnd finds none): the default backend warns and falls back to the
+// CPU; an explicit --backend gpu fails and writes nothing.
+TEST(Cli, GpuFailureFallsBackUnlessGpuWasExplicit) {
+  fs::path d = tempDir("fallback");
+  std::string env = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json ";
+  std::string args = "render " + q(kSphere) + " --context egl --size 16x16 -o ";
+  CmdResult r = frep(args + q(d / "auto.exr"), env);
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("GPU backend failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("falling back to the CPU backend"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("backend: cpu"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(d / "auto.exr"));
+  r = frep(args + q(d / "gpu.exr") + " --backend gpu", env);
+  EXPECT_EQ(r.rc, 1) << r.out;
+  EXPECT_NE(r.out.find("frep: error: gpu backend:"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "gpu.exr"));
+}
+
 TEST(Cli, ValidateSphereGpuAgainstCpu) {
   CmdResult r = frep("validate " + q(kSphere) + " --size 64x64");
   EXPECT_EQ(r.rc, 0) << r.out;
