@@ -303,7 +303,9 @@ void Lowerer::gradOf(const Instr& in, int i) {
       break;
     }
     case Op::Square: chain(ar(LOp::Mul, C(2), A)); break;
-    case Op::Sqrt: chain(ar(LOp::Div, C(0.5), R)); break;
+    case Op::Sqrt:  // 0 at 0, as the GradientEvaluator
+      chain(ar(LOp::Select, ar(LOp::Gt, R, C(0)), ar(LOp::Div, C(0.5), R), C(0)));
+      break;
     case Op::Exp: chain(R); break;
     case Op::Log: chain(ar(LOp::Div, C(1), A)); break;
     case Op::Log10: chain(ar(LOp::Div, C(1 / std::log(10.0)), A)); break;
@@ -312,9 +314,9 @@ void Lowerer::gradOf(const Instr& in, int i) {
     case Op::Tan: chain(ar(LOp::Add, C(1), ar(LOp::Square, R))); break;
     case Op::Asin:
     case Op::Acos: {
-      Opnd t = ar(LOp::Div, C(in.op == Op::Asin ? 1 : -1),
-                  ar(LOp::Sqrt, ar(LOp::Sub, C(1), ar(LOp::Square, A))));
-      chain(t);
+      Opnd q = ar(LOp::Sub, C(1), ar(LOp::Square, A));
+      Opnd t = ar(LOp::Div, C(in.op == Op::Asin ? 1 : -1), ar(LOp::Sqrt, q));
+      chain(ar(LOp::Select, ar(LOp::Gt, q, C(0)), t, C(0)));
       break;
     }
     case Op::Atan: chain(ar(LOp::Div, C(1), ar(LOp::Add, C(1), ar(LOp::Square, A)))); break;

@@ -1,7 +1,8 @@
 // Agreement of the four evaluators on every conformance model that compiles
 // (${FREP_SHARED_DIR}/conformance/cases), at many random points and at the cases' own points:
-//   * batch (float) = point (double) within 1e-4 relative, unless the point value itself moves
-//     by as much when the inputs move by float rounding (cancellation, branch edges);
+//   * batch (float) = point (double) within 1e-4 relative, widened where float rounding of
+//     large intermediate terms cancels into a small result, or where the point value itself
+//     moves by as much when the inputs move by float rounding (branch edges);
 //   * the interval result over small boxes around a point contains the point value;
 //   * GradientEvaluator and batch evalGrad match central differences where f is smooth there.
 // Points where point mode reports a domain error or the loop cap are skipped.
@@ -29,14 +30,27 @@ namespace fs = std::filesystem;
 
 std::string casesDir() { return std::string(FREP_SHARED_DIR) + "/conformance/cases"; }
 
+// Conformance case names, then the project's own models as "models/NAME".
 std::vector<std::string> caseNames() {
   std::vector<std::string> names;
   std::error_code ec;
-  if (!fs::is_directory(casesDir(), ec)) return names;
-  for (const auto& e : fs::directory_iterator(casesDir(), ec))
-    if (e.path().extension() == ".hf") names.push_back(e.path().stem().string());
+  if (fs::is_directory(casesDir(), ec))
+    for (const auto& e : fs::directory_iterator(casesDir(), ec))
+      if (e.path().extension() == ".hf") names.push_back(e.path().stem().string());
   std::sort(names.begin(), names.end());
+  std::vector<std::string> models;
+  const std::string dir = std::string(FREP_SOURCE_DIR) + "/assets/models";
+  if (fs::is_directory(dir, ec))
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().extension() == ".hf") models.push_back("models/" + e.path().stem().string());
+  std::sort(models.begin(), models.end());
+  names.insert(names.end(), models.begin(), models.end());
   return names;
+}
+
+std::string modelPath(const std::string& name) {
+  if (name.rfind("models/", 0) == 0) return std::string(FREP_SOURCE_DIR) + "/assets/" + name + ".hf";
+  return casesDir() + "/" + name + ".hf";
 }
 
 // The case's own sample points (first three coordinates), if its .expect lists values.
@@ -56,13 +70,34 @@ std::vector<std::array<double, 3>> casePoints(const std::string& name) {
 struct Sample {
   double x[3];
   double value;
+  double magnitude = 0;  // largest |intermediate| (magnitudeProgram)
+  std::vector<double> attrs;
 };
+
+// The program with its result replaced by the largest |value| among its top-level arithmetic
+// values: the scale of the terms whose float rounding can cancel into the result.
+Program magnitudeProgram(const Program& p) {
+  Program m = p;
+  Builder b(m);
+  ValueId acc = b.constant(0);
+  int depth = 0;
+  for (size_t i = 0; i < p.code.size(); ++i) {
+    const Instr& in = p.code[i];
+    if (in.op == Op::If || in.op == Op::Loop) ++depth;
+    if (in.op == Op::EndIf || in.op == Op::EndLoop) --depth;
+    if (depth > 0 || !hasResult(in.op)) continue;
+    if (in.op >= Op::Lt && in.op <= Op::Not) continue;  // 0/1 conditions
+    acc = b.binary(Op::Max, acc, b.unary(Op::Abs, static_cast<ValueId>(i)));
+  }
+  m.result = acc;
+  return m;
+}
 
 class Agreement : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
     if (GetParam().empty()) GTEST_SKIP() << "no conformance cases at " << casesDir();
-    const std::string path = casesDir() + "/" + GetParam() + ".hf";
+    const std::string path = modelPath(GetParam());
     model_ = compileFile(path);
     if (!model_.ok) GTEST_SKIP() << GetParam() << " does not compile (a parse-error case)";
     // The case's points and random ones in boxes of several sizes around the origin.
@@ -74,12 +109,16 @@ class Agreement : public ::testing::TestWithParam<std::string> {
     }
     // Float coordinates, so batch and point see the same point.
     PointEvaluator pe(model_.program);
+    PointEvaluator pm(magnitudeProgram(model_.program));
     for (auto& p : pts) {
       Sample s;
       for (int k = 0; k < 3; ++k) s.x[k] = static_cast<float>(p[k]);
       PointResult r = pe.eval(s.x, params());
       if (r.status != EvalStatus::Ok || !std::isfinite(r.value)) continue;
       s.value = r.value;
+      s.attrs = r.attrs;
+      PointResult rm = pm.eval(s.x, params());
+      s.magnitude = rm.status == EvalStatus::Ok ? rm.value : 0.0;
       samples_.push_back(s);
     }
   }
@@ -119,14 +158,40 @@ TEST_P(Agreement, BatchEqualsPoint) {
   int bad = 0;
   for (int i = 0; i < n; ++i) {
     const Sample& s = samples_[i];
+    // Relative 1e-4, widened by cancellation: a few float ulps of the largest intermediate, and
+    // 50x the change of the double value under float-sized moves of the point.
     double err = std::fabs(out[i] - s.value);
-    if (err <= 1e-4 * std::max(1.0, std::fabs(s.value))) continue;
-    if (err <= 1e-4 * std::max(1.0, std::fabs(s.value)) + 50 * sensitivity(pe, s)) continue;
+    double tol = 1e-4 * std::max(1.0, std::fabs(s.value)) + 4e-7 * s.magnitude;
+    if (err <= tol) continue;
+    if (err <= tol + 50 * sensitivity(pe, s)) continue;
     if (bad++ < 5)
       ADD_FAILURE() << GetParam() << " at (" << s.x[0] << ", " << s.x[1] << ", " << s.x[2]
                     << "): batch " << out[i] << ", point " << s.value;
   }
   EXPECT_EQ(bad, 0) << GetParam() << ": " << bad << " of " << n << " points disagree";
+
+  // Attributes s[1..K] (evalWithAttrs) against the point evaluator's, same tolerance rule;
+  // and the value of the attribute tape equals the value-only tape's.
+  const int K = static_cast<int>(model_.program.attrSlots.size());
+  if (K == 0) return;
+  std::vector<std::vector<float>> attr(K, std::vector<float>(n));
+  std::vector<float*> ptrs;
+  for (auto& a : attr) ptrs.push_back(a.data());
+  std::vector<float> out2(n);
+  be.evalWithAttrs(xs.data(), ys.data(), zs.data(), out2.data(), ptrs.data(), n);
+  EXPECT_EQ(out, out2);
+  int badA = 0;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < K && k < static_cast<int>(samples_[i].attrs.size()); ++k) {
+      double want = samples_[i].attrs[k], err = std::fabs(attr[k][i] - want);
+      if (err <= 1e-4 * std::max(1.0, std::fabs(want))) continue;
+      if (std::isnan(want) && std::isnan(attr[k][i])) continue;
+      if (badA++ < 5)
+        ADD_FAILURE() << GetParam() << " s[" << k + 1 << "] at (" << samples_[i].x[0] << ", "
+                      << samples_[i].x[1] << ", " << samples_[i].x[2] << "): batch " << attr[k][i]
+                      << ", point " << want;
+    }
+  EXPECT_EQ(badA, 0);
 }
 
 TEST_P(Agreement, IntervalContainsPointValue) {
