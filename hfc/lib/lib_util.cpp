@@ -61,7 +61,7 @@ ValueId cPowNonNeg(Builder& b, ValueId u, ValueId e) {
 }
 
 ValueId notImplemented(Call& k) {
-  k.error("this hfLib function is not implemented by frep yet (docs/hflib.md lists it)");
+  k.error("this hfLib function is not implemented by frep yet (see hfc/lib/README.md)");
   return k.nan();
 }
 
