@@ -33,7 +33,7 @@ ValueId domainArg(Builder& b, Op op, ValueId v) {
   }
 }
 
-TEST(BatchOps, EveryArithmeticOpMatchesPointMode) {
+void arithmeticOps() {
   const Points pts = randomPoints(1001);
   for (int o = 0; o < opCount(); ++o) {
     Op op = static_cast<Op>(o);
@@ -81,7 +81,7 @@ TEST(BatchOps, EveryArithmeticOpMatchesPointMode) {
   }
 }
 
-TEST(BatchOps, PowerRules) {
+void powerRules() {
   const Points pts = randomPoints(777, 2.5f, 7);
   // Integral exponents (also within 1e-6 above an integer), negative ones, real ones with
   // negative bases (NaN, skipped), a tiny base, and a run-time exponent.
@@ -102,7 +102,7 @@ TEST(BatchOps, PowerRules) {
   check(q, "tiny^2 is 0", pts);
 }
 
-TEST(BatchOps, ParametersAndConstantsFold) {
+void parametersAndConstants() {
   const Points pts = randomPoints(300);
   Program p;
   p.aDim = 2;
@@ -123,7 +123,7 @@ TEST(BatchOps, ParametersAndConstantsFold) {
   EXPECT_NE(o1[1], o2[1]);
 }
 
-TEST(BatchOps, ZeroSetHintIsItsValue) {
+void zeroSetHint() {
   Program p;
   Builder b(p);
   ValueId v = b.sub(b.constant(1.0), b.sq(b.input(0)));
@@ -133,7 +133,7 @@ TEST(BatchOps, ZeroSetHintIsItsValue) {
 
 // Slots, arrays with run-time indices, if/else and loops in one program (the control tests
 // go further); here so that the coverage check below sees every memory and control op.
-TEST(BatchOps, MemoryAndControlOps) {
+void memoryAndControl() {
   Program p;
   Builder b(p);
   int arr = b.newArray("arr", 3);
@@ -155,7 +155,21 @@ TEST(BatchOps, MemoryAndControlOps) {
   check(p, "memory and control", randomPoints(513));
 }
 
+TEST(BatchOps, EveryArithmeticOpMatchesPointMode) { arithmeticOps(); }
+TEST(BatchOps, PowerRules) { powerRules(); }
+TEST(BatchOps, ParametersAndConstantsFold) { parametersAndConstants(); }
+TEST(BatchOps, ZeroSetHintIsItsValue) { zeroSetHint(); }
+TEST(BatchOps, MemoryAndControlOps) { memoryAndControl(); }
+
+// Runs every program above again (ctest runs each test in its own process) and checks that
+// together they used every row of the op table.
 TEST(BatchOps, EveryOpOfTheTableWasExercised) {
+  covered().clear();
+  arithmeticOps();
+  powerRules();
+  parametersAndConstants();
+  zeroSetHint();
+  memoryAndControl();
   for (int o = 0; o < opCount(); ++o)
     EXPECT_TRUE(covered().count(o)) << "no batch test uses op " << opInfo(static_cast<Op>(o)).name;
 }
