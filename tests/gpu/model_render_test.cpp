@@ -167,3 +167,29 @@ TEST(GpuMethods, AnalyticRefusedForNoise) {
 
 }  // namespace
 }  // namespace frep::gpu
+
+namespace frep::gpu {
+namespace {
+
+TEST(GpuContexts, EglAndOsmesaGiveTheSameImageOfAModel) {
+  std::string path = modelPath("cup");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not written yet";
+  hfc::CompiledModel cm = hfc::compileFile(path);
+  ASSERT_TRUE(cm.ok);
+  Scene s = sceneFor(path);
+  s.width = s.height = 32;
+  Frame f[2];
+  const char* names[2] = {"egl", "osmesa"};
+  for (int k = 0; k < 2; ++k) {
+    GpuOptions o;
+    o.context = names[k];
+    RenderInfo info;
+    f[k] = makeGpuRenderer(cm.program, path, o)->render(s, info);
+    EXPECT_NE(info.device.find(names[k]), std::string::npos) << info.device;
+  }
+  EXPECT_EQ(f[0].hit, f[1].hit);
+  for (size_t i = 0; i < f[0].color.size(); ++i) ASSERT_NEAR(f[0].color[i], f[1].color[i], 1e-5f) << i;
+}
+
+}  // namespace
+}  // namespace frep::gpu
