@@ -86,9 +86,46 @@ void ApproxKernel::intersect(RayBatch& rays) {
   }
   signSearch(rays, lanes);
   for (int i = 0; i < rays.n; ++i) stats_.searchSteps += rays.steps[i];
+  if (rays.anyHit) {
+    for (int i = 0; i < rays.n; ++i) {
+      if (lanes[i].state == LaneState::Bracketed) rays.hit[i] = true, rays.t[i] = lanes[i].b;
+      if (lanes[i].state == LaneState::HitAtStart) rays.hit[i] = true, rays.t[i] = rays.t0[i];
+    }
+    return;
+  }
   refine(rays, lanes);
   if (method_.normals == NormalMode::CentralDifference) centralNormals(rays);
 }
+
+namespace {
+
+// The sign-search points of one lane: p_j = o + t_j d, t_j = min(t0 + (k0 + j) step, t1).
+// Cloned per ISA (the renderer itself is built for the baseline): this loop and the scan
+// below are most of the bookkeeping per evaluated point.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void stepPoints(
+    float t0, float t1, float step, int k0, int c, float ox, float oy, float oz, float dx,
+    float dy, float dz, float* __restrict px, float* __restrict py, float* __restrict pz) {
+  for (int j = 0; j < c; ++j) {
+    const float t = std::min(t0 + static_cast<float>(k0 + j) * step, t1);
+    px[j] = ox + t * dx;
+    py[j] = oy + t * dy;
+    pz[j] = oz + t * dz;
+  }
+}
+
+// Index of the first f[j] >= 0 (NaN counts as outside), or c.
+__attribute__((target_clones("avx512f", "avx2", "default"))) int firstInside(const float* f,
+                                                                            int c) {
+  for (int b = 0; b < c; b += 16) {
+    const int e = std::min(16, c - b);
+    unsigned mask = 0;
+    for (int j = 0; j < e; ++j) mask |= static_cast<unsigned>(f[b + j] >= 0.0f) << j;
+    if (mask) return b + __builtin_ctz(mask);
+  }
+  return c;
+}
+
+}  // namespace
 
 // Step 1 and 2 of the approximate method: f at t0, then t0 + k*step (clamped to t1) until
 // f >= 0, t1 or maxSteps. t_k = min(t0 + k*step, t1) for every k, k = 0 included (t0 <= t1).
@@ -129,18 +166,8 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
       const int i = active[a];
       const int k0 = lanes[i].k + 1;
       const int c = count[a];
-      const float t0 = rays.t0[i], t1 = rays.t1[i];
-      const float ox = rays.ox[i], oy = rays.oy[i], oz = rays.oz[i];
-      const float dx = rays.dx[i], dy = rays.dy[i], dz = rays.dz[i];
-      float* px = &px_[m];
-      float* py = &py_[m];
-      float* pz = &pz_[m];
-      for (int j = 0; j < c; ++j) {
-        const float t = std::min(t0 + static_cast<float>(k0 + j) * step, t1);
-        px[j] = ox + t * dx;
-        py[j] = oy + t * dy;
-        pz[j] = oz + t * dz;
-      }
+      stepPoints(rays.t0[i], rays.t1[i], step, k0, c, rays.ox[i], rays.oy[i], rays.oz[i],
+                 rays.dx[i], rays.dy[i], rays.dz[i], &px_[m], &py_[m], &pz_[m]);
       start[a] = m;
       m += c;
     }
@@ -155,8 +182,7 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
         active[still++] = i;
         continue;
       }
-      int j = 0;
-      while (j < c && !(f[j] >= 0.0f)) ++j;
+      const int j = firstInside(f, c);
       auto tAt = [&](int k) { return std::min(rays.t0[i] + static_cast<float>(k) * step, rays.t1[i]); };
       if (j < c) {
         const int k = k0 + j;

@@ -19,6 +19,9 @@ struct RayBatch {
   float ox[kMaxLanes], oy[kMaxLanes], oz[kMaxLanes];
   float dx[kMaxLanes], dy[kMaxLanes], dz[kMaxLanes];
   float t0[kMaxLanes], t1[kMaxLanes];
+  // Occlusion only (shadow rays): whether there is an entry, not where. The kernel may skip
+  // the refinement; t is then only somewhere in the entry's bracket.
+  bool anyHit = false;
   // Outputs: hit flag, ray parameter of the hit, unit outward normal, sign-search steps.
   bool hit[kMaxLanes];
   float t[kMaxLanes];

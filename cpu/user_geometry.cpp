@@ -79,6 +79,7 @@ void occludedFunc(const RTCOccludedFunctionNArguments* args) {
   RayBatch rays;
   int lane[kMaxLanes];
   if (gatherLanes(args->valid, args->ray, N, *box, rays, lane, tc) == 0) return;
+  rays.anyHit = true;
   tc->kernel->intersect(rays);
   for (int j = 0; j < rays.n; ++j)
     if (rays.hit[j]) RTCRayN_tfar(args->ray, N, static_cast<unsigned>(lane[j])) = -INFINITY;
