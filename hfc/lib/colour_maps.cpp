@@ -1,7 +1,7 @@
 // hfLib colour maps and colour-space helpers: hfA_LookUpTable and hfA_SmoothLookUpTable
 // (first interval map[i] <= t < map[i+1] wins, as the C loop's break), hfA_CheckerBoard,
-// hfA_RGBToHSV and hfA_HSVToRGB (the hue wrap loops as IR loops). hfA_Spline, hfA_Circles
-// and hfA_Crackles are not expanded yet (a compile error naming the function).
+// hfA_RGBToHSV and hfA_HSVToRGB (the hue wrap loops as IR loops), hfA_Spline (Catmull-Rom).
+// hfA_Circles and hfA_Crackles are not expanded yet (a compile error naming the function).
 #include "hfc/lib/lib_util.h"
 
 namespace hfc::lib {
@@ -108,7 +108,35 @@ HF_LIB_FN(hsvToRgb, "hfA_HSVToRGB") {
 
 HF_LIB_FN(circles, "hfA_Circles") { return notImplemented(k); }
 HF_LIB_FN(crackles, "hfA_Crackles") { return notImplemented(k); }
-HF_LIB_FN(spline, "hfA_Spline") { return notImplemented(k); }
+// Catmull-Rom spline through colour knots: hfA_Spline(s, knots, x, xmin, xmax); N = size(s),
+// knots hold size(knots)/N colours; the span is a run-time index (range-checked loads).
+HF_LIB_FN(spline, "hfA_Spline") {
+  static const double kCR[4][4] = {{-0.5, 1.5, -1.5, 0.5}, {1.0, -2.5, 2.0, -0.5}, {-0.5, 0.0, 0.5, 0.0}, {0.0, 1.0, 0.0, 0.0}};
+  int n = k.size(0), count = n > 0 ? k.size(1) / n : 0, nspans = count - 3;
+  ValueId t = b.div(b.sub(k.real(2), k.real(3)), b.sub(k.real(4), k.real(3)));
+  ValueId below = lt(b, t, b.constant(0.0)), above = gt(b, t, b.constant(1.0));
+  ValueId mid = b.unary(Op::Not, lor(b, below, above));
+  ValueId xs = b.mul(t, b.constant(nspans));
+  ValueId span = b.unary(Op::Trunc, xs);
+  span = b.select(ge(b, span, b.constant(nspans)), b.constant(nspans - 3), span);
+  ValueId u = b.sub(xs, span);
+  ValueId safeSpan = b.select(mid, span, b.constant(0.0));  // loads stay in range off the middle branch
+  for (int i = 0; i < n; ++i) {
+    ValueId knot[4];
+    for (int j = 0; j < 4; ++j)
+      knot[j] = k.elemAt(1, b.add(b.mul(b.add(safeSpan, b.constant(j)), b.constant(n)), b.constant(i)));
+    ValueId c[4];
+    for (int r = 0; r < 4; ++r) {
+      ValueId sum = b.mul(b.constant(kCR[r][0]), knot[0]);
+      for (int j = 1; j < 4; ++j) sum = b.add(sum, b.mul(b.constant(kCR[r][j]), knot[j]));
+      c[r] = sum;  // c3, c2, c1, c0
+    }
+    ValueId v = b.add(b.mul(b.add(b.mul(b.add(b.mul(c[0], u), c[1]), u), c[2]), u), c[3]);
+    ValueId first = k.elem(1, i), last = k.elem(1, (count - 1) * n + i);
+    k.setElem(0, i, b.select(below, first, b.select(above, last, v)));
+  }
+  return k.c(1.0);
+}
 
 }  // namespace
 

@@ -106,3 +106,50 @@ TEST(LibColourMaps, RgbHsv) {
 
 }  // namespace
 }  // namespace hfc::test
+
+namespace hfc::test {
+namespace {
+
+V splineRef(const V& knot, int n, double x, double xmin, double xmax) {
+  static const double cr[4][4] = {{-0.5, 1.5, -1.5, 0.5}, {1.0, -2.5, 2.0, -0.5}, {-0.5, 0.0, 0.5, 0.0}, {0.0, 1.0, 0.0, 0.0}};
+  int size = static_cast<int>(knot.size()) / n;
+  V s(n);
+  x = (x - xmin) / (xmax - xmin);
+  if (x < 0) {
+    for (int i = 0; i < n; ++i) s[i] = knot[i];
+  } else if (x > 1) {
+    for (int i = 0; i < n; ++i) s[i] = knot[(size - 1) * n + i];
+  } else {
+    int nspans = size - 3;
+    x *= nspans;
+    int span = static_cast<int>(x);
+    if (span >= nspans) span = nspans - 3;
+    x -= span;
+    for (int i = 0; i < n; ++i) {
+      double c[4];
+      for (int r = 0; r < 4; ++r) {
+        c[r] = 0;
+        for (int j = 0; j < 4; ++j) c[r] += cr[r][j] * knot[(span + j) * n + i];
+      }
+      s[i] = ((c[0] * x + c[1]) * x + c[2]) * x + c[3];
+    }
+  }
+  return s;
+}
+
+TEST(LibColourMaps, CatmullRomSpline) {
+  Rng r;
+  for (int it = 0; it < 200; ++it) {
+    V knots = r.vec(3 * 7, 0, 1);
+    double x = r.uni(-0.5, 2.5);
+    LibCall k(3, 3);
+    k.s().array(knots, "knots").real(x).real(0).real(2);
+    PointResult res = evalAt(k.build("hfa_spline"), {0, 0, 0});
+    ASSERT_EQ(res.status, EvalStatus::Ok) << res.error;
+    V want = splineRef(knots, 3, x, 0, 2);
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(near(res.attrs[i], want[i])) << x;
+  }
+}
+
+}  // namespace
+}  // namespace hfc::test
