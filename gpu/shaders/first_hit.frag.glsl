@@ -37,8 +37,10 @@ void main() {
   float steps = 0.0;
   if (clipToBox(o, d, t0, t1) && firstHit(o, d, t0, t1, t, steps)) {
     vec3 p = o + t * d;
+    vec3 n = surfaceNormal(p);
+    if (!(dot(n, n) > 0.5)) n = -d;  // no usable gradient (zero, NaN): face the ray, as the CPU
     o_hit = vec4(p, t);
-    o_normal = vec4(surfaceNormal(p), steps);
+    o_normal = vec4(n, steps);
   } else {
     o_hit = vec4(0.0, 0.0, 0.0, -1.0);
     o_normal = vec4(0.0, 0.0, 0.0, steps);
