@@ -2,7 +2,7 @@
 // hfConvMesh.c): each triangle is reordered so that its longest edge is a1-a2 (the C code's
 // two rotations, as Selects), split at the foot b of the height from a3, and integrated in
 // closed form with atan. hfConvMesh reads its vertices through 1-based (int) indices, as a
-// run-time indexed load. hfConvArc is not expanded yet (a compile error naming it).
+// run-time indexed load. hfConvArc: the closed-form arc (see below).
 #include "hfc/lib/lib_util.h"
 
 namespace hfc::lib {
@@ -122,7 +122,120 @@ HF_LIB_FN(convMesh, "hfConvMesh") {
   return b.sub(f, k.real(4));
 }
 
-HF_LIB_FN(convArc, "hfConvArc") { return notImplemented(k); }
+// ---- hfConvArc (hfConvArc.c): closed-form Cauchy arc, PI = 3.141592 as in the C code.
+constexpr double kArcPi = 3.141592;
+constexpr double kRd = kArcPi / 180.0;
+
+struct Rot {
+  ValueId m[3][3];
+};
+// The C code's rotation matrix about the unit axis (i, j, k) with c = cos, s = sin.
+Rot rotation(Builder& b, ValueId i, ValueId j, ValueId kk, ValueId c, ValueId s) {
+  ValueId oc = b.sub(b.constant(1.0), c);
+  ValueId ii = b.mul(i, i), jj = b.mul(j, j), kq = b.mul(kk, kk);
+  ValueId ij = b.mul(i, j), jk = b.mul(j, kk), ki = b.mul(kk, i);
+  ValueId is = b.mul(i, s), js = b.mul(j, s), ks = b.mul(kk, s);
+  Rot r;
+  r.m[0][0] = b.add(c, b.mul(ii, oc));
+  r.m[0][1] = b.add(b.neg(ks), b.mul(ij, oc));
+  r.m[0][2] = b.add(js, b.mul(ki, oc));
+  r.m[1][0] = b.add(ks, b.mul(ij, oc));
+  r.m[1][1] = b.add(c, b.mul(jj, oc));
+  r.m[1][2] = b.add(b.neg(is), b.mul(jk, oc));
+  r.m[2][0] = b.add(b.neg(js), b.mul(ki, oc));
+  r.m[2][1] = b.add(is, b.mul(jk, oc));
+  r.m[2][2] = b.add(c, b.mul(kq, oc));
+  return r;
+}
+Vec apply(Builder& b, const Rot& r, const Vec& v) {
+  Vec o;
+  for (int a = 0; a < 3; ++a)
+    o.v[a] = b.add(b.add(b.mul(r.m[a][0], v.v[0]), b.mul(r.m[a][1], v.v[1])), b.mul(r.m[a][2], v.v[2]));
+  return o;
+}
+// 0.5 log((1+v)/(1-v)), guarded to 0 where `use` is false.
+ValueId atanhG(Builder& b, ValueId v, ValueId use) {
+  ValueId one = b.constant(1.0);
+  ValueId ratio = b.div(b.add(one, v), guardDen(b, use, b.sub(one, v)));
+  return b.mul(b.constant(0.5), b.unary(Op::Log, b.select(use, ratio, one)));
+}
+// One arc term f1 + f2 for the rotated point q, radius r, width S, arc angle th (radians).
+ValueId arcTerm(Builder& b, const Vec& q, ValueId r, ValueId S, ValueId th) {
+  ValueId one = b.constant(1.0), two = b.constant(2.0);
+  ValueId S2 = b.mul(S, S), r2 = b.mul(r, r);
+  ValueId a = b.mul(b.mul(b.mul(two, r), S), S);
+  ValueId d2 = sumSq3(b, q.v[0], q.v[1], q.v[2]);
+  ValueId bb = b.add(b.add(one, b.mul(r2, S2)), b.mul(S2, d2));
+  ValueId u = b.add(one, b.mul(S2, d2));
+  ValueId p2 = b.sub(b.add(b.neg(b.mul(b.mul(r2, r2), b.mul(S2, S2))),
+                           b.mul(b.mul(b.mul(two, r2), S2), b.sub(b.mul(S2, b.sub(d2, b.mul(two, b.sq(q.v[2])))), one))),
+                     b.sq(u));
+  ValueId neg = lt(b, p2, b.constant(0.0));
+  ValueId p1 = b.unary(Op::Sqrt, b.unary(Op::Abs, p2));
+  ValueId p3 = b.mul(p1, p2);
+  ValueId x = q.v[0], y = q.v[1];
+  ValueId sn = b.unary(Op::Sin, th), cs = b.unary(Op::Cos, th);
+  ValueId f1 = b.add(b.div(b.mul(bb, y), b.mul(b.mul(x, p2), b.sub(b.mul(a, x), bb))),
+                     b.div(b.sub(b.mul(b.mul(a, b.add(b.sq(x), b.sq(y))), sn), b.mul(bb, y)),
+                           b.mul(b.mul(x, p2), b.sub(b.mul(a, b.add(b.mul(x, cs), b.mul(y, sn))), bb))));
+  // tan(th/2) as sin * exp(-log cos): th/2 <= 1.570796 here, where cos > 0 but below EPS,
+  // which the strict Tan would reject (the C code's tan is finite there).
+  ValueId h = b.div(th, two), ch = b.unary(Op::Cos, h);
+  ValueId cpos = gt(b, ch, b.constant(0.0));
+  ValueId th2 = b.select(cpos, b.mul(b.unary(Op::Sin, h), b.unary(Op::Exp, b.neg(b.unary(Op::Log, guardDen(b, cpos, ch))))),
+                         b.unary(Op::Tan, b.select(cpos, b.constant(0.0), h)));
+  ValueId w = b.mul(b.add(b.mul(a, x), bb), th2);
+  ValueId ay = b.mul(a, y);
+  ValueId fa = b.add(b.unary(Op::Atan, b.div(b.neg(ay), p1)), b.unary(Op::Atan, b.div(b.sub(ay, w), p1)));
+  ValueId pos = b.unary(Op::Not, neg);
+  ValueId fh = b.add(atanhG(b, b.div(ay, p1), pos), atanhG(b, b.div(b.sub(w, ay), p1), pos));
+  ValueId f2 = b.div(b.mul(b.mul(two, bb), b.select(neg, fa, fh)), p3);
+  return b.add(f1, f2);
+}
+
+// hfConvArc(x, center[3N], radius[N], theta[N], axis[3N], angle[N], S[N], T); N = size(S).
+// Mutates its arrays as the C code does: angle[n] += EPS, theta[n] clamped to 360 and then
+// to 180 when larger (the part beyond 180 degrees is added as a second half-arc rotated by
+// -PI, inside an If region so that it is evaluated only when present).
+HF_LIB_FN(convArc, "hfConvArc") {
+  if (!k.x3()) return k.sentinel();
+  Vec x = vertexAt(k, 0, 0);
+  int n = k.size(6);
+  int fSlot = b.newSlot("hfconvarc.f");
+  b.store(fSlot, b.constant(0.0));
+  for (int m = 0; m < n; ++m) {
+    Vec cen = vertexAt(k, 1, 3 * m), d;
+    for (int i = 0; i < 3; ++i) d.v[i] = b.sub(x.v[i], cen.v[i]);
+    ValueId r = k.elem(2, m), S = k.elem(6, m);
+    ValueId ang = b.add(k.elem(5, m), b.constant(kEps));
+    k.setElem(5, m, ang);
+    ValueId ax[3];
+    for (int i = 0; i < 3; ++i) ax[i] = b.add(k.elem(4, 3 * m + i), b.constant(kEps));
+    ValueId len = b.unary(Op::Sqrt, sumSq3(b, ax[0], ax[1], ax[2]));
+    len = b.select(lt(b, len, b.constant(kEps)), b.constant(kEps), len);
+    for (int i = 0; i < 3; ++i) ax[i] = b.div(ax[i], len);
+    ValueId rad = b.mul(b.constant(kRd), b.neg(ang));
+    Rot rot = rotation(b, ax[0], ax[1], ax[2], b.unary(Op::Cos, rad), b.unary(Op::Sin, rad));
+    ValueId th = k.elem(3, m);
+    th = b.select(gt(b, th, b.constant(360.0)), b.constant(360.0), th);
+    ValueId over = gt(b, th, b.constant(180.0));
+    b.beginIf(over);
+    {
+      ValueId overTh = b.mul(b.sub(th, b.constant(180.0)), b.constant(kRd));
+      Vec t = apply(b, rot, d);
+      Rot pi = rotation(b, b.constant(0.0), b.constant(0.0), b.constant(1.0), b.constant(std::cos(kRd * -180.0)),
+                        b.constant(std::sin(kRd * -180.0)));
+      Vec o = apply(b, pi, t);
+      b.store(fSlot, b.add(b.load(fSlot), arcTerm(b, o, r, S, overTh)));
+    }
+    b.endIf();
+    th = b.select(over, b.constant(180.0), th);
+    k.setElem(3, m, th);
+    Vec q = apply(b, rot, d);
+    b.store(fSlot, b.add(b.load(fSlot), arcTerm(b, q, r, S, b.mul(th, b.constant(kRd)))));
+  }
+  return b.sub(b.load(fSlot), k.real(7));
+}
 
 }  // namespace
 
