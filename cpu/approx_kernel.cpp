@@ -94,7 +94,6 @@ void ApproxKernel::intersect(RayBatch& rays) {
     return;
   }
   refine(rays, lanes);
-  if (method_.normals == NormalMode::CentralDifference) centralNormals(rays);
 }
 
 namespace {
@@ -212,34 +211,87 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
   }
 }
 
-// Step 3 (safeguarded Newton on the bracket) and step 4 (gradient normal). Every lane that
-// hit gets one evaluation of f and grad f at its current t per iteration, batched.
+// The lanes that hit, refined now (intersect without deferRefine) or handed back with
+// their brackets.
 void ApproxKernel::refine(RayBatch& rays, Lane* lanes) {
-  const float tol = method_.tolerance;
-  int idx[kMaxLanes], iters[kMaxLanes];
-  float t[kMaxLanes], g[kMaxLanes], gxs[kMaxLanes], gys[kMaxLanes], gzs[kMaxLanes];
-  int n = 0;
+  int idx[kMaxLanes], n = 0;
+  float a[kMaxLanes], fa[kMaxLanes], b[kMaxLanes], fb[kMaxLanes];
   for (int i = 0; i < rays.n; ++i) {
     const Lane& L = lanes[i];
     if (L.state == LaneState::Bracketed) {
-      t[n] = L.b;
-      float q = std::ceil(std::log2((L.b - L.a) / tol));
-      iters[n] = q >= 1.0f ? static_cast<int>(std::min(q, 50.0f)) : 1;
+      a[n] = L.a, fa[n] = L.fa, b[n] = L.b, fb[n] = L.fb;
     } else if (L.state == LaneState::HitAtStart) {
-      t[n] = rays.t0[i];
-      iters[n] = 0;
+      a[n] = b[n] = rays.t0[i], fa[n] = fb[n] = 0.0f;
     } else {
       continue;
     }
     idx[n++] = i;
   }
-  if (n == 0) return;
+  if (rays.deferRefine) {
+    for (int q = 0; q < n; ++q) {
+      const int i = idx[q];
+      rays.hit[i] = true;
+      rays.t[i] = b[q];
+      rays.a[i] = a[q], rays.fa[i] = fa[q], rays.fb[i] = fb[q];
+    }
+    return;
+  }
+  float ox[kMaxLanes], oy[kMaxLanes], oz[kMaxLanes], dx[kMaxLanes], dy[kMaxLanes], dz[kMaxLanes];
+  float t[kMaxLanes], nx[kMaxLanes], ny[kMaxLanes], nz[kMaxLanes];
+  for (int q = 0; q < n; ++q) {
+    const int i = idx[q];
+    ox[q] = rays.ox[i], oy[q] = rays.oy[i], oz[q] = rays.oz[i];
+    dx[q] = rays.dx[i], dy[q] = rays.dy[i], dz[q] = rays.dz[i];
+  }
+  EntrySet e{n, ox, oy, oz, dx, dy, dz, a, fa, b, fb, t, nx, ny, nz};
+  refineEntries(e);
+  for (int q = 0; q < n; ++q) {
+    const int i = idx[q];
+    rays.hit[i] = true;
+    rays.t[i] = t[q];
+    rays.nx[i] = nx[q], rays.ny[i] = ny[q], rays.nz[i] = nz[q];
+  }
+}
+
+void ApproxKernel::refineEntries(EntrySet& e) {
+  for (int base = 0; base < e.n; base += kCapacity) {
+    const int n = std::min(kCapacity, e.n - base);
+    refineSlice(e, base, n);
+    if (method_.normals == NormalMode::CentralDifference) centralNormals(e, base, n);
+  }
+}
+
+// Step 3 (safeguarded Newton on the bracket) and step 4 (gradient normal) for entries
+// [base, base + n): every entry still iterating gets one evaluation of f and grad f at its
+// current t per iteration, all in one evaluator call.
+void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
+  const float tol = method_.tolerance;
+  if (static_cast<int>(iters_.size()) < n) {
+    for (auto* v : {&iters_, &live_}) v->resize(n);
+    for (auto* v : {&g_, &egx_, &egy_, &egz_}) v->resize(n);
+  }
+  int* iters = iters_.data();
+  int* live = live_.data();
+  float *g = g_.data(), *gxs = egx_.data(), *gys = egy_.data(), *gzs = egz_.data();
+  float* t = e.t + base;
+  const float *ox = e.ox + base, *oy = e.oy + base, *oz = e.oz + base;
+  const float *dx = e.dx + base, *dy = e.dy + base, *dz = e.dz + base;
+  float *A = e.a + base, *FA = e.fa + base, *B = e.b + base, *FB = e.fb + base;
+  for (int q = 0; q < n; ++q) {
+    t[q] = B[q];
+    if (A[q] == B[q]) {
+      iters[q] = 0;  // hit at t0
+    } else {
+      float r = std::ceil(std::log2((B[q] - A[q]) / tol));
+      iters[q] = r >= 1.0f ? static_cast<int>(std::min(r, 50.0f)) : 1;
+    }
+  }
   auto evalAt = [&](const int* which, int m) {
     for (int j = 0; j < m; ++j) {
-      const int q = which[j], i = idx[q];
-      px_[j] = rays.ox[i] + t[q] * rays.dx[i];
-      py_[j] = rays.oy[i] + t[q] * rays.dy[i];
-      pz_[j] = rays.oz[i] + t[q] * rays.dz[i];
+      const int q = which[j];
+      px_[j] = ox[q] + t[q] * dx[q];
+      py_[j] = oy[q] + t[q] * dy[q];
+      pz_[j] = oz[q] + t[q] * dz[q];
     }
     evalGrad(m);
     for (int j = 0; j < m; ++j) {
@@ -247,7 +299,6 @@ void ApproxKernel::refine(RayBatch& rays, Lane* lanes) {
       g[q] = f_[j], gxs[q] = gx_[j], gys[q] = gy_[j], gzs[q] = gz_[j];
     }
   };
-  int live[kMaxLanes];
   for (int q = 0; q < n; ++q) live[q] = q;
   evalAt(live, n);
   int nLive = 0;
@@ -255,13 +306,12 @@ void ApproxKernel::refine(RayBatch& rays, Lane* lanes) {
     if (iters[q] > 0) live[nLive++] = q;
   for (int it = 0; nLive > 0; ++it) {
     for (int j = 0; j < nLive; ++j) {
-      const int q = live[j], i = idx[q];
-      const Lane& L = lanes[i];
-      const float gp = gxs[q] * rays.dx[i] + gys[q] * rays.dy[i] + gzs[q] * rays.dz[i];
+      const int q = live[j];
+      const float gp = gxs[q] * dx[q] + gys[q] * dy[q] + gzs[q] * dz[q];
       float c = t[q] - g[q] / gp;
-      if (gp == 0.0f || !(c > L.a && c < L.b)) {
-        c = L.a - L.fa * (L.b - L.a) / (L.fb - L.fa);
-        if (!(c > L.a && c < L.b)) c = 0.5f * (L.a + L.b);
+      if (gp == 0.0f || !(c > A[q] && c < B[q])) {
+        c = A[q] - FA[q] * (B[q] - A[q]) / (FB[q] - FA[q]);
+        if (!(c > A[q] && c < B[q])) c = 0.5f * (A[q] + B[q]);
       }
       t[q] = c;
     }
@@ -269,53 +319,50 @@ void ApproxKernel::refine(RayBatch& rays, Lane* lanes) {
     int still = 0;
     for (int j = 0; j < nLive; ++j) {
       const int q = live[j];
-      Lane& L = lanes[idx[q]];
       if (g[q] >= 0.0f)
-        L.b = t[q], L.fb = g[q];
+        B[q] = t[q], FB[q] = g[q];
       else
-        L.a = t[q], L.fa = g[q];
-      if (it + 1 < iters[q] && !(L.b - L.a < tol)) live[still++] = q;
+        A[q] = t[q], FA[q] = g[q];
+      if (it + 1 < iters[q] && !(B[q] - A[q] < tol)) live[still++] = q;
     }
     nLive = still;
   }
   for (int q = 0; q < n; ++q) {
-    const int i = idx[q];
-    rays.hit[i] = true;
-    rays.t[i] = t[q];
     Vec3 nrm = normalize(Vec3{-gxs[q], -gys[q], -gzs[q]});
     if (!std::isfinite(nrm[0] + nrm[1] + nrm[2]) || dot(nrm, nrm) == 0.0f)
-      nrm = {-rays.dx[i], -rays.dy[i], -rays.dz[i]};  // no gradient: face the ray
-    rays.nx[i] = nrm[0], rays.ny[i] = nrm[1], rays.nz[i] = nrm[2];
+      nrm = {-dx[q], -dy[q], -dz[q]};  // no gradient: face the ray
+    e.nx[base + q] = nrm[0], e.ny[base + q] = nrm[1], e.nz[base + q] = nrm[2];
   }
 }
 
 // The `normals = central` option: central differences with h = 1e-3 per axis.
-void ApproxKernel::centralNormals(RayBatch& rays) {
-  int idx[kMaxLanes], n = 0;
-  for (int i = 0; i < rays.n; ++i) {
-    if (!rays.hit[i]) continue;
-    const float x = rays.ox[i] + rays.t[i] * rays.dx[i];
-    const float y = rays.oy[i] + rays.t[i] * rays.dy[i];
-    const float z = rays.oz[i] + rays.t[i] * rays.dz[i];
-    for (int k = 0; k < 6; ++k) {
-      const float h = (k & 1) ? -kCentralH : kCentralH;
-      px_[6 * n + k] = x + (k / 2 == 0 ? h : 0.0f);
-      py_[6 * n + k] = y + (k / 2 == 1 ? h : 0.0f);
-      pz_[6 * n + k] = z + (k / 2 == 2 ? h : 0.0f);
+void ApproxKernel::centralNormals(EntrySet& e, int base, int n) {
+  const int per = kCapacity / 6;
+  for (int s0 = base; s0 < base + n; s0 += per) {
+    const int m = std::min(per, base + n - s0);
+    for (int q = 0; q < m; ++q) {
+      const int i = s0 + q;
+      const float x = e.ox[i] + e.t[i] * e.dx[i];
+      const float y = e.oy[i] + e.t[i] * e.dy[i];
+      const float z = e.oz[i] + e.t[i] * e.dz[i];
+      for (int k = 0; k < 6; ++k) {
+        const float h = (k & 1) ? -kCentralH : kCentralH;
+        px_[6 * q + k] = x + (k / 2 == 0 ? h : 0.0f);
+        py_[6 * q + k] = y + (k / 2 == 1 ? h : 0.0f);
+        pz_[6 * q + k] = z + (k / 2 == 2 ? h : 0.0f);
+      }
     }
-    idx[n++] = i;
-  }
-  if (n == 0) return;
-  eval(6 * n);
-  for (int q = 0; q < n; ++q) {
-    const float* v = &f_[6 * q];
-    Vec3 grad{(v[0] - v[1]) / (2 * kCentralH), (v[2] - v[3]) / (2 * kCentralH),
-              (v[4] - v[5]) / (2 * kCentralH)};
-    Vec3 nrm = normalize(scale(grad, -1.0f));
-    const int i = idx[q];
-    if (!std::isfinite(nrm[0] + nrm[1] + nrm[2]) || dot(nrm, nrm) == 0.0f)
-      nrm = {-rays.dx[i], -rays.dy[i], -rays.dz[i]};
-    rays.nx[i] = nrm[0], rays.ny[i] = nrm[1], rays.nz[i] = nrm[2];
+    eval(6 * m);
+    for (int q = 0; q < m; ++q) {
+      const int i = s0 + q;
+      const float* v = &f_[6 * q];
+      Vec3 grad{(v[0] - v[1]) / (2 * kCentralH), (v[2] - v[3]) / (2 * kCentralH),
+                (v[4] - v[5]) / (2 * kCentralH)};
+      Vec3 nrm = normalize(scale(grad, -1.0f));
+      if (!std::isfinite(nrm[0] + nrm[1] + nrm[2]) || dot(nrm, nrm) == 0.0f)
+        nrm = {-e.dx[i], -e.dy[i], -e.dz[i]};
+      e.nx[i] = nrm[0], e.ny[i] = nrm[1], e.nz[i] = nrm[2];
+    }
   }
 }
 

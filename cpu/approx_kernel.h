@@ -19,12 +19,15 @@ class ApproxKernel : public SurfaceKernel {
   void intersect(RayBatch& rays) override;
   void colors(const float* xs, const float* ys, const float* zs, float* r, float* g, float* b,
               int n) override;
+  bool canDefer() const override { return true; }
+  void refineEntries(EntrySet& entries) override;
 
  private:
   struct Lane;  // per-ray search state
   void signSearch(RayBatch& rays, Lane* lanes);
   void refine(RayBatch& rays, Lane* lanes);
-  void centralNormals(RayBatch& rays);
+  void refineSlice(EntrySet& e, int base, int n);
+  void centralNormals(EntrySet& e, int base, int n);
   void eval(int n);      // f at px_/py_/pz_ into f_
   void evalGrad(int n);  // f and gradient
   void noteLoopCap();
@@ -34,6 +37,8 @@ class ApproxKernel : public SurfaceKernel {
   hfc::BatchEvaluator eval_;
   std::vector<float> px_, py_, pz_, f_, gx_, gy_, gz_;
   std::vector<float> attrs_;
+  std::vector<int> iters_, live_;                 // refinement state per entry
+  std::vector<float> g_, egx_, egy_, egz_;
   std::vector<float*> attrPtrs_;  // attrs_ rows, one per s[k]
 };
 

@@ -22,11 +22,26 @@ struct RayBatch {
   // Occlusion only (shadow rays): whether there is an entry, not where. The kernel may skip
   // the refinement; t is then only somewhere in the entry's bracket.
   bool anyHit = false;
+  // Deferred refinement (SurfaceKernel::canDefer): bracketed entries come back unrefined,
+  // t = b with the bracket in a/fa/fb and no normal; refineEntries finishes them later, in
+  // bigger batches. A hit at t0 comes back with a = b = t0.
+  bool deferRefine = false;
   // Outputs: hit flag, ray parameter of the hit, unit outward normal, sign-search steps.
   bool hit[kMaxLanes];
   float t[kMaxLanes];
   float nx[kMaxLanes], ny[kMaxLanes], nz[kMaxLanes];
   int steps[kMaxLanes];
+  float a[kMaxLanes], fa[kMaxLanes], fb[kMaxLanes];  // deferRefine only
+};
+
+// Entries found by the sign search, waiting for refinement: any number of rays in SoA form.
+// In: origin, unit direction, bracket [a, b] with fa = f(a) < 0 <= f(b) = fb (a == b: a hit
+// at t0, nothing to refine). Out: t and the unit normal.
+struct EntrySet {
+  int n = 0;
+  const float *ox, *oy, *oz, *dx, *dy, *dz;
+  float *a, *fa, *b, *fb;
+  float *t, *nx, *ny, *nz;
 };
 
 // Counters a kernel accumulates; the renderer sums them over threads.
@@ -50,6 +65,10 @@ class SurfaceKernel {
   // The model colour s[1..3] at n points (only called when the program's sDim >= 3).
   virtual void colors(const float* xs, const float* ys, const float* zs, float* r, float* g,
                       float* b, int n) = 0;
+  // Whether intersect honours RayBatch::deferRefine, and the refinement it then leaves for
+  // later.
+  virtual bool canDefer() const { return false; }
+  virtual void refineEntries(EntrySet& entries) {}
   KernelStats& stats() { return stats_; }
 
  protected:

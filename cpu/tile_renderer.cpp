@@ -22,9 +22,12 @@ constexpr int kTilePixels = kTileSize * kTileSize;
 struct TileHits {
   int n = 0;
   int pixel[kTilePixels];
+  float ox[kTilePixels], oy[kTilePixels], oz[kTilePixels];
+  float dx[kTilePixels], dy[kTilePixels], dz[kTilePixels];
+  float t[kTilePixels], nx[kTilePixels], ny[kTilePixels], nz[kTilePixels];
+  float a[kTilePixels], fa[kTilePixels], b[kTilePixels], fb[kTilePixels];  // deferred
   float x[kTilePixels], y[kTilePixels], z[kTilePixels];
-  float r[kTilePixels], g[kTilePixels], b[kTilePixels];
-  Vec3 normal[kTilePixels], dir[kTilePixels];
+  float r[kTilePixels], g[kTilePixels], bl[kTilePixels];
 };
 }  // namespace
 
@@ -35,8 +38,13 @@ void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
   const int x0 = tx * kTileSize, y0 = ty * kTileSize;
   const int x1 = std::min(x0 + kTileSize, w), y1 = std::min(y0 + kTileSize, h);
   int steps[kTilePixels] = {};
+  // The tile's primary hits are refined together after tracing (one evaluator call per
+  // Newton iteration for up to 256 rays instead of 16) when the kernel can defer.
+  PendingEntry pending[kTilePixels];
+  const bool defer = kernel.canDefer();
   TraceContext tc;
   initTraceContext(tc, kernel, steps, kTilePixels);
+  if (defer) tc.pending = pending;
   TileHits hits;
 
   for (int by = y0; by < y1; by += kPacketSide) {
@@ -75,31 +83,46 @@ void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
           fr.color[4 * pix + 3] = 1.0f;
           continue;
         }
-        const float t = rh.ray.tfar[j];
-        Vec3 n{rh.hit.Ng_x[j], rh.hit.Ng_y[j], rh.hit.Ng_z[j]};
-        fr.depth[pix] = t;
-        fr.hit[pix] = 1.0f;
-        for (int k = 0; k < 3; ++k) fr.normal[3 * pix + k] = n[k];
         const int q = hits.n++;
         hits.pixel[q] = static_cast<int>(pix);
-        hits.x[q] = rh.ray.org_x[j] + t * d[0];
-        hits.y[q] = rh.ray.org_y[j] + t * d[1];
-        hits.z[q] = rh.ray.org_z[j] + t * d[2];
-        hits.normal[q] = n;
-        hits.dir[q] = d;
+        hits.ox[q] = rh.ray.org_x[j], hits.oy[q] = rh.ray.org_y[j], hits.oz[q] = rh.ray.org_z[j];
+        hits.dx[q] = d[0], hits.dy[q] = d[1], hits.dz[q] = d[2];
+        hits.t[q] = rh.ray.tfar[j];
+        hits.nx[q] = rh.hit.Ng_x[j], hits.ny[q] = rh.hit.Ng_y[j], hits.nz[q] = rh.hit.Ng_z[j];
+        if (defer) {
+          const PendingEntry& pe = pending[rh.ray.id[j]];
+          hits.a[q] = pe.a, hits.fa[q] = pe.fa, hits.b[q] = hits.t[q], hits.fb[q] = pe.fb;
+        }
       }
     }
   }
 
   if (hits.n == 0) return;
-  if (job.modelColor) kernel.colors(hits.x, hits.y, hits.z, hits.r, hits.g, hits.b, hits.n);
+  if (defer) {
+    EntrySet e{hits.n, hits.ox, hits.oy, hits.oz, hits.dx, hits.dy, hits.dz, hits.a, hits.fa,
+               hits.b,  hits.fb, hits.t,  hits.nx, hits.ny, hits.nz};
+    kernel.refineEntries(e);
+  }
+  for (int q = 0; q < hits.n; ++q) {
+    const size_t pix = static_cast<size_t>(hits.pixel[q]);
+    const float t = hits.t[q];
+    fr.depth[pix] = t;
+    fr.hit[pix] = 1.0f;
+    fr.normal[3 * pix] = hits.nx[q], fr.normal[3 * pix + 1] = hits.ny[q];
+    fr.normal[3 * pix + 2] = hits.nz[q];
+    hits.x[q] = hits.ox[q] + t * hits.dx[q];
+    hits.y[q] = hits.oy[q] + t * hits.dy[q];
+    hits.z[q] = hits.oz[q] + t * hits.dz[q];
+  }
+  if (job.modelColor) kernel.colors(hits.x, hits.y, hits.z, hits.r, hits.g, hits.bl, hits.n);
   for (int q = 0; q < hits.n; ++q) {
     Vec3 base = s.material.color;
     if (job.modelColor)
       base = {std::clamp(hits.r[q], 0.0f, 1.0f), std::clamp(hits.g[q], 0.0f, 1.0f),
-              std::clamp(hits.b[q], 0.0f, 1.0f)};
-    Vec3 c = shadeBlinnPhong(s, Vec3{hits.x[q], hits.y[q], hits.z[q]}, hits.normal[q],
-                             hits.dir[q], base);
+              std::clamp(hits.bl[q], 0.0f, 1.0f)};
+    Vec3 c = shadeBlinnPhong(s, Vec3{hits.x[q], hits.y[q], hits.z[q]},
+                             Vec3{hits.nx[q], hits.ny[q], hits.nz[q]},
+                             Vec3{hits.dx[q], hits.dy[q], hits.dz[q]}, base);
     const size_t pix = static_cast<size_t>(hits.pixel[q]);
     for (int k = 0; k < 3; ++k) fr.color[4 * pix + k] = c[k];
     fr.color[4 * pix + 3] = 1.0f;

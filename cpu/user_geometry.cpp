@@ -54,12 +54,19 @@ void intersectFunc(const RTCIntersectFunctionNArguments* args) {
   RayBatch rays;
   int lane[kMaxLanes];
   if (gatherLanes(args->valid, ray, N, *box, rays, lane, tc) == 0) return;
+  rays.deferRefine = tc->pending != nullptr;
   tc->kernel->intersect(rays);
   for (int j = 0; j < rays.n; ++j) {
     const unsigned i = static_cast<unsigned>(lane[j]);
     const unsigned id = RTCRayN_id(ray, N, i);
-    if (tc->steps && id < static_cast<unsigned>(tc->stepsSize)) tc->steps[id] = rays.steps[j];
+    const bool inRange = id < static_cast<unsigned>(tc->stepsSize);
+    if (tc->steps && inRange) tc->steps[id] = rays.steps[j];
     if (!rays.hit[j] || !(rays.t[j] <= RTCRayN_tfar(ray, N, i))) continue;
+    if (rays.deferRefine) {
+      if (!inRange) continue;  // nowhere to keep the bracket: no hit reported
+      tc->pending[id] = {rays.a[j], rays.fa[j], rays.fb[j]};
+      rays.nx[j] = rays.ny[j] = rays.nz[j] = 0.0f;
+    }
     RTCRayN_tfar(ray, N, i) = rays.t[j];
     RTCHitN_Ng_x(hit, N, i) = rays.nx[j];
     RTCHitN_Ng_y(hit, N, i) = rays.ny[j];

@@ -14,11 +14,19 @@ namespace frep::cpu {
 
 // What a trace call passes to the callbacks. Ray directions must be unit (the method steps
 // in world units along the ray).
+// A primary hit whose refinement was deferred: the bracket [a, tfar] of the entry.
+struct PendingEntry {
+  float a, fa, fb;
+};
+
 struct TraceContext {
   RTCIntersectContext context;  // first member: Embree hands the callbacks this address
   SurfaceKernel* kernel = nullptr;
   int* steps = nullptr;   // optional: steps[ray.id] = sign-search steps, hit or miss
-  int stepsSize = 0;      // entries in steps (ids outside are ignored)
+  int stepsSize = 0;      // entries in steps and pending (ids outside are ignored)
+  // Optional (kernels that canDefer): hits come back at the end of their bracket, with the
+  // bracket in pending[ray.id] and no normal, for SurfaceKernel::refineEntries.
+  PendingEntry* pending = nullptr;
 };
 
 void initTraceContext(TraceContext& tc, SurfaceKernel& kernel, int* steps = nullptr,
