@@ -1,7 +1,9 @@
 // hfLib colour maps and colour-space helpers: hfA_LookUpTable and hfA_SmoothLookUpTable
 // (first interval map[i] <= t < map[i+1] wins, as the C loop's break), hfA_CheckerBoard,
-// hfA_RGBToHSV and hfA_HSVToRGB (the hue wrap loops as IR loops), hfA_Spline (Catmull-Rom).
-// hfA_Circles and hfA_Crackles are not expanded yet (a compile error naming the function).
+// hfA_RGBToHSV and hfA_HSVToRGB (the hue wrap loops as IR loops), hfA_Spline (Catmull-Rom),
+// and the procedural patterns hfA_Circles and hfA_Crackles (deterministic: Gardner noise).
+#include <cmath>
+
 #include "hfc/lib/lib_util.h"
 
 namespace hfc::lib {
@@ -106,8 +108,56 @@ HF_LIB_FN(hsvToRgb, "hfA_HSVToRGB") {
   return k.c(1.0);
 }
 
-HF_LIB_FN(circles, "hfA_Circles") { return notImplemented(k); }
-HF_LIB_FN(crackles, "hfA_Crackles") { return notImplemented(k); }
+// Both patterns first write attrs[n_map] = 1.1 (as the C code; skipped when attrs has no
+// such element, where the original writes past the array), then map the pattern value
+// through the intervals map[i] <= v < map[i+1] (output unchanged when none matches).
+void patternTable(Call& k, Builder& b, ValueId v, int out, int attrs, int map, bool firstWins) {
+  int nMap = k.size(map), nOut = k.size(out);
+  if (k.hasElem(attrs, nMap)) k.setElem(attrs, nMap, b.constant(1.1));
+  std::vector<ValueId> res(nOut);
+  for (int j = 0; j < nOut; ++j) res[j] = k.elem(out, j);
+  for (int step = 0; step < nMap - 1; ++step) {
+    int i = firstWins ? nMap - 2 - step : step;  // the last Select applied wins
+    ValueId in = land(b, ge(b, v, k.elem(map, i)), lt(b, v, k.elem(map, i + 1)));
+    for (int j = 0; j < nOut; ++j) res[j] = b.select(in, k.elem(attrs, nOut * i + j), res[j]);
+  }
+  for (int j = 0; j < nOut; ++j) k.setElem(out, j, res[j]);
+}
+
+// hfA_Circles(x, out, attrs, map): v = fmod(|x|, 1) (concentric shells about the origin).
+HF_LIB_FN(circles, "hfA_Circles") {
+  ValueId p[3];
+  k.point(0, p);
+  ValueId v = b.binary(Op::Fmod, b.unary(Op::Sqrt, sumSq3(b, p[0], p[1], p[2])), b.constant(1.0));
+  patternTable(k, b, v, 1, 2, 3, true);
+  return k.c(1.0);
+}
+
+// hfA_Crackles(x, out, freq, attrs, map): normalised Gardner noise of permuted coordinates
+// with phase (|x|+|y|+|z|)/3, summed and passed through cycle(v) = (1 + sin(2 pi i/1000))/2,
+// i = (int)(frac(v) * 1000). Every matching interval writes (no break in the C loop).
+HF_LIB_FN(crackles, "hfA_Crackles") {
+  ValueId p[3];
+  k.point(0, p);
+  ValueId freq = k.real(2);
+  ValueId phase = b.div(sum3(b, b.unary(Op::Sqrt, b.mul(p[0], p[0])), b.unary(Op::Sqrt, b.mul(p[1], p[1])),
+                             b.unary(Op::Sqrt, b.mul(p[2], p[2]))),
+                        b.constant(3.0));
+  double c = 2.17 / 1.17, cmin = -c * c * c, cmax = -cmin;
+  auto noise = [&](ValueId u, ValueId v, ValueId w) {
+    ValueId q[3] = {u, v, w};
+    ValueId ss = gardner(b, q, b.constant(1.0), freq, phase);
+    ValueId n = b.div(b.sub(ss, b.constant(cmin)), b.constant(cmax - cmin));
+    return b.add(b.constant(-1.0), b.mul(n, b.constant(2.0)));
+  };
+  ValueId sum = sum3(b, noise(p[0], p[0], p[2]), noise(p[1], p[1], p[0]), noise(p[2], p[2], p[1]));
+  ValueId i = b.unary(Op::Trunc, b.mul(b.sub(sum, b.unary(Op::Floor, sum)), b.constant(1000.0)));
+  ValueId v = b.div(b.add(b.constant(1.0), b.unary(Op::Sin, b.div(b.mul(b.mul(i, b.constant(2.0)), b.constant(M_PI)),
+                                                                b.constant(1000.0)))),
+                    b.constant(2.0));
+  patternTable(k, b, v, 1, 3, 4, false);
+  return k.c(1.0);
+}
 // Catmull-Rom spline through colour knots: hfA_Spline(s, knots, x, xmin, xmax); N = size(s),
 // knots hold size(knots)/N colours; the span is a run-time index (range-checked loads).
 HF_LIB_FN(spline, "hfA_Spline") {

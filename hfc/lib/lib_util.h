@@ -123,3 +123,8 @@ namespace hfc::lib {
 // Perlin noise3 with frep's fixed tables (perlin.cpp), for reuse by other attribute maps.
 ValueId perlinNoise3(Builder& b, const ValueId p[3]);
 }  // namespace hfc::lib
+
+namespace hfc::lib {
+// Gardner's series product Sx*Sy*Sz (noise.cpp), amplitude a1, frequency a2.
+ValueId gardner(Builder& b, ValueId p[3], ValueId a1, ValueId a2, ValueId phase);
+}  // namespace hfc::lib

@@ -153,3 +153,55 @@ TEST(LibColourMaps, CatmullRomSpline) {
 
 }  // namespace
 }  // namespace hfc::test
+
+namespace hfc::test {
+namespace {
+
+double gardnerN(double x, double y, double z, double ph, double a2) {
+  double sx = std::sin(a2 * x), sy = std::sin(a2 * y), sz = std::sin(a2 * z), a1d = 1 / 1.17;
+  double S = (sx + a1d * std::sin(a2 * x / 1.35 + ph * sz)) * (sy + a1d * std::sin(a2 * y / 1.35 + ph * sx)) *
+             (sz + a1d * std::sin(a2 * z / 1.35 + ph * sy));
+  double c = 2.17 / 1.17, cmin = std::pow(-c, 3), cmax = -cmin;
+  return (S - cmin) / (cmax - cmin);
+}
+
+TEST(LibColourMaps, CirclesAndCrackles) {
+  Rng r;
+  V map = {0, 0.25, 0.5, 0.75, 1.0};
+  for (int it = 0; it < 200; ++it) {
+    V p = r.vec(3, -4, 4), attrs = r.vec(3 * 5 + 1, 0, 1);
+    // circles
+    double v = std::fmod(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]), 1.0);
+    V a2 = attrs;
+    a2[map.size()] = 1.1;  // attrs[n_map] = 1.1 (0-based n_map) before the look-up
+    V want = {0, 0, 0};
+    for (int i = 0; i < 4; ++i)
+      if (v >= map[i] && v < map[i + 1]) {
+        for (int j = 0; j < 3; ++j) want[j] = a2[3 * i + j];
+        break;
+      }
+    LibCall k(3, 3);
+    k.x().s().array(attrs, "attrs").array(map, "map");
+    PointResult res = evalAt(k.build("hfa_circles"), p);
+    ASSERT_EQ(res.status, EvalStatus::Ok) << res.error;
+    for (int j = 0; j < 3; ++j) EXPECT_TRUE(near(res.attrs[j], want[j]));
+    // crackles
+    double freq = r.uni(0.5, 3), ph = (std::fabs(p[0]) + std::fabs(p[1]) + std::fabs(p[2])) / 3;
+    double sum = (-1 + 2 * gardnerN(p[0], p[0], p[2], ph, freq)) + (-1 + 2 * gardnerN(p[1], p[1], p[0], ph, freq)) +
+                 (-1 + 2 * gardnerN(p[2], p[2], p[1], ph, freq));
+    int ci = static_cast<int>((sum - std::floor(sum)) * 1000.0);
+    double cv = (1 + std::sin(ci * 2.0 * M_PI / 1000.0)) / 2;
+    want = {0, 0, 0};
+    for (int i = 0; i < 4; ++i)
+      if (cv >= map[i] && cv < map[i + 1])
+        for (int j = 0; j < 3; ++j) want[j] = a2[3 * i + j];
+    LibCall c(3, 3);
+    c.x().s().real(freq).array(attrs, "attrs").array(map, "map");
+    PointResult cr = evalAt(c.build("hfa_crackles"), p);
+    ASSERT_EQ(cr.status, EvalStatus::Ok) << cr.error;
+    for (int j = 0; j < 3; ++j) EXPECT_TRUE(near(cr.attrs[j], want[j]));
+  }
+}
+
+}  // namespace
+}  // namespace hfc::test
