@@ -78,3 +78,50 @@ TEST(Models, OutsideOnTheBoxFaces) {
 }
 
 }  // namespace
+
+namespace {
+
+// The other CPU evaluators agree with the point evaluator on every model: the interval
+// over a small box contains the point value, the gradient matches central differences.
+TEST(Models, IntervalAndGradientAgree) {
+  for (const Case& c : kCases) {
+    SCOPED_TRACE(c.file);
+    hfc::CompiledModel m = hfc::compileFile(std::string(FREP_MODELS_DIR) + "/" + c.file);
+    ASSERT_TRUE(m.ok);
+    hfc::PointEvaluator pe(m.program);
+    hfc::IntervalEvaluator ie(m.program);
+    hfc::GradientEvaluator ge(m.program);
+    std::mt19937_64 g(5);
+    std::vector<double> a(std::max(1, m.program.aDim), 0.0);
+    a[0] = c.t;
+    for (int i = 0; i < 100; ++i) {
+      std::vector<double> p(3);
+      for (int k = 0; k < 3; ++k) p[k] = std::uniform_real_distribution<double>(c.lo[k], c.hi[k])(g);
+      hfc::PointResult r = pe.eval(p, a);
+      ASSERT_EQ(r.status, hfc::EvalStatus::Ok);
+      std::vector<hfc::Interval> box(3);
+      for (int k = 0; k < 3; ++k) box[k] = {p[k] - 1e-3, p[k] + 1e-3};
+      hfc::Interval iv = ie.eval(box, a);
+      double slack = 1e-9 * std::max(1.0, std::fabs(r.value));
+      EXPECT_LE(iv.lo, r.value + slack);
+      EXPECT_GE(iv.hi, r.value - slack);
+      hfc::GradientResult gr = ge.eval(p, a);
+      ASSERT_EQ(gr.status, hfc::EvalStatus::Ok);
+      EXPECT_NEAR(gr.value, r.value, slack);
+      for (int k = 0; k < 3; ++k) {
+        double h = 1e-5;
+        std::vector<double> q1 = p, q2 = p;
+        q1[k] += h;
+        q2[k] -= h;
+        double f1 = pe.eval(q1, a).value, f2 = pe.eval(q2, a).value;
+        double fd = (f1 - f2) / (2 * h);
+        // piecewise models (fractal folds, Selects) may have a kink within h: skip those
+        double f0 = r.value, curv = std::fabs(f1 - 2 * f0 + f2);
+        if (curv > 1e-4 * std::max(1.0, std::fabs(f0))) continue;
+        EXPECT_NEAR(gr.grad[k], fd, 1e-4 * std::max(1.0, std::fabs(fd)));
+      }
+    }
+  }
+}
+
+}  // namespace
