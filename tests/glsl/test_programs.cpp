@@ -142,6 +142,8 @@ TestProgram allOpsProgram() {
     addTerm(b.binary(op, v, u));
   addTerm(b.binary(Op::Pow, w, m.c(3)));
   addTerm(b.binary(Op::Pow, v, m.c(-2)));
+  addTerm(b.binary(Op::Pow, w, m.c(5)));
+  addTerm(b.mul(m.c(1e-4), b.binary(Op::Pow, v, m.c(20))));
   addTerm(b.binary(Op::Mul, b.param(1), w));
   addTerm(b.select(b.binary(Op::Gt, w, m.c(0)), u, v));
   addTerm(b.zeroSetHint(b.mul(u, v), b.sq(u)));

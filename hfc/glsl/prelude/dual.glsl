@@ -36,21 +36,17 @@ vec4 hf_dfmod(vec4 a, vec4 b) {
   float k = trunc(a.w / b.w);
   return vec4(a.xyz - k * b.xyz, a.w - b.w * k);
 }
-// HyperFun '^': integer exponents give n a^(n-1) a'; real ones a^b (b' ln a + b a'/a).
+// HyperFun '^': integer exponents give n a^(n-1) a' (= n v / a a'); real ones
+// v (b' ln a + b a' / a).
 vec4 hf_dpow(vec4 a, vec4 b) {
   float v = hf_pow(a.w, b.w);
-  if (abs(a.w) < HF_EPS && b.w > HF_EPS) {
-    return (b.w - floor(b.w) < HF_EPS && floor(b.w + 0.5) == 1.0) ? vec4(a.xyz, 0.0) : hf_dc(0.0);
-  }
-  vec3 d;
-  if (b.w - floor(b.w) < HF_EPS) {
-    float n = floor(abs(b.w) + 0.5);
-    if (b.w < 0.0) n = -n;
-    d = n == 0.0 ? vec3(0.0) : n * hf_pow(a.w, n - 1.0) * a.xyz;
-  } else {
-    d = v * (b.xyz * log(a.w) + b.w * a.xyz / a.w);
-  }
-  return vec4(d, v);
+  bool integral = b.w - floor(b.w) < HF_EPS;
+  float n = floor(abs(b.w) + 0.5);
+  n = b.w < 0.0 ? -n : n;
+  vec3 di = a.w != 0.0 ? (n * v / a.w) * a.xyz : (n == 1.0 ? a.xyz : vec3(0.0));
+  vec3 dr = v * (b.xyz * log(a.w) + b.w * a.xyz / a.w);
+  vec3 d = integral ? di : dr;
+  return vec4((abs(a.w) < HF_EPS && b.w > HF_EPS) ? (n == 1.0 && integral ? a.xyz : vec3(0.0)) : d, v);
 }
 vec4 hf_dror(vec4 a, vec4 b) {
   float r = sqrt(a.w * a.w + b.w * b.w);

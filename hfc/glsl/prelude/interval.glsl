@@ -45,13 +45,6 @@ vec2 hf_isquare(vec2 a) {
   vec2 m = hf_iabs(a);
   return hf_iw(m * m);
 }
-// a^n, n >= 0 integer
-vec2 hf_ipowi(vec2 a, int n) {
-  if (n == 0) return vec2(1.0);
-  if ((n & 1) == 1) return hf_iwiden(vec2(hf_powi(a.x, n), hf_powi(a.y, n)), 4.8e-7 * float(n), 1e-30);
-  vec2 m = hf_iabs(a);
-  return hf_iwiden(vec2(hf_powi(m.x, n), hf_powi(m.y, n)), 4.8e-7 * float(n), 1e-30);
-}
 vec2 hf_isqrt(vec2 a) { return hf_iw(sqrt(max(a, vec2(0.0)))); }
 vec2 hf_iexp(vec2 a) { return hf_iwt(exp(a)); }
 vec2 hf_ilog(vec2 a) {
@@ -123,23 +116,26 @@ vec2 hf_ifmod(vec2 a, vec2 b) {
   float m = min(max(abs(b.x), abs(b.y)), max(abs(a.x), abs(a.y)));
   return vec2(a.x < 0.0 ? -m : 0.0, a.y > 0.0 ? m : 0.0);
 }
+// HyperFun '^' (value.glsl's hf_pow) over a box. A point exponent: the endpoints' powers
+// (integer powers are monotone on each side of 0, real ones on a >= 0), with 0 where the box
+// reaches |a| < EPS and the whole line at a pole; an interval exponent: a > 0 only, where
+// exp(b log a) is monotone in each argument (corners). Few branches: Mesa compiles them slowly.
 vec2 hf_ipow(vec2 a, vec2 b) {
-  if (b.x == b.y) {
-    float e = b.x;
-    if (e - floor(e) < HF_EPS) {
-      vec2 r = hf_ipowi(a, int(floor(abs(e) + 0.5)));
-      if (e < 0.0) r = hf_idiv(vec2(1.0), r);
-      // HyperFun gives exactly 0 for |a| < EPS and e > EPS
-      if (e > HF_EPS && a.x < HF_EPS && a.y > -HF_EPS) r = hf_ihull(r, vec2(0.0));
-      return r;
-    }
-    vec2 l = hf_ilog(a);
-    vec2 r = hf_iexp(hf_iw(e > 0.0 ? l * e : vec2(l.y, l.x) * e));
-    if (a.x < HF_EPS) r = hf_ihull(r, vec2(0.0));
-    return r;
+  if (b.x != b.y) {
+    if (a.x < HF_EPS) return vec2(-HF_BIG, HF_BIG);
+    vec2 l = log(a);
+    vec4 c = exp(vec4(b.x * l.x, b.x * l.y, b.y * l.x, b.y * l.y));
+    return hf_iwt(vec2(min(min(c.x, c.y), min(c.z, c.w)), max(max(c.x, c.y), max(c.z, c.w))));
   }
-  if (a.x >= HF_EPS) return hf_iexp(hf_imul(b, hf_ilog(a)));
-  return vec2(-HF_BIG, HF_BIG);
+  float e = b.x;
+  bool integral = e - floor(e) < HF_EPS;
+  vec2 aa = integral ? a : max(a, vec2(0.0));
+  float p0 = hf_pow(aa.x, e), p1 = hf_pow(aa.y, e);
+  vec2 r = vec2(min(p0, p1), max(p0, p1));
+  bool reaches0 = aa.x < HF_EPS && aa.y > -HF_EPS;
+  r = (reaches0 && e > HF_EPS) ? hf_ihull(r, vec2(0.0)) : r;
+  r = (reaches0 && e < 0.0) ? vec2(-HF_BIG, HF_BIG) : r;
+  return hf_iwiden(r, 1e-5 + 1.2e-7 * min(abs(e), 1e6), 1e-30);
 }
 // R-functions: ror and rand increase in both arguments, rsub increases in a, decreases in b.
 vec2 hf_iror(vec2 a, vec2 b) { return hf_iw(vec2(hf_ror(a.x, b.x), hf_ror(a.y, b.y))); }

@@ -1,25 +1,24 @@
 // hfc GLSL prelude, value form: HyperFun's operators in float (hyperfun-language.md section 5).
 #define HF_EPS 1e-6
 bool hf_truth(float v) { return abs(v) >= HF_EPS; }
-// a^n, n >= 0, by repeated multiplication (as the CPU: a libm power past 4096 factors). A loop
-// with a bound the compiler can see, as in binary powering, gets unrolled and costs Mesa tens
-// of seconds per shader.
+// HyperFun '^': integral exponents (within EPS above an integer) by multiplication: exact
+// products for n < 16 (binary powering unrolled into selects), exp/log past that (the CPU
+// switches to libm past 4096); real exponents exp(b log a). No loops, no branches and one
+// exp/log pair: Mesa's compile time explodes on chains of loops or branches.
 float hf_powi(float a, int n) {
-  if (n > 4096) {
-    float m = exp2(float(n) * log2(abs(a)));
-    return (a < 0.0 && (n & 1) == 1) ? -m : m;
-  }
-  float r = 1.0;
-  for (int i = 0; i < n; ++i) r *= a;
-  return r;
+  float a2 = a * a, a4 = a2 * a2, a8 = a4 * a4;
+  float r = ((n & 1) != 0 ? a : 1.0) * ((n & 2) != 0 ? a2 : 1.0);
+  return r * ((n & 4) != 0 ? a4 : 1.0) * ((n & 8) != 0 ? a8 : 1.0);
 }
 float hf_pow(float a, float b) {
-  if (abs(a) < HF_EPS && b > HF_EPS) return 0.0;
-  if (b - floor(b) < HF_EPS) {
-    float r = hf_powi(a, int(floor(abs(b) + 0.5)));
-    return b < 0.0 ? 1.0 / r : r;
-  }
-  return exp(b * log(a));
+  bool integral = b - floor(b) < HF_EPS;
+  float nf = floor(abs(b) + 0.5);
+  int n = int(min(nf, 16.0));
+  float big = exp((integral ? nf : b) * log(integral ? abs(a) : a));
+  big = (integral && a < 0.0 && mod(nf, 2.0) == 1.0) ? -big : big;
+  float r = (integral && n < 16) ? hf_powi(a, n) : big;
+  r = (integral && b < 0.0) ? 1.0 / r : r;
+  return (abs(a) < HF_EPS && b > HF_EPS) ? 0.0 : r;
 }
 float hf_ror(float a, float b) { return a + b + sqrt(a * a + b * b); }
 float hf_rand(float a, float b) { return a + b - sqrt(a * a + b * b); }

@@ -6,25 +6,24 @@ bool hf_loop_cap_hit = false;
 // hfc GLSL prelude, value form: HyperFun's operators in float (hyperfun-language.md section 5).
 #define HF_EPS 1e-6
 bool hf_truth(float v) { return abs(v) >= HF_EPS; }
-// a^n, n >= 0, by repeated multiplication (as the CPU: a libm power past 4096 factors). A loop
-// with a bound the compiler can see, as in binary powering, gets unrolled and costs Mesa tens
-// of seconds per shader.
+// HyperFun '^': integral exponents (within EPS above an integer) by multiplication: exact
+// products for n < 16 (binary powering unrolled into selects), exp/log past that (the CPU
+// switches to libm past 4096); real exponents exp(b log a). No loops, no branches and one
+// exp/log pair: Mesa's compile time explodes on chains of loops or branches.
 float hf_powi(float a, int n) {
-  if (n > 4096) {
-    float m = exp2(float(n) * log2(abs(a)));
-    return (a < 0.0 && (n & 1) == 1) ? -m : m;
-  }
-  float r = 1.0;
-  for (int i = 0; i < n; ++i) r *= a;
-  return r;
+  float a2 = a * a, a4 = a2 * a2, a8 = a4 * a4;
+  float r = ((n & 1) != 0 ? a : 1.0) * ((n & 2) != 0 ? a2 : 1.0);
+  return r * ((n & 4) != 0 ? a4 : 1.0) * ((n & 8) != 0 ? a8 : 1.0);
 }
 float hf_pow(float a, float b) {
-  if (abs(a) < HF_EPS && b > HF_EPS) return 0.0;
-  if (b - floor(b) < HF_EPS) {
-    float r = hf_powi(a, int(floor(abs(b) + 0.5)));
-    return b < 0.0 ? 1.0 / r : r;
-  }
-  return exp(b * log(a));
+  bool integral = b - floor(b) < HF_EPS;
+  float nf = floor(abs(b) + 0.5);
+  int n = int(min(nf, 16.0));
+  float big = exp((integral ? nf : b) * log(integral ? abs(a) : a));
+  big = (integral && a < 0.0 && mod(nf, 2.0) == 1.0) ? -big : big;
+  float r = (integral && n < 16) ? hf_powi(a, n) : big;
+  r = (integral && b < 0.0) ? 1.0 / r : r;
+  return (abs(a) < HF_EPS && b > HF_EPS) ? 0.0 : r;
 }
 float hf_ror(float a, float b) { return a + b + sqrt(a * a + b * b); }
 float hf_rand(float a, float b) { return a + b - sqrt(a * a + b * b); }
@@ -77,21 +76,17 @@ vec4 hf_dfmod(vec4 a, vec4 b) {
   float k = trunc(a.w / b.w);
   return vec4(a.xyz - k * b.xyz, a.w - b.w * k);
 }
-// HyperFun '^': integer exponents give n a^(n-1) a'; real ones a^b (b' ln a + b a'/a).
+// HyperFun '^': integer exponents give n a^(n-1) a' (= n v / a a'); real ones
+// v (b' ln a + b a' / a).
 vec4 hf_dpow(vec4 a, vec4 b) {
   float v = hf_pow(a.w, b.w);
-  if (abs(a.w) < HF_EPS && b.w > HF_EPS) {
-    return (b.w - floor(b.w) < HF_EPS && floor(b.w + 0.5) == 1.0) ? vec4(a.xyz, 0.0) : hf_dc(0.0);
-  }
-  vec3 d;
-  if (b.w - floor(b.w) < HF_EPS) {
-    float n = floor(abs(b.w) + 0.5);
-    if (b.w < 0.0) n = -n;
-    d = n == 0.0 ? vec3(0.0) : n * hf_pow(a.w, n - 1.0) * a.xyz;
-  } else {
-    d = v * (b.xyz * log(a.w) + b.w * a.xyz / a.w);
-  }
-  return vec4(d, v);
+  bool integral = b.w - floor(b.w) < HF_EPS;
+  float n = floor(abs(b.w) + 0.5);
+  n = b.w < 0.0 ? -n : n;
+  vec3 di = a.w != 0.0 ? (n * v / a.w) * a.xyz : (n == 1.0 ? a.xyz : vec3(0.0));
+  vec3 dr = v * (b.xyz * log(a.w) + b.w * a.xyz / a.w);
+  vec3 d = integral ? di : dr;
+  return vec4((abs(a.w) < HF_EPS && b.w > HF_EPS) ? (n == 1.0 && integral ? a.xyz : vec3(0.0)) : d, v);
 }
 vec4 hf_dror(vec4 a, vec4 b) {
   float r = sqrt(a.w * a.w + b.w * b.w);
@@ -154,13 +149,6 @@ vec2 hf_iabs(vec2 a) {
 vec2 hf_isquare(vec2 a) {
   vec2 m = hf_iabs(a);
   return hf_iw(m * m);
-}
-// a^n, n >= 0 integer
-vec2 hf_ipowi(vec2 a, int n) {
-  if (n == 0) return vec2(1.0);
-  if ((n & 1) == 1) return hf_iwiden(vec2(hf_powi(a.x, n), hf_powi(a.y, n)), 4.8e-7 * float(n), 1e-30);
-  vec2 m = hf_iabs(a);
-  return hf_iwiden(vec2(hf_powi(m.x, n), hf_powi(m.y, n)), 4.8e-7 * float(n), 1e-30);
 }
 vec2 hf_isqrt(vec2 a) { return hf_iw(sqrt(max(a, vec2(0.0)))); }
 vec2 hf_iexp(vec2 a) { return hf_iwt(exp(a)); }
@@ -233,23 +221,26 @@ vec2 hf_ifmod(vec2 a, vec2 b) {
   float m = min(max(abs(b.x), abs(b.y)), max(abs(a.x), abs(a.y)));
   return vec2(a.x < 0.0 ? -m : 0.0, a.y > 0.0 ? m : 0.0);
 }
+// HyperFun '^' (value.glsl's hf_pow) over a box. A point exponent: the endpoints' powers
+// (integer powers are monotone on each side of 0, real ones on a >= 0), with 0 where the box
+// reaches |a| < EPS and the whole line at a pole; an interval exponent: a > 0 only, where
+// exp(b log a) is monotone in each argument (corners). Few branches: Mesa compiles them slowly.
 vec2 hf_ipow(vec2 a, vec2 b) {
-  if (b.x == b.y) {
-    float e = b.x;
-    if (e - floor(e) < HF_EPS) {
-      vec2 r = hf_ipowi(a, int(floor(abs(e) + 0.5)));
-      if (e < 0.0) r = hf_idiv(vec2(1.0), r);
-      // HyperFun gives exactly 0 for |a| < EPS and e > EPS
-      if (e > HF_EPS && a.x < HF_EPS && a.y > -HF_EPS) r = hf_ihull(r, vec2(0.0));
-      return r;
-    }
-    vec2 l = hf_ilog(a);
-    vec2 r = hf_iexp(hf_iw(e > 0.0 ? l * e : vec2(l.y, l.x) * e));
-    if (a.x < HF_EPS) r = hf_ihull(r, vec2(0.0));
-    return r;
+  if (b.x != b.y) {
+    if (a.x < HF_EPS) return vec2(-HF_BIG, HF_BIG);
+    vec2 l = log(a);
+    vec4 c = exp(vec4(b.x * l.x, b.x * l.y, b.y * l.x, b.y * l.y));
+    return hf_iwt(vec2(min(min(c.x, c.y), min(c.z, c.w)), max(max(c.x, c.y), max(c.z, c.w))));
   }
-  if (a.x >= HF_EPS) return hf_iexp(hf_imul(b, hf_ilog(a)));
-  return vec2(-HF_BIG, HF_BIG);
+  float e = b.x;
+  bool integral = e - floor(e) < HF_EPS;
+  vec2 aa = integral ? a : max(a, vec2(0.0));
+  float p0 = hf_pow(aa.x, e), p1 = hf_pow(aa.y, e);
+  vec2 r = vec2(min(p0, p1), max(p0, p1));
+  bool reaches0 = aa.x < HF_EPS && aa.y > -HF_EPS;
+  r = (reaches0 && e > HF_EPS) ? hf_ihull(r, vec2(0.0)) : r;
+  r = (reaches0 && e < 0.0) ? vec2(-HF_BIG, HF_BIG) : r;
+  return hf_iwiden(r, 1e-5 + 1.2e-7 * min(abs(e), 1e6), 1e-30);
 }
 // R-functions: ror and rand increase in both arguments, rsub increases in a, decreases in b.
 vec2 hf_iror(vec2 a, vec2 b) { return hf_iw(vec2(hf_ror(a.x, b.x), hf_ror(a.y, b.y))); }
