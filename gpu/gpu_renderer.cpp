@@ -61,7 +61,6 @@ class GpuRenderer : public Renderer {
     auto end = std::chrono::steady_clock::now();
     info.device = context_->glRenderer() + " (" + context_->kind() + ", " + context_->glVersion() + ")";
     info.milliseconds = std::chrono::duration<double, std::milli>(end - start).count();
-    info.loopCapHits = 0;
     return f;
   }
 
@@ -84,14 +83,18 @@ class GpuRenderer : public Renderer {
     f.resize(w, h);
     f.color = std::move(col);
     info.stackOverflows = 0;
+    info.loopCapHits = 0;
     for (size_t i = 0; i < f.pixels(); ++i) {
       bool isHit = hit[4 * i + 3] >= 0.0f;
       f.hit[i] = isHit ? 1.0f : 0.0f;
       f.depth[i] = isHit ? hit[4 * i + 3] : INFINITY;
       for (int k = 0; k < 3; ++k) f.normal[3 * i + k] = isHit ? nrm[4 * i + k] : 0.0f;
+      // steps: negative = interval full-stack fallback ran; + 0.5 = a loop hit its cap.
       float steps = nrm[4 * i + 3];
-      if (steps < 0) ++info.stackOverflows;  // interval: the full-stack fallback ran
-      f.steps[i] = std::fabs(steps);
+      if (steps < 0) ++info.stackOverflows;
+      float a = std::fabs(steps);
+      if (a - std::floor(a) > 0.25f) ++info.loopCapHits;
+      f.steps[i] = std::floor(a);
     }
     return f;
   }

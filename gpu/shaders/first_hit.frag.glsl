@@ -3,7 +3,7 @@
 //   o_hit    = (hit point xyz, t)       t = -1 on a miss
 //   o_normal = (unit normal xyz, steps) normal 0 on a miss; steps = sign-search steps
 //              (interval: ranges popped, negative when the full-stack fallback ran;
-//              analytic: candidate roots)
+//              analytic: candidate roots; + 0.5 when a model loop stopped at its cap)
 // root_method.glsl is the method's root search (the pass chain maps it to root_approx.glsl,
 // root_interval.glsl or root_analytic.glsl).
 #include "common.glsl"
@@ -35,7 +35,9 @@ void main() {
   vec3 d = primaryDirection(px);
   float t0, t1, t;
   float steps = 0.0;
-  if (clipToBox(o, d, t0, t1) && firstHit(o, d, t0, t1, t, steps)) {
+  bool hit = clipToBox(o, d, t0, t1) && firstHit(o, d, t0, t1, t, steps);
+  if (hf_loop_cap_hit) steps += steps < 0.0 ? -0.5 : 0.5;
+  if (hit) {
     vec3 p = o + t * d;
     vec3 n = surfaceNormal(p);
     if (!(dot(n, n) > 0.5)) n = -d;  // no usable gradient (zero, NaN): face the ray, as the CPU

@@ -123,5 +123,29 @@ TEST(GpuSphere, EglDeviceRenders) {
   expectMatchesClosedForm(f, s, 1e-3f);
 }
 
+TEST(GpuSphere, LoopCapHitsAreCounted) {
+  Scene s = sphereScene(16);
+  GpuOptions o;
+  o.context = "egl";
+  RenderInfo info;
+  Frame plain = makeGpuRendererFromGlsl(test::sphereGlsl(), o)->render(s, info);
+  EXPECT_EQ(info.loopCapHits, 0);
+  hfc::GlslModel m = test::sphereGlsl();
+  m.code.replace(m.code.find("  vec3 q = p"), 0, "  hf_loop_cap_hit = true;\n");
+  m.lineMap.push_back(2);
+  Frame capped = makeGpuRendererFromGlsl(m, o)->render(s, info);
+  // Every ray that enters the box evaluates the model once at least.
+  long inBox = 0;
+  CameraFrame cf = cameraFrame(s);
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      float t0, t1;
+      inBox += clipToBox(cf.eye, primaryDirection(cf, x, y, s.width, s.height), s.boxMin, s.boxMax, t0, t1);
+    }
+  EXPECT_GT(inBox, 0);
+  EXPECT_EQ(info.loopCapHits, inBox);
+  EXPECT_EQ(plain.steps, capped.steps);  // the flag does not disturb the step layer
+}
+
 }  // namespace
 }  // namespace frep::gpu
