@@ -1,7 +1,8 @@
 // Every conformance model (FREP_SHARED_DIR/conformance/cases) through hfc::compileFile and
 // emitGlsl: the code (all four forms) compiles and links in GL 4.5, and hf_value/hf_attrs
 // agree with the reference answers (.expect) in float: relative 1e-4, or the CPU double
-// evaluator's own float rounding where the model cancels catastrophically.
+// evaluator's own float rounding where the model cancels catastrophically; hf_interval over a
+// small box around each point encloses the reference value.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -125,6 +126,10 @@ TEST(GlslConformance, EveryModelCompilesAndMatches) {
       EXPECT_LE(std::fabs(out[i].value - e.f), tol)
           << "at (" << e.x[0] << ", " << e.x[1] << ", " << e.x[2] << "): gpu " << out[i].value
           << ", reference " << e.f;
+      // hf_interval over the box of half-width 0.01 around the point encloses f there
+      EXPECT_TRUE(out[i].lo <= e.f && e.f <= out[i].hi)
+          << "interval [" << out[i].lo << ", " << out[i].hi << "] misses " << e.f << " at (" << e.x[0]
+          << ", " << e.x[1] << ", " << e.x[2] << ")";
       for (size_t k = 0; k < std::min<size_t>(3, e.s.size()); ++k)
         EXPECT_LE(std::fabs(out[i].attrs[k] - e.s[k]), 1e-4 * std::max(1.0, std::fabs(e.s[k])))
             << "s[" << k + 1 << "] at (" << e.x[0] << ", " << e.x[1] << ", " << e.x[2] << ")";

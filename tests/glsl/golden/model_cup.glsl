@@ -243,9 +243,14 @@ vec2 hf_ipow(vec2 a, vec2 b) {
   return hf_iwiden(r, 1e-5 + 1.2e-7 * min(abs(e), 1e6), 1e-30);
 }
 // R-functions: ror and rand increase in both arguments, rsub increases in a, decreases in b.
-vec2 hf_iror(vec2 a, vec2 b) { return hf_iw(vec2(hf_ror(a.x, b.x), hf_ror(a.y, b.y))); }
-vec2 hf_irand(vec2 a, vec2 b) { return hf_iw(vec2(hf_rand(a.x, b.x), hf_rand(a.y, b.y))); }
-vec2 hf_irsub(vec2 a, vec2 b) { return hf_iw(vec2(hf_rsub(a.x, b.y), hf_rsub(a.y, b.x))); }
+// Their float error scales with the operands, not the result (a + sqrt(a^2 + b^2) cancels).
+vec2 hf_irw(vec2 r, vec2 a, vec2 b) {
+  float m = max(abs(a.x), abs(a.y)) + max(abs(b.x), abs(b.y));
+  return hf_iwiden(r, 4.8e-7, 1e-30 + 6e-7 * m);
+}
+vec2 hf_iror(vec2 a, vec2 b) { return hf_irw(vec2(hf_ror(a.x, b.x), hf_ror(a.y, b.y)), a, b); }
+vec2 hf_irand(vec2 a, vec2 b) { return hf_irw(vec2(hf_rand(a.x, b.x), hf_rand(a.y, b.y)), a, b); }
+vec2 hf_irsub(vec2 a, vec2 b) { return hf_irw(vec2(hf_rsub(a.x, b.y), hf_rsub(a.y, b.x)), a, b); }
 vec2 hf_ilt(vec2 a, vec2 b) { return a.y < b.x ? vec2(1.0) : (a.x >= b.y ? vec2(0.0) : vec2(0.0, 1.0)); }
 vec2 hf_ile(vec2 a, vec2 b) { return a.y <= b.x ? vec2(1.0) : (a.x > b.y ? vec2(0.0) : vec2(0.0, 1.0)); }
 vec2 hf_ieq(vec2 a, vec2 b) {
