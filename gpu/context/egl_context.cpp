@@ -67,7 +67,13 @@ class EglContext : public Context {
     }
     context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, ctxAttribs);
     if (context_ == EGL_NO_CONTEXT) fail("eglCreateContext(OpenGL 4.5 core)");
-    initGl();
+    try {
+      initGl();
+    } catch (...) {
+      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      eglDestroyContext(display_, context_);
+      throw;
+    }
   }
   ~EglContext() override {
     if (eglGetCurrentContext() == context_)

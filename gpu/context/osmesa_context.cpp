@@ -56,7 +56,12 @@ class OsmesaContext : public Context {
     handle_ = api_->create(err, sizeof err);
     if (!handle_) throw ContextError(std::string("osmesa: ") + err);
     detail_ = "OSMesa (dlopen'd module)";
-    initGl();
+    try {
+      initGl();
+    } catch (...) {
+      api_->destroy(handle_);
+      throw;
+    }
   }
   ~OsmesaContext() override {
     if (handle_) api_->destroy(handle_);
