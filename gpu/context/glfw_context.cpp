@@ -29,7 +29,13 @@ GlfwContext::GlfwContext(int width, int height, const std::string& title, bool v
     throw ContextError("glfw: cannot open a GL 4.5 core window: " + gLastError);
   }
   detail_ = "GLFW window";
-  initGl();
+  try {
+    initGl();
+  } catch (...) {
+    glfwDestroyWindow(window_);
+    if (--gWindows == 0) glfwTerminate();
+    throw;
+  }
 }
 
 GlfwContext::~GlfwContext() {
