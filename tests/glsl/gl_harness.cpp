@@ -14,6 +14,8 @@ namespace glsltest {
 
 namespace {
 
+constexpr int kRows = 4;  // value+attrs, gradient, interval over the box, interval at p
+
 const char* kVertex = R"(#version 450 core
 void main() {
   vec2 v = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
@@ -39,9 +41,11 @@ void main() {
     for (int k = 0; k < min(3, HF_S_DIM); ++k) o_color[k + 1] = s[k];
   } else if (row == 1) {
     o_color = hf_gradient(p);
-  } else {
+  } else if (row == 2) {
     vec2 r = hf_interval(p - vec3(u_h), p + vec3(u_h));
     o_color = vec4(r, hf_loop_cap_hit ? 1.0 : 0.0, 0.0);
+  } else {
+    o_color = vec4(hf_interval(p, p), 0.0, 0.0);
   }
 }
 )";
@@ -168,13 +172,13 @@ bool GlHarness::evaluate(const hfc::GlslModel& m, const std::vector<std::array<f
   GLuint tex, fbo, vao;
   glGenTextures(1, &tex);
   glBindTexture(GL_TEXTURE_2D, tex);
-  glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, n, 3);
+  glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, n, kRows);
   glGenFramebuffers(1, &fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
   glGenVertexArrays(1, &vao);
   glBindVertexArray(vao);
-  glViewport(0, 0, n, 3);
+  glViewport(0, 0, n, kRows);
   glUseProgram(prog);
   std::vector<float> flat(3 * kMaxPoints, 0.0f);
   for (int i = 0; i < n; ++i) std::memcpy(&flat[3 * i], pts[i].data(), 3 * sizeof(float));
@@ -183,14 +187,17 @@ bool GlHarness::evaluate(const hfc::GlslModel& m, const std::vector<std::array<f
   GLint la = glGetUniformLocation(prog, "hf_a");
   if (la >= 0 && !params.empty()) glUniform1fv(la, static_cast<GLsizei>(params.size()), params.data());
   glDrawArrays(GL_TRIANGLES, 0, 3);
-  std::vector<float> px(4 * n * 3);
-  glReadPixels(0, 0, n, 3, GL_RGBA, GL_FLOAT, px.data());
+  std::vector<float> px(4 * n * kRows);
+  glReadPixels(0, 0, n, kRows, GL_RGBA, GL_FLOAT, px.data());
   out->assign(n, {});
   for (int i = 0; i < n; ++i) {
     PointOut& o = (*out)[i];
     const float* r0 = &px[4 * i];
     const float* r1 = &px[4 * (n + i)];
     const float* r2 = &px[4 * (2 * n + i)];
+    const float* r3 = &px[4 * (3 * n + i)];
+    o.lo0 = r3[0];
+    o.hi0 = r3[1];
     o.value = r0[0];
     o.attrs = {r0[1], r0[2], r0[3]};
     o.gradient = {r1[0], r1[1], r1[2], r1[3]};

@@ -1,7 +1,9 @@
 // The emitted GLSL compiled in a real GL 4.5 context (EGL surfaceless on Mesa, EGL device on
 // NVIDIA): hf_value, hf_attrs, hf_gradient and hf_interval at a set of points, against the
-// CPU PointEvaluator (double): values and attributes within 1e-4 relative, gradients against
-// central differences, intervals enclosing the values sampled over their box. Also: the loop
+// CPU PointEvaluator (double): values and attributes within 1e-4 relative (plus the width of
+// hf_interval(p, p), which bounds float cancellation and must enclose the value), gradients
+// against central differences, intervals enclosing the values sampled over their box; for the
+// hand-built programs and every assets/models/*.hf. Also: the loop
 // cap, and a driver error in a deliberately broken shader mapped to its .hf line.
 #include <gtest/gtest.h>
 
@@ -79,13 +81,18 @@ void checkProgram(const hfc::Program& prog, const std::vector<double>& params,
     if (r.status != hfc::EvalStatus::Ok) continue;
     ++checked;
     const GlHarness::PointOut& o = out[i];
-    EXPECT_TRUE(near(o.value, r.value, 1e-4)) << "value at " << x << "," << y << "," << z << ": gpu "
+    // float cancellation (R-functions of large operands) is bounded by the point interval
+    const double slack = std::max(0.0, static_cast<double>(o.hi0) - o.lo0);
+    EXPECT_LE(o.lo0, r.value + 1e-6 * std::max(1.0, std::fabs(r.value)));
+    EXPECT_GE(o.hi0, r.value - 1e-6 * std::max(1.0, std::fabs(r.value)));
+    EXPECT_LE(std::fabs(o.value - r.value), 1e-4 * std::max(1.0, std::fabs(r.value)) + slack) << "value at " << x << "," << y << "," << z << ": gpu "
                                               << o.value << " cpu " << r.value;
     for (size_t k = 0; k < std::min<size_t>(3, r.attrs.size()); ++k)
       EXPECT_TRUE(near(o.attrs[k], r.attrs[k], 1e-4)) << "s[" << k + 1 << "] gpu " << o.attrs[k]
                                                       << " cpu " << r.attrs[k];
     // gradient: value and central differences of the double evaluator
-    EXPECT_TRUE(near(o.gradient[3], r.value, 1e-4)) << "gradient's value";
+    EXPECT_LE(std::fabs(o.gradient[3] - r.value), 1e-4 * std::max(1.0, std::fabs(r.value)) + slack)
+        << "gradient's value";
     const double d = 1e-5;
     for (int a = 0; a < 3; ++a) {
       double e[3] = {0, 0, 0};
@@ -124,6 +131,27 @@ TEST(GlslGl, HandBuiltProgramsMatchTheCpu) {
   REQUIRE_GL();
   for (const glsltest::TestProgram& t : glsltest::allPrograms())
     checkProgram(t.program, t.params, testPoints(48, 7u, 0.9f), 0.05f, t.name);
+}
+
+// The benchmark models of assets/models (once the front end exists).
+TEST(GlslGl, AssetModelsMatchTheCpu) {
+#ifndef FREP_HAVE_COMPILE
+  GTEST_SKIP() << "hfc_lower (the front end) is not built";
+#else
+  REQUIRE_GL();
+  const std::filesystem::path dir = std::filesystem::path(FREP_SOURCE_DIR) / "assets/models";
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " absent";
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".hf") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    hfc::CompiledModel cm = hfc::compileFile(f.string());
+    ASSERT_TRUE(cm.ok) << f;
+    std::vector<double> params(std::max(cm.program.aDim, 1), 0.0);
+    checkProgram(cm.program, params, testPoints(32, 11u, 4.0f), 0.02f, f.filename().string());
+  }
+#endif
 }
 
 TEST(GlslGl, IntervalIsTightOnASphere) {
