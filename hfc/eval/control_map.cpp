@@ -4,7 +4,8 @@
 namespace hfc {
 
 ControlMap::ControlMap(const Program& p)
-    : match(p.code.size(), -1), endIf(p.code.size(), -1) {
+    : match(p.code.size(), -1), endIf(p.code.size(), -1), arity(p.code.size(), 0) {
+  for (size_t i = 0; i < p.code.size(); ++i) arity[i] = static_cast<unsigned char>(opInfo(p.code[i].op).arity);
   struct Open {
     int start;            // If or Loop
     int elseAt = -1;      // Else of an If

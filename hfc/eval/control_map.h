@@ -12,6 +12,7 @@ namespace hfc {
 struct ControlMap {
   std::vector<int> match;  // per instruction; -1 for non-control ops
   std::vector<int> endIf;  // for If: its EndIf (also when there is an Else)
+  std::vector<unsigned char> arity;  // value operands per instruction (opInfo().arity)
   explicit ControlMap(const Program& p);
 };
 

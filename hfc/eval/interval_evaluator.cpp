@@ -156,7 +156,7 @@ struct Run {
         case Op::LoopTest:
         case Op::EndLoop: break;  // not reached: regions are run by If and Loop
         default: {
-          const int ar = opInfo(in.op).arity;
+          const int ar = ctl.arity[pc];
           const I zero = iv::point(0);
           val[pc] = iv::pureOp(in.op, ar > 0 ? val[in.a] : zero, ar > 1 ? val[in.b] : zero,
                                ar > 2 ? val[in.c] : zero);

@@ -2,7 +2,9 @@
 #include "hfc/eval/interval_math.h"
 
 #include <algorithm>
+#include <bit>
 #include <cfloat>
+#include <cstdint>
 
 namespace hfc::iv {
 
@@ -58,8 +60,9 @@ I reciprocal(const I& q) {  // q does not contain 0
   return widen1(1.0 / q.hi, 1.0 / q.lo);
 }
 
-// Directed rounding from round-to-nearest and the exact rounding error (TwoSum, FMA): a
-// result that is exact stays exact (loop counters and integer arithmetic stay points).
+// Directed rounding from round-to-nearest and the rounding error (TwoSum for sums; for
+// products and quotients an exactness test on short mantissas): a result that is exact stays
+// exact (loop counters and integer arithmetic stay points).
 // dir = -1: a lower bound of the exact value; +1: an upper bound.
 double roundDir(double r, double err, int dir) {
   if (err == 0) return r;
@@ -77,20 +80,27 @@ double addDir(double a, double b, int dir) {
   double e = (a - (s - bb)) + (b - bb);
   return roundDir(s, e, dir);
 }
+// True when x has at most 26 significant bits (the product of two such is exact).
+inline bool shortMantissa(double x) {
+  return (std::bit_cast<uint64_t>(x) & ((uint64_t(1) << 27) - 1)) == 0;
+}
 double mulDir(double a, double b, int dir) {
   double p = a * b;
   if (std::isnan(p)) return 0.0;  // 0 * inf inside an enclosure: the product is 0
   if (!std::isfinite(p)) return nonFinite(p, std::isfinite(a) && std::isfinite(b), dir);
-  if (std::fabs(p) < 1e-290) return dir < 0 ? down(p) : up(p);  // FMA error may underflow
-  return roundDir(p, std::fma(a, b, -p), dir);
+  if (a == 0 || b == 0) return p;
+  // Exact when both factors are short and the product is normal; else one ulp outward.
+  if (shortMantissa(a) && shortMantissa(b) && std::fabs(p) >= DBL_MIN) return p;
+  return dir < 0 ? down(p) : up(p);
 }
 double divDir(double a, double b, int dir) {
   double q = a / b;
   if (std::isnan(q)) return dir < 0 ? -kInf : kInf;
-  if (!std::isfinite(q) || std::fabs(q) < 1e-290 || !std::isfinite(a) || !std::isfinite(b))
-    return dir < 0 ? down(q) : up(q);
-  double r = std::fma(-q, b, a);  // a - q*b exactly; the exact quotient is q + r/b
-  return roundDir(q, (r > 0) == (b > 0) ? (r == 0 ? 0.0 : 1.0) : -1.0, dir);
+  if (!std::isfinite(q) || !std::isfinite(a) || !std::isfinite(b)) return dir < 0 ? down(q) : up(q);
+  if (a == 0) return q;
+  // Exact when q*b (exact for short q and b) gives a back.
+  if (shortMantissa(q) && shortMantissa(b) && std::fabs(q) >= DBL_MIN && q * b == a) return q;
+  return dir < 0 ? down(q) : up(q);
 }
 
 }  // namespace

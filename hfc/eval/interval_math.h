@@ -5,7 +5,9 @@
 // in round-to-nearest are moved outward by one ulp (basic ops) or two (libm functions).
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "hfc/eval/evaluators.h"
@@ -29,8 +31,15 @@ inline bool sameInterval(const I& a, const I& b) {
   return (isEmpty(a) && isEmpty(b)) || (a.lo == b.lo && a.hi == b.hi);
 }
 
-inline double down(double x) { return std::nextafter(x, -kInf); }
-inline double up(double x) { return std::nextafter(x, kInf); }
+// The next double toward +inf / -inf (as nextafter, inline): +inf and NaN stay.
+inline double up(double x) {
+  if (!(x < kInf)) return x;
+  if (x == 0) return std::numeric_limits<double>::denorm_min();
+  uint64_t b = std::bit_cast<uint64_t>(x);
+  b += x > 0 ? 1 : static_cast<uint64_t>(-1);
+  return std::bit_cast<double>(b);
+}
+inline double down(double x) { return -up(-x); }
 inline double down2(double x) { return down(down(x)); }
 inline double up2(double x) { return up(up(x)); }
 // NaN endpoints (inf - inf, 0 * inf) become the widest bound.

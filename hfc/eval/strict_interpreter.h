@@ -101,7 +101,7 @@ EvalStatus run(const Program& p, const ControlMap& ctl, std::span<const double> 
       case Op::EndLoop: pc = match[pc]; break;  // back to the Loop, then past it
       default: {
         DomainErr err = DomainErr::None;
-        const int ar = opInfo(in.op).arity;
+        const int ar = ctl.arity[pc];
         const V zero = T::constant(0.0);
         val[pc] = T::op(in.op, ar > 0 ? val[in.a] : zero, ar > 1 ? val[in.b] : zero,
                         ar > 2 ? val[in.c] : zero, err);
