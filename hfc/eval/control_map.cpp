@@ -6,6 +6,8 @@ namespace hfc {
 ControlMap::ControlMap(const Program& p)
     : match(p.code.size(), -1), endIf(p.code.size(), -1), arity(p.code.size(), 0) {
   for (size_t i = 0; i < p.code.size(); ++i) arity[i] = static_cast<unsigned char>(opInfo(p.code[i].op).arity);
+  initialInit.resize(p.slots.size());
+  for (size_t s = 0; s < p.slots.size(); ++s) initialInit[s] = p.slots[s].role == SlotRole::S ? 1 : 0;
   struct Open {
     int start;            // If or Loop
     int elseAt = -1;      // Else of an If

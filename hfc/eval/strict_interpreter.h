@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 #include <span>
 #include <string>
 
@@ -38,10 +39,8 @@ EvalStatus run(const Program& p, const ControlMap& ctl, std::span<const double> 
   const std::vector<int>& match = ctl.match;
   const size_t n = p.code.size();
   const int ns = p.slotCount();
-  for (int s = 0; s < ns; ++s) {
-    slot[s] = T::constant(0.0);
-    init[s] = p.slots[s].role == SlotRole::S ? 1 : 0;
-  }
+  for (int s = 0; s < ns; ++s) slot[s] = T::constant(0.0);
+  if (ns > 0) std::memcpy(init, ctl.initialInit.data(), ns);
   auto fail = [&](const Instr& in, EvalStatus st, const std::string& msg) {
     if (error) *error = locMessage(in, msg);
     return st;
