@@ -221,9 +221,11 @@ TEST(Compile, DiagnosticsFormat) {
 TEST(Compile, HugeInliningIsRejected) {
   // Each object calls the previous one twice: 2^40 inlined copies without a budget.
   std::string t = "o0(x[3], a[1]) { o0 = x[1]; }\n";
-  for (int i = 1; i <= 40; ++i)
-    t += "o" + std::to_string(i) + "(x[3], a[1]) { o" + std::to_string(i) + " = o" + std::to_string(i - 1) +
-         "(x, a) + o" + std::to_string(i - 1) + "(x, a); }\n";
+  for (int i = 1; i <= 40; ++i) {
+    std::string n = std::to_string(i), p = std::to_string(i - 1);
+    t.append("o").append(n).append("(x[3], a[1]) { o").append(n).append(" = o").append(p);
+    t.append("(x, a) + o").append(p).append("(x, a); }\n");
+  }
   CompileOptions o;
   o.objectName = "o40";
   CompiledModel m = compileSource(t, "t.hf", o);

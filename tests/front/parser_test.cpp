@@ -22,11 +22,19 @@ std::string show(const Module& m, ExprId id) {
     }
     case ExprKind::Scalar: return e.name;
     case ExprKind::Element:
-      return std::string(e.array.kind == ArrayRef::Kind::X ? "x" : "arr") + "[" + show(m, e.a) + "]";
+    {
+      std::string r = e.array.kind == ArrayRef::Kind::X ? "x" : "arr";
+      r.append("[").append(show(m, e.a)).append("]");
+      return r;
+    }
     case ExprKind::Unary: return std::string("(") + e.op + show(m, e.a) + ")";
     case ExprKind::Binary:
     case ExprKind::Compare:
-    case ExprKind::Logic: return "(" + show(m, e.a) + " " + e.op + " " + show(m, e.b) + ")";
+    case ExprKind::Logic: {
+      std::string r = "(";
+      r.append(show(m, e.a)).append(" ").append(1, e.op).append(" ").append(show(m, e.b)).append(")");
+      return r;
+    }
     case ExprKind::Not: return "(not " + show(m, e.a) + ")";
     default: return "?";
   }

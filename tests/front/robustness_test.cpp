@@ -160,10 +160,15 @@ TEST(Robustness, HostileInputs) {
       "\xff\xfe\x00\x01 garbage \x80\x81",
   };
   std::string many;
-  for (int i = 0; i < 3000; ++i) many += "o" + std::to_string(i) + "(x[3], a[1]) { o" + std::to_string(i) + " = 1; }\n";
+  for (int i = 0; i < 3000; ++i) {
+    std::string n = std::to_string(i);
+    many.append("o").append(n).append("(x[3], a[1]) { o").append(n).append(" = 1; }\n");
+  }
   inputs.push_back(many);
   for (const std::string& t : inputs) {
     CompiledModel m = compileSource(t, "hostile.hf");
-    if (m.ok) EXPECT_EQ(verifyProgram(m.program), "");
+    if (m.ok) {
+      EXPECT_EQ(verifyProgram(m.program), "");
+    }
   }
 }
