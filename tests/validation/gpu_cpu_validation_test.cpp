@@ -2,7 +2,7 @@
 // the layers of frep::Frame (frep/app/compare.h), with issue 4's thresholds: hit-mask
 // disagreements at most 0.1% of pixels and only on silhouettes; depth relative error at most
 // 1e-4 on 99.9% of the pixels both hit; normals within 1 degree on 99%. Each backend's error
-// against the CPU reference mode is reported (not gated) on a smaller image.
+// against the CPU reference mode is reported (not gated) on a small image.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -97,19 +97,22 @@ TEST_P(GpuVsCpu, LayersAgree) {
 
 // Reported, not gated: how far each fast path is from the double-precision reference.
 TEST_P(GpuVsCpu, AgainstReferenceReported) {
-  Model m = loadModel(GetParam(), 24);
+  // Small: the reference is the double-precision point evaluator at step/8 (shikki at 24x24
+  // took 34 s here).
+  const int size = std::string(GetParam()) == "shikki" ? 10 : 16;
+  Model m = loadModel(GetParam(), size);
   ASSERT_FALSE(m.program.code.empty());
   Frame ref = renderCpu(m, true);
   Frame cpu = renderCpu(m, false);
   CompareThresholds t;
   CompareResult rc = compareFrames(cpu, ref, t);
-  std::printf("[%s] CPU vs reference 24x24:\n%s", GetParam(), formatReport(rc, t).c_str());
+  std::printf("[%s] CPU vs reference %dx%d:\n%s", GetParam(), size, size, formatReport(rc, t).c_str());
   RecordProperty("cpu_vs_ref_depth_max", std::to_string(rc.depth.value));
   Frame gpu;
   std::string why;
   if (renderGpu(m, gpu, why)) {
     CompareResult rg = compareFrames(gpu, ref, t);
-    std::printf("[%s] GPU vs reference 24x24:\n%s", GetParam(), formatReport(rg, t).c_str());
+    std::printf("[%s] GPU vs reference %dx%d:\n%s", GetParam(), size, size, formatReport(rg, t).c_str());
     RecordProperty("gpu_vs_ref_depth_max", std::to_string(rg.depth.value));
   }
   EXPECT_EQ(ref.pixels(), cpu.pixels());
