@@ -53,7 +53,7 @@ struct Expr {
   ArrayRef array;
   std::string name;  // LibCall: lower-case function name
   std::vector<CallArg> args;
-  int depth = 1;  // tree height, bounded by the parser
+  int depth = 1;  // nesting depth (left operand chains not counted), bounded by the parser
 };
 
 enum class StmtKind : uint8_t {

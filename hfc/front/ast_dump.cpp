@@ -100,6 +100,10 @@ class Dumper {
       out += pad(d) + "<none>\n";
       return;
     }
+    if (d > 400) {
+      out += pad(400) + "...\n";  // deeper levels elided (keeps the dump non-recursive enough)
+      return;
+    }
     const Expr& e = m_.exprs[id];
     char buf[48];
     switch (e.kind) {

@@ -7,8 +7,11 @@
 namespace hfc::detail {
 
 ExprId Parser::addExpr(Expr e) {
+  // depth = the recursion a consumer needs when it walks left operand chains iteratively
+  // (as the lowering does): a long chain `t1 | t2 | ... | tn` stays shallow.
+  const bool chain = e.kind == ExprKind::Binary || e.kind == ExprKind::Compare || e.kind == ExprKind::Logic;
   int d = 0;
-  if (e.a != kNoNode) d = std::max(d, m_.exprs[e.a].depth);
+  if (e.a != kNoNode) d = std::max(d, m_.exprs[e.a].depth - (chain ? 1 : 0));
   if (e.b != kNoNode) d = std::max(d, m_.exprs[e.b].depth);
   for (const CallArg& c : e.args)
     if (!c.isArray && c.expr != kNoNode) d = std::max(d, m_.exprs[c.expr].depth);
@@ -63,7 +66,6 @@ static char level1Op(Tok t) {
 }
 
 ExprId Parser::parseExpr() {
-  Nest guard(*this);
   ExprId l = parseTerm();
   while (char op = level1Op(kind())) {
     SourceLoc loc = cur().loc;
@@ -281,7 +283,6 @@ ExprId Parser::parseObjCall(int callee) {
 
 // ---- conditions
 ExprId Parser::parseCond() {
-  Nest guard(*this);
   ExprId l = parseCompare();
   while (kind() == Tok::KwAnd || kind() == Tok::KwOr) {
     char op = kind() == Tok::KwAnd ? '&' : '|';

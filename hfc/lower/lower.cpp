@@ -203,26 +203,9 @@ class Lowerer {
         b_.setLoc(e.loc);
         return b_.neg(a);  // '-' and '~' (negation of a function is -f)
       }
-      case ExprKind::Binary: {
-        ValueId a = expr(f, e.a);
-        ValueId c = expr(f, e.b);
-        b_.setLoc(e.loc);
-        return b_.binary(binaryOp(e.op), a, c);
-      }
-      case ExprKind::Compare: {
-        ValueId a = expr(f, e.a);
-        ValueId c = expr(f, e.b);
-        b_.setLoc(e.loc);
-        Op op = e.op == '<' ? Op::Lt : e.op == 'l' ? Op::Le : e.op == '>' ? Op::Gt : e.op == 'g' ? Op::Ge
-              : e.op == '=' ? Op::EqEps : Op::NeEps;
-        return b_.binary(op, a, c);
-      }
-      case ExprKind::Logic: {
-        ValueId a = expr(f, e.a);
-        ValueId c = expr(f, e.b);
-        b_.setLoc(e.loc);
-        return b_.binary(e.op == '&' ? Op::And : Op::Or, a, c);
-      }
+      case ExprKind::Binary:
+      case ExprKind::Compare:
+      case ExprKind::Logic: return chain(f, id);
       case ExprKind::Not: {
         ValueId a = expr(f, e.a);
         b_.setLoc(e.loc);
@@ -234,6 +217,41 @@ class Lowerer {
     }
     diags_.error(e.loc, "internal: cannot lower an erroneous expression");
     throw LowerAbort{};
+  }
+
+  static bool isChainNode(const Expr& e) {
+    return e.kind == ExprKind::Binary || e.kind == ExprKind::Compare || e.kind == ExprKind::Logic;
+  }
+  static Op chainOp(const Expr& e) {
+    if (e.kind == ExprKind::Binary) return binaryOp(e.op);
+    if (e.kind == ExprKind::Logic) return e.op == '&' ? Op::And : Op::Or;
+    switch (e.op) {
+      case '<': return Op::Lt;
+      case 'l': return Op::Le;
+      case '>': return Op::Gt;
+      case 'g': return Op::Ge;
+      case '=': return Op::EqEps;
+      default: return Op::NeEps;
+    }
+  }
+
+  // A left-deep chain of binary operators, lowered along its left spine without recursion
+  // (left operand first, as the original evaluates).
+  ValueId chain(const Frame& f, ExprId id) {
+    std::vector<ExprId> spine;
+    ExprId n = id;
+    while (isChainNode(m_.exprs[n])) {
+      spine.push_back(n);
+      n = m_.exprs[n].a;
+    }
+    ValueId acc = expr(f, n);
+    for (size_t i = spine.size(); i-- > 0;) {
+      const Expr& e = m_.exprs[spine[i]];
+      ValueId r = expr(f, e.b);
+      b_.setLoc(e.loc);
+      acc = b_.binary(chainOp(e), acc, r);
+    }
+    return acc;
   }
 
   static Op binaryOp(char op) {

@@ -212,15 +212,20 @@ TEST(Parser, DeepNestingIsCappedNotCrashing) {
   EXPECT_TRUE(r.diags->hasErrors());
 }
 
-TEST(Parser, LongChainsAreBounded) {
+TEST(Parser, LongChainsAreFineDeepRightNestingIsBounded) {
   std::string chain = "1";
   for (int i = 0; i < 100000; ++i) chain += "+1";
   auto p = parseText(wrap("my_model = " + chain + ";"));
-  EXPECT_TRUE(p.diags->hasErrors());  // too long: more than the expression-depth cap
-  std::string ok = "1";
-  for (int i = 0; i < 1000; ++i) ok += "+1";
-  auto q = parseText(wrap("my_model = " + ok + ";"));
-  EXPECT_FALSE(q.diags->hasErrors()) << q.firstError();
+  EXPECT_FALSE(p.diags->hasErrors()) << p.firstError();  // left chains do not nest
+  // Right-nested through parentheses: bounded by the nesting cap.
+  std::string nested = "1";
+  for (int i = 0; i < 1000; ++i) nested = "1+(" + nested + ")";
+  auto q = parseText(wrap("my_model = " + nested + ";"));
+  EXPECT_TRUE(q.diags->hasErrors());
+  std::string fine = "1";
+  for (int i = 0; i < 150; ++i) fine = "1+(" + fine + ")";
+  auto r = parseText(wrap("my_model = " + fine + ";"));
+  EXPECT_FALSE(r.diags->hasErrors()) << r.firstError();
 }
 
 TEST(Parser, ErrorCountIsCapped) {

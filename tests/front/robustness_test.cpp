@@ -159,6 +159,12 @@ TEST(Robustness, HostileInputs) {
       "my_model(x[3], a[1]) { while 1 loop endloop; my_model = 1; }",
       "\xff\xfe\x00\x01 garbage \x80\x81",
   };
+  std::string chain = "my_model(x[3], a[1]) { my_model = x[1]";
+  for (int i = 0; i < 100000; ++i) chain += i % 2 ? " | x[2]" : " + x[3]";
+  inputs.push_back(chain + "; }");
+  std::string cond = "my_model(x[3], a[1]) { v = 0; if x[1] > 0";
+  for (int i = 0; i < 20000; ++i) cond += " and x[2] < 1";
+  inputs.push_back(cond + " then v = 1; endif; my_model = v; }");
   std::string many;
   for (int i = 0; i < 3000; ++i) {
     std::string n = std::to_string(i);
