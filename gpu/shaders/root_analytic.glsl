@@ -4,18 +4,8 @@
 // t, solved in closed form (quadratic without cancellation, Cardano with the trigonometric
 // form, Ferrari), each root polished by Newton. The hit is the start of the first segment
 // between sorted roots that the CSG function (hf_csg, generated per model) classifies inside.
-// Needs from the model code: HF_LEAVES, hf_poly, hf_leaf_degree, hf_csg.
-
-const ivec3 kMonomialExp[35] = ivec3[35](
-  ivec3(0,0,0),
-  ivec3(1,0,0), ivec3(0,1,0), ivec3(0,0,1),
-  ivec3(2,0,0), ivec3(1,1,0), ivec3(1,0,1), ivec3(0,2,0), ivec3(0,1,1), ivec3(0,0,2),
-  ivec3(3,0,0), ivec3(2,1,0), ivec3(2,0,1), ivec3(1,2,0), ivec3(1,1,1), ivec3(1,0,2),
-  ivec3(0,3,0), ivec3(0,2,1), ivec3(0,1,2), ivec3(0,0,3),
-  ivec3(4,0,0), ivec3(3,1,0), ivec3(3,0,1), ivec3(2,2,0), ivec3(2,1,1), ivec3(2,0,2),
-  ivec3(1,3,0), ivec3(1,2,1), ivec3(1,1,2), ivec3(1,0,3), ivec3(0,4,0), ivec3(0,3,1),
-  ivec3(0,2,2), ivec3(0,1,3), ivec3(0,0,4));
-const int kMonomialsUpTo[5] = int[5](1, 4, 10, 20, 35);
+// Needs from the model code (hfc::emitAnalyticGlsl, unrolled per model): HF_LEAVES,
+// HF_MAX_ROOTS, hf_poly, hf_restrict, hf_leaf_roots, hf_csg_at.
 
 float polyEval(float q[5], int deg, float t) {
   float v = q[deg];
@@ -139,32 +129,6 @@ int solvePoly(float qin[5], int deg, out float roots[4]) {
   return n;
 }
 
-// Leaf polynomial restricted to the ray o + s d: coefficients of s^0..s^4.
-void restrictLeaf(int leaf, vec3 o, vec3 d, out float q[5]) {
-  // pw[axis*5 + e] holds (o + s d)^e as a polynomial in s: coefficient k at [e][k]
-  float px[25], py[25], pz[25];
-  for (int i = 0; i < 25; ++i) { px[i] = 0.0; py[i] = 0.0; pz[i] = 0.0; }
-  px[0] = 1.0; py[0] = 1.0; pz[0] = 1.0;
-  for (int e = 1; e <= 4; ++e)
-    for (int k = 0; k <= e; ++k) {
-      px[e * 5 + k] = o.x * px[(e - 1) * 5 + k] + (k > 0 ? d.x * px[(e - 1) * 5 + k - 1] : 0.0);
-      py[e * 5 + k] = o.y * py[(e - 1) * 5 + k] + (k > 0 ? d.y * py[(e - 1) * 5 + k - 1] : 0.0);
-      pz[e * 5 + k] = o.z * pz[(e - 1) * 5 + k] + (k > 0 ? d.z * pz[(e - 1) * 5 + k - 1] : 0.0);
-    }
-  for (int k = 0; k < 5; ++k) q[k] = 0.0;
-  int count = kMonomialsUpTo[hf_leaf_degree[leaf]];
-  for (int m = 0; m < count; ++m) {
-    float c = hf_poly[leaf * 35 + m];
-    if (c == 0.0) continue;
-    ivec3 e = kMonomialExp[m];
-    float xy[5] = float[5](0.0, 0.0, 0.0, 0.0, 0.0);
-    for (int a = 0; a <= e.x; ++a)
-      for (int b = 0; b <= e.y; ++b) xy[a + b] += px[e.x * 5 + a] * py[e.y * 5 + b];
-    for (int ab = 0; ab <= e.x + e.y; ++ab)
-      for (int cz = 0; cz <= e.z; ++cz) q[ab + cz] += c * xy[ab] * pz[e.z * 5 + cz];
-  }
-}
-
 // Nearest sign change of the CSG function along o + t d in [t0, t1] (entering; or leaving
 // when seekExit). The origin is moved to the range start first: smaller coefficients, better
 // float roots.
@@ -172,17 +136,9 @@ bool analyticHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t,
   vec3 o0 = o + t0 * d;
   float span = t1 - t0;
   float q[HF_LEAVES * 5];
-  float roots[HF_LEAVES * 4];
-  int n = 0;
-  for (int i = 0; i < HF_LEAVES; ++i) {
-    float qi[5];
-    restrictLeaf(i, o0, d, qi);
-    for (int k = 0; k < 5; ++k) q[i * 5 + k] = qi[k];
-    float r[4];
-    int c = solvePoly(qi, hf_leaf_degree[i], r);
-    for (int k = 0; k < c; ++k)
-      if (r[k] > 0.0 && r[k] < span) roots[n++] = r[k];
-  }
+  hf_restrict(o0, d, q);
+  float roots[HF_MAX_ROOTS];
+  int n = hf_leaf_roots(q, span, roots);
   // insertion sort
   for (int i = 1; i < n; ++i) {
     float v = roots[i];
@@ -195,13 +151,7 @@ bool analyticHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t,
   for (int k = 0; k <= n; ++k) {
     float segEnd = k < n ? roots[k] : span;
     if (k < n && segEnd <= segStart) continue;
-    float mid = 0.5 * (segStart + segEnd);
-    float v[HF_LEAVES];
-    for (int i = 0; i < HF_LEAVES; ++i) {
-      float qi[5] = float[5](q[i * 5], q[i * 5 + 1], q[i * 5 + 2], q[i * 5 + 3], q[i * 5 + 4]);
-      v[i] = polyEval(qi, 4, mid);
-    }
-    bool inside = hf_csg(v) >= 0.0;
+    bool inside = hf_csg_at(q, 0.5 * (segStart + segEnd)) >= 0.0;
     if (inside != seekExit) {
       t = t0 + segStart;
       return true;

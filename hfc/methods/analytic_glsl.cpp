@@ -1,18 +1,114 @@
-// Emits the per-model GLSL of the analytic method from the recognised CSG tree.
+// Emits the per-model GLSL of the analytic method from the recognised CSG tree. Everything
+// that depends on the tree's shape is unrolled here with constant indices (Mesa's llvmpipe
+// spills dynamically indexed arrays to memory, which made a generic loop over monomials
+// ten times slower): the restriction of each leaf to the ray, each leaf's solver call for
+// its degree, the leaf values at a point of the ray, and the CSG combination.
 #include "hfc/methods/analytic_glsl.h"
 
 #include <sstream>
 
 namespace hfc {
 
+namespace {
+
+int binomial(int n, int k) {
+  int r = 1;
+  for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
+  return r;
+}
+
+const char* kAxis = "xyz";
+
+// Name of binom(e, k) o^(e-k) d^k along an axis, declared by emitPowers.
+std::string powerTerm(int axis, int e, int k) {
+  return std::string("p") + kAxis[axis] + std::to_string(e) + std::to_string(k);
+}
+
+void emitPowers(std::ostringstream& os, int maxDeg) {
+  for (int ax = 0; ax < 3; ++ax) {
+    std::string o = std::string("o.") + kAxis[ax], d = std::string("d.") + kAxis[ax];
+    for (int e = 1; e <= maxDeg; ++e) {
+      os << "  float o" << kAxis[ax] << e << " = " << (e == 1 ? o : "o" + std::string(1, kAxis[ax]) + std::to_string(e - 1) + " * " + o) << ";\n";
+      os << "  float d" << kAxis[ax] << e << " = " << (e == 1 ? d : "d" + std::string(1, kAxis[ax]) + std::to_string(e - 1) + " * " + d) << ";\n";
+    }
+    for (int e = 1; e <= maxDeg; ++e)
+      for (int k = 0; k <= e; ++k) {
+        os << "  float " << powerTerm(ax, e, k) << " = " << binomial(e, k) << ".0";
+        if (e - k > 0) os << " * o" << kAxis[ax] << (e - k);
+        if (k > 0) os << " * d" << kAxis[ax] << k;
+        os << ";\n";
+      }
+  }
+}
+
+void emitRestrict(std::ostringstream& os, const AnalyticModel& m) {
+  os << "// Leaf i restricted to the ray o + s d: q[5 i + k] = coefficient of s^k.\n";
+  os << "void hf_restrict(vec3 o, vec3 d, out float q[HF_LEAVES * 5]) {\n";
+  emitPowers(os, m.maxDegree);
+  for (size_t i = 0; i < m.leaves.size(); ++i) {
+    const Poly3& p = m.leaves[i];
+    std::ostringstream terms[5];
+    for (int mono = 0; mono < kMonomials; ++mono) {
+      if (p.c[mono] == 0.0) continue;
+      auto e = monomialExponents(mono);
+      std::string u = "hf_poly[" + std::to_string(35 * i + mono) + "]";
+      for (int ka = 0; ka <= e[0]; ++ka)
+        for (int kb = 0; kb <= e[1]; ++kb)
+          for (int kc = 0; kc <= e[2]; ++kc) {
+            std::string t = u;
+            const int ks[3] = {ka, kb, kc};
+            for (int ax = 0; ax < 3; ++ax)
+              if (e[ax] > 0) t += " * " + powerTerm(ax, e[ax], ks[ax]);
+            std::ostringstream& dst = terms[ka + kb + kc];
+            dst << (dst.tellp() > 0 ? " + " : "") << t;
+          }
+    }
+    for (int k = 0; k < 5; ++k) {
+      std::string s = terms[k].str();
+      os << "  q[" << 5 * i + k << "] = " << (s.empty() ? "0.0" : s) << ";\n";
+    }
+  }
+  os << "}\n";
+}
+
+void emitLeafRoots(std::ostringstream& os, const AnalyticModel& m) {
+  os << "// Roots of every leaf in (0, span), appended to roots[] (returns the count).\n";
+  os << "int hf_leaf_roots(float q[HF_LEAVES * 5], float span, inout float roots[HF_MAX_ROOTS]) {\n";
+  os << "  int n = 0;\n  float r[4];\n  float qi[5];\n  int c;\n";
+  for (size_t i = 0; i < m.leaves.size(); ++i) {
+    os << "  qi = float[5](q[" << 5 * i << "], q[" << 5 * i + 1 << "], q[" << 5 * i + 2 << "], q["
+       << 5 * i + 3 << "], q[" << 5 * i + 4 << "]);\n";
+    os << "  c = solvePoly(qi, " << m.leaves[i].degree << ", r);\n";
+    os << "  for (int k = 0; k < c; ++k) if (r[k] > 0.0 && r[k] < span) roots[n++] = r[k];\n";
+  }
+  os << "  return n;\n}\n";
+}
+
+void emitCsgAt(std::ostringstream& os, const AnalyticModel& m) {
+  os << "// The CSG function (max/min form) at ray parameter s.\n";
+  os << "float hf_csg_at(float q[HF_LEAVES * 5], float s) {\n  float v[HF_LEAVES];\n";
+  for (size_t i = 0; i < m.leaves.size(); ++i) {
+    int deg = m.leaves[i].degree;
+    os << "  v[" << i << "] = ";
+    // Horner with constant indices
+    std::string h = "q[" + std::to_string(5 * i + deg) + "]";
+    for (int k = deg - 1; k >= 0; --k) h = "(" + h + ") * s + q[" + std::to_string(5 * i + k) + "]";
+    os << h << ";\n";
+  }
+  os << "  return hf_csg(v);\n}\n";
+}
+
+}  // namespace
+
 std::string emitAnalyticGlsl(const AnalyticModel& m) {
   std::ostringstream os;
   const size_t n = m.leaves.size();
+  int maxRoots = 0;
+  for (const Poly3& p : m.leaves) maxRoots += std::max(p.degree, 1);
   os << "#define HF_LEAVES " << n << "\n";
-  os << "const int hf_leaf_degree[" << n << "] = int[" << n << "](";
-  for (size_t i = 0; i < n; ++i) os << (i ? ", " : "") << m.leaves[i].degree;
-  os << ");\n";
+  os << "#define HF_MAX_ROOTS " << maxRoots << "\n";
   os << "uniform float hf_poly[" << 35 * n << "];\n";
+  os << "int solvePoly(float q[5], int deg, out float roots[4]);  // gpu/shaders/root_analytic.glsl\n";
   os << "float hf_csg(float v[HF_LEAVES]) {\n";
   // postfix -> straight-line code on numbered temporaries
   std::vector<int> stack;
@@ -43,6 +139,9 @@ std::string emitAnalyticGlsl(const AnalyticModel& m) {
     stack.push_back(id);
   }
   os << "  return c" << stack.back() << ";\n}\n";
+  emitRestrict(os, m);
+  emitLeafRoots(os, m);
+  emitCsgAt(os, m);
   return os.str();
 }
 
