@@ -53,7 +53,14 @@ set(shader_files
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/normals.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shading.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/first_hit.frag.glsl
-  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shade.frag.glsl)
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shade.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/environment.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/root_search.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/local_shade.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reflection.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/refraction.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/compose.frag.glsl)
 set(embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 add_custom_command(
   OUTPUT ${embedded_cpp}
@@ -72,6 +79,8 @@ add_library(frep_gpu
   passes/fullscreen_pass.cpp
   passes/scene_uniforms.cpp
   passes/pass_chain.cpp
+  passes/secondary_chain.cpp
+  passes/environment_texture.cpp
   gpu_methods.cpp
   gpu_renderer.cpp)
-target_link_libraries(frep_gpu PUBLIC frep_gpu_context hfc_glsl hfc_methods)
+target_link_libraries(frep_gpu PUBLIC frep_gpu_context hfc_glsl hfc_methods frep_image)

@@ -9,7 +9,9 @@
 
 #include "gpu/context.h"
 #include "gpu/gpu_methods.h"
+#include "gpu/passes/environment_texture.h"
 #include "gpu/passes/pass_chain.h"
+#include "gpu/passes/secondary_chain.h"
 
 namespace frep {
 
@@ -43,6 +45,7 @@ class GpuRenderer : public Renderer {
       return;  // GL objects die with the context
     }
     textures_.reset();
+    env_.reset();
     chains_.clear();
   }
 
@@ -53,11 +56,14 @@ class GpuRenderer : public Renderer {
     gpu::MethodChoice choice = gpu::chooseMethod(scene, program_ ? &*program_ : nullptr, glsl_);
     info.methodUsed = gpu::methodName(choice.method);
     info.methodReason = choice.reason;
-    gpu::PassChain& chain = chainFor(choice.method, choice.analyticCode);
+    gpu::SecondaryPasses secondary = gpu::secondaryPasses(scene);
+    gpu::PassChain& chain = chainFor(choice.method, choice.analyticCode, secondary);
     if (choice.method == RootMethod::Analytic) gpu::setAnalyticUniforms(chain, choice.analyticPoly);
     if (!textures_) textures_ = std::make_unique<gpu::RayTextures>();
+    if (secondary.any()) bindEnvironment(scene, chain);
     chain.run(scene, *textures_, opts_.tileSize);
     Frame f = readBack(scene.width, scene.height, info);
+    if (secondary.any()) info.stackOverflows += secondaryStackFull(secondary);
     auto end = std::chrono::steady_clock::now();
     info.device = context_->glRenderer() + " (" + context_->kind() + ", " + context_->glVersion() + ")";
     info.milliseconds = std::chrono::duration<double, std::milli>(end - start).count();
@@ -65,14 +71,50 @@ class GpuRenderer : public Renderer {
   }
 
  private:
-  gpu::PassChain& chainFor(RootMethod method, const std::string& analyticCode) {
-    auto it = chains_.find(method);
+  gpu::PassChain& chainFor(RootMethod method, const std::string& analyticCode,
+                           const gpu::SecondaryPasses& secondary = {}) {
+    auto key = std::make_pair(method, secondary);
+    auto it = chains_.find(key);
     if (it != chains_.end() && it->second.analyticCode == analyticCode) return *it->second.chain;
     hfc::GlslModel model = program_ ? gpu::emitForMethod(*program_, method, analyticCode) : glsl_;
     if (opts_.glslHook) opts_.glslHook(model);
-    Built b{analyticCode, std::make_unique<gpu::PassChain>(gpu::primaryChain(model, method))};
-    auto& slot = chains_[method] = std::move(b);
+    Built b{analyticCode, std::make_unique<gpu::PassChain>(
+                              secondary.any() ? gpu::secondaryChain(model, method, secondary)
+                                              : gpu::primaryChain(model, method))};
+    auto& slot = chains_[key] = std::move(b);
     return *slot.chain;
+  }
+
+  // The environment (cube map loaded once per path, or the procedural default) on its unit.
+  void bindEnvironment(const Scene& scene, gpu::PassChain& chain) {
+    if (!env_ || envPath_ != scene.environment) {
+      EnvironmentMap map;
+      if (!scene.environment.empty()) {
+        try {
+          map = loadEnvironmentMap(scene.environment);
+        } catch (const std::exception& e) {
+          throw RenderError(std::string("environment: ") + e.what());
+        }
+      }
+      if (!env_) env_ = std::make_unique<gpu::EnvironmentTexture>();
+      env_->upload(map);
+      envPath_ = scene.environment;
+    }
+    glBindTextureUnit(kEnvUnit, env_->id());
+    gpu::setSecondaryUniforms(chain, scene, kEnvUnit, env_->size());
+  }
+
+  // Interval full-stack events of the secondary passes (channel 1 of shadow, 3 of the others).
+  long secondaryStackFull(const gpu::SecondaryPasses& s) {
+    long n = 0;
+    auto sum = [&](const char* tex, int channel) {
+      std::vector<float> v = textures_->readTopDown(tex);
+      for (size_t i = channel; i < v.size(); i += 4) n += static_cast<long>(v[i]);
+    };
+    if (s.shadow) sum("shadow", 1);
+    if (s.reflect) sum("reflect", 3);
+    if (s.refract) sum("refract", 3);
+    return n;
   }
 
   Frame readBack(int w, int h, RenderInfo& info) {
@@ -109,8 +151,11 @@ class GpuRenderer : public Renderer {
   hfc::GlslModel glsl_;
   std::unique_ptr<gpu::Context> owned_;
   gpu::Context* context_ = nullptr;
-  std::map<RootMethod, Built> chains_;
+  static constexpr int kEnvUnit = 15;  // above every pass's input units
+  std::map<std::pair<RootMethod, gpu::SecondaryPasses>, Built> chains_;
   std::unique_ptr<gpu::RayTextures> textures_;
+  std::unique_ptr<gpu::EnvironmentTexture> env_;
+  std::string envPath_;
 };
 
 }  // namespace
@@ -128,5 +173,10 @@ std::unique_ptr<Renderer> makeGpuRenderer(const hfc::Program& program, const std
 }
 
 size_t gpuBytesPerPixel() { return 3 * 16; }  // hit + normal (ray data, 32) + color (16)
+
+size_t gpuBytesPerPixel(const Scene& scene) {
+  // hit + normal + color, plus 16 for each secondary pass's texture (shadow, reflect, refract)
+  return 16 * static_cast<size_t>(gpu::secondaryTextureCount(gpu::secondaryPasses(scene)));
+}
 
 }  // namespace frep

@@ -35,5 +35,8 @@ std::unique_ptr<Renderer> makeGpuRendererFromGlsl(const hfc::GlslModel& model,
 
 // Bytes of texture memory per pixel the primary-ray chain uses (ray data plus colour).
 size_t gpuBytesPerPixel();
+// The same for the chain this scene runs (secondary rays: 16 more per shadow, reflection and
+// refraction pass; 96 with all three).
+size_t gpuBytesPerPixel(const Scene& scene);
 
 }  // namespace frep
