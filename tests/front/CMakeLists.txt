@@ -14,7 +14,9 @@ endif()
 # libFuzzer target for the front end (optional): only with clang and -DHFC_FUZZ=ON.
 if(HFC_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_executable(fuzz_front fuzz_front.cpp)
-  target_compile_options(fuzz_front PRIVATE -fsanitize=fuzzer,address)
-  target_link_options(fuzz_front PRIVATE -fsanitize=fuzzer,address)
+  # Add -fsanitize=address (and fuzzer-no-link for the libraries) through CMAKE_CXX_FLAGS when
+  # the clang runtime for it is installed.
+  target_compile_options(fuzz_front PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_front PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_front PRIVATE hfc_lower)
 endif()
