@@ -47,7 +47,7 @@ GlslModel emitGlsl(const Program& p, const GlslOptions& opts) {
   if (opts.emitGradient) w.block(glsl::kPrelude_dual);
   if (opts.emitInterval) w.block(glsl::kPrelude_interval);
 
-  const std::string result = "v" + std::to_string(p.result);
+  const std::string result = glsl::named("v", p.result);
   emitFunction(w, p, glsl::valueForm(), layout, loopCap, "float hf_value(vec3 p)",
                {"return " + result + ";"});
 

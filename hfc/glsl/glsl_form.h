@@ -58,7 +58,7 @@ struct Walk {
   int loopCap;                            // 0: each Loop's own cap
   std::vector<std::vector<int>> written;  // per If/Loop instruction: slots stored inside
 
-  std::string val(ValueId v) const { return "v" + std::to_string(v); }
+  std::string val(ValueId v) const { return named("v", v); }
   std::string slot(int s) const { return layout.ref(s); }
   int capOf(int loopId) const;
 };

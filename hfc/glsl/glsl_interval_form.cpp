@@ -112,7 +112,7 @@ std::string indexRange(Walk& w, int id) {
   std::string off = std::to_string(w.layout.offset[in.ia]);
   w.out.line("int k" + n + "lo = " + off + " + hf_index(" + w.val(in.a) + ".x, " + size + ");");
   w.out.line("int k" + n + "hi = " + off + " + hf_index(" + w.val(in.a) + ".y, " + size + ");");
-  return "m" + std::to_string(w.layout.group[in.ia]);
+  return named("m", w.layout.group[in.ia]);
 }
 
 void IntervalForm::loadIdx(Walk& w, int id) const {

@@ -34,8 +34,8 @@ SlotLayout::SlotLayout(const Program& p)
 }
 
 std::string SlotLayout::ref(int slot) const {
-  if (group[slot] < 0) return "r" + std::to_string(slot);
-  return "m" + std::to_string(group[slot]) + "[" + std::to_string(offset[slot]) + "]";
+  if (group[slot] < 0) return named("r", slot);
+  return named("m", group[slot]) + "[" + std::to_string(offset[slot]) + "]";
 }
 
 int Walk::capOf(int loopId) const {
@@ -156,7 +156,7 @@ std::string arrayIndex(const Walk& w, const Instr& in) {
   std::string idx = "hf_index(" + w.form.scalarOf(w.val(in.a)) + ", " + std::to_string(in.ib) + ")";
   int off = w.layout.offset[first];
   if (off) idx = std::to_string(off) + " + " + idx;
-  return "m" + std::to_string(g) + "[" + idx + "]";
+  return named("m", g) + "[" + idx + "]";
 }
 }  // namespace
 

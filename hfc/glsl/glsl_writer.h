@@ -31,4 +31,12 @@ class Writer {
 // negative values are parenthesised; infinities and NaN are spelled through uintBitsToFloat.
 std::string floatLiteral(double v);
 
+// prefix + decimal n ("v12", "m3"): built by appending, which also keeps GCC 12's -Wrestrict
+// false positive on `"m" + std::to_string(n)` away.
+inline std::string named(const char* prefix, int n) {
+  std::string s(prefix);
+  s += std::to_string(n);
+  return s;
+}
+
 }  // namespace hfc::glsl
