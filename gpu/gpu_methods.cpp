@@ -81,8 +81,12 @@ hfc::GlslModel emitForMethod(const hfc::Program& program, RootMethod method,
   m.file = program.file;
   if (method == RootMethod::Analytic) {
     if (!m.code.empty() && m.code.back() != '\n') m.code += '\n';
+    // Only the passes that include root_analytic.glsl (HF_METHOD_ANALYTIC) get the part: it
+    // calls solvePoly, which the shade pass does not have (a link error for coloured models).
+    m.code += "#if defined(HF_METHOD_ANALYTIC)\n";
     m.code += analyticCode;
     if (!m.code.empty() && m.code.back() != '\n') m.code += '\n';
+    m.code += "#endif\n";
     int lines = 0;
     for (char ch : m.code) lines += ch == '\n';
     m.lineMap.resize(lines, 0);
