@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
+#include <set>
 
 #include "frep/scene/camera.h"
 #include "frep/scene/environment.h"
@@ -114,6 +116,37 @@ TEST(GpuSecondary, MirrorSphereShowsTheEnvironment) {
   EXPECT_GT(hits, 500);
   EXPECT_GT(ground, 100);  // the checkered ground shows in the lower half
   // a normal off by float noise can flip a checker tile at its edge
+  EXPECT_LT(bad, hits / 50) << bad << " of " << hits;
+}
+
+// The same mirror in the textured box (assets/env/box, six checkered faces): every hit pixel
+// is frep::environmentColor of the loaded cube map in the reflected direction (face choice and
+// bilinear filter as on the CPU).
+TEST(GpuSecondary, MirrorSphereShowsTheCubeMap) {
+  std::string env = std::string(FREP_ASSETS_DIR) + "/env/box";
+  if (!std::filesystem::exists(env + "/px.png")) GTEST_SKIP() << env << " missing";
+  EnvironmentMap map = loadEnvironmentMap(env);
+  ASSERT_FALSE(map.empty());
+  auto r = rendererFor("m(x[3], a[1]) { array c[3]; c = [0, 0, 0]; m = hfSphere(x, c, 2); }\n");
+  Scene s = baseScene({0, 1, 8}, {0, 0, 0}, 2.5f);
+  s.material.reflectivity = 1.0f;
+  s.reflectionDepth = 1;
+  s.environment = env;
+  RenderInfo info;
+  Frame f = r->render(s, info);
+  int hits = 0, bad = 0;
+  std::set<int> faces;
+  forPixels(s, [&](size_t i, Vec3 d) {
+    if (f.hit[i] != 1.0f) return;
+    ++hits;
+    Vec3 p = addv(s.camera.eye, scale(d, f.depth[i]));
+    Vec3 rr = reflectv(d, normalize(p));
+    float u, v;
+    faces.insert(cubeFace(rr, u, v));
+    if (maxDiff(f, i, environmentColor(map, rr)) > 0.02f) ++bad;
+  });
+  EXPECT_GT(hits, 500);
+  EXPECT_GE(faces.size(), 5u);  // a mirror sphere sees all but the face behind it
   EXPECT_LT(bad, hits / 50) << bad << " of " << hits;
 }
 
