@@ -14,7 +14,14 @@ add_library(frep_cpu
   approx_kernel.cpp
   cpu_renderer.cpp
   embree_device.cpp
+  method_kernel.cpp
+  method_select.cpp
+  ray_search.cpp
   reference_kernel.cpp
+  secondary_rays.cpp
   tile_renderer.cpp
   user_geometry.cpp)
-target_link_libraries(frep_cpu PUBLIC hfc_ir PRIVATE hfc_batch hfc_eval embree Threads::Threads)
+target_link_libraries(frep_cpu PUBLIC hfc_ir PRIVATE hfc_batch hfc_eval hfc_methods embree Threads::Threads)
+if(TARGET frep_image)  # loadEnvironmentMap (cube maps for secondary rays)
+  target_link_libraries(frep_cpu PRIVATE frep_image)
+endif()

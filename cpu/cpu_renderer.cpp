@@ -1,6 +1,7 @@
 // The CPU Renderer: owns the Embree device, the model scene (rebuilt when the box changes)
-// and one surface kernel per thread (fast float or double reference), and reports the
-// device line "CPU Embree 3.13.5, N threads, <cpu model>".
+// and one surface kernel per thread (fast float or double reference; the analytic and
+// interval methods through a per-thread RaySearch), runs the secondary-ray pass when the
+// scene asks for it, and reports the device line "CPU Embree 3.13.5, N threads, <cpu model>".
 #include "cpu/cpu_renderer.h"
 
 #include <algorithm>
@@ -8,14 +9,20 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 #include "cpu/approx_kernel.h"
 #include "cpu/embree_device.h"
+#include "cpu/method_kernel.h"
+#include "cpu/method_select.h"
+#include "cpu/ray_search.h"
 #include "cpu/reference_kernel.h"
+#include "cpu/secondary_rays.h"
 #include "cpu/tile_renderer.h"
 #include "cpu/user_geometry.h"
 #include "frep/scene/camera.h"
+#include "frep/scene/environment.h"
 
 namespace frep::cpu {
 
@@ -57,18 +64,24 @@ class CpuRenderer : public Renderer {
   Frame render(const Scene& scene, RenderInfo& info) override {
     auto start = std::chrono::steady_clock::now();
     info.device = deviceLine_;
-    chooseMethod(scene.method.method, info);
     if (scene.width <= 0 || scene.height <= 0)
       throw RenderError("render: image size must be positive");
+    const ResolvedMethod& rm = resolve(scene);
+    info.methodUsed = rm.name;
+    info.methodReason = rm.reason;
+    prepareSearches(scene, rm);
+    loadEnvironment(scene);
     if (!modelScene_ || modelScene_->boxMin() != scene.boxMin ||
         modelScene_->boxMax() != scene.boxMax)
       modelScene_ = std::make_unique<ModelScene>(*device_, scene.boxMin, scene.boxMax);
 
     std::vector<SurfaceKernel*> kernels;
-    for (auto& k : kernels_) {
+    const bool approx = rm.method == SearchMethod::Approx;
+    for (size_t i = 0; i < kernels_.size(); ++i) {
+      SurfaceKernel* k = approx ? kernels_[i].get() : methodKernels_[i].get();
       k->prepare(scene.method, scene.params);
       k->stats() = {};
-      kernels.push_back(k.get());
+      kernels.push_back(k);
     }
     Frame frame;
     frame.resize(scene.width, scene.height);
@@ -80,9 +93,22 @@ class CpuRenderer : public Renderer {
     job.modelColor = program_.sDim >= 3;
     renderAllTiles(kernels, job);
     device_->check("tracing");
+    if (wantsSecondaryRays(scene)) {
+      SecondaryJob sj;
+      sj.scene = &scene;
+      sj.camera = job.camera;
+      sj.rtcScene = job.rtcScene;
+      sj.frame = &frame;
+      sj.modelColor = job.modelColor;
+      sj.env = &env_;
+      std::vector<SecondaryWorker> workers;
+      for (size_t i = 0; i < kernels.size(); ++i) workers.push_back({kernels[i], searches_[i].get()});
+      shadeSecondary(workers, sj);
+      device_->check("tracing secondary rays");
+    }
 
     KernelStats sum;
-    for (auto& k : kernels_) {
+    for (SurfaceKernel* k : kernels) {
       const KernelStats& st = k->stats();
       sum.loopCapHits += st.loopCapHits;
       sum.maxStepMisses += st.maxStepMisses;
@@ -91,6 +117,12 @@ class CpuRenderer : public Renderer {
       sum.searchSteps += st.searchSteps;
       sum.calls += st.calls;
     }
+    long stackOverflows = 0;
+    for (auto& s : searches_) {
+      sum.loopCapHits += s->stats().loopCapHits;
+      sum.maxStepMisses += s->stats().maxStepMisses;
+      stackOverflows += s->stats().stackOverflows;
+    }
     info.loopCapHits = sum.loopCapHits;
     if (std::getenv("FREP_CPU_STATS"))  // a debugging aid: where the evaluations go
       std::fprintf(stderr,
@@ -98,34 +130,61 @@ class CpuRenderer : public Renderer {
                    "sign-search steps needed, %ld rays stopped at maxSteps\n",
                    sum.points, sum.paddedPoints, sum.calls,
                    sum.searchSteps, sum.maxStepMisses);
-    info.stackOverflows = 0;
+    info.stackOverflows = stackOverflows;
     info.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return frame;
   }
 
  private:
-  // Only the approximate method exists on the CPU so far (analytic and interval: issue 5).
-  void chooseMethod(Method m, RenderInfo& info) const {
-    info.methodUsed = "approx";
-    switch (m) {
-      case Method::Approx:
-        info.methodReason = opts_.reference ? "reference mode: double, step/8, tolerance 1e-7"
-                                            : "requested";
-        return;
-      case Method::Auto:
-        info.methodReason = "auto: the CPU backend implements only the approximate method";
-        return;
-      case Method::Analytic:
-        throw RenderError("the CPU backend has no analytic method yet; use --method approx");
-      case Method::Interval:
-        throw RenderError("the CPU backend has no interval method yet; use --method approx");
+  // The method for the scene, re-resolved only when the request or the parameters change.
+  const ResolvedMethod& resolve(const Scene& scene) {
+    if (!resolved_ || resolvedFor_ != scene.method.method || resolvedParams_ != scene.params) {
+      resolved_.reset();
+      resolved_ = resolveMethod(program_, scene.method.method, scene.params, opts_.reference);
+      resolvedFor_ = scene.method.method;
+      resolvedParams_ = scene.params;
     }
+    return *resolved_;
+  }
+
+  // One RaySearch per thread (exit searches, and the analytic / interval kernels).
+  void prepareSearches(const Scene& scene, const ResolvedMethod& rm) {
+    while (searches_.size() < kernels_.size()) {
+      searches_.push_back(std::make_unique<RaySearch>(program_));
+      methodKernels_.push_back(std::make_unique<MethodKernel>(*searches_.back()));
+    }
+    for (auto& s : searches_) {
+      s->prepare(rm.method, opts_.reference, scene.method, scene.params,
+                 rm.model ? &*rm.model : nullptr);
+      s->stats() = {};
+    }
+  }
+
+  void loadEnvironment(const Scene& scene) {
+    if (scene.environment == envPath_) return;
+    if (scene.environment.empty()) {
+      env_ = EnvironmentMap{};
+    } else {
+      try {
+        env_ = loadEnvironmentMap(scene.environment);
+      } catch (const std::exception& e) {
+        throw RenderError(std::string("environment: ") + e.what());
+      }
+    }
+    envPath_ = scene.environment;
   }
 
   hfc::Program program_;
   CpuOptions opts_;
   std::vector<std::unique_ptr<SurfaceKernel>> kernels_;
+  std::vector<std::unique_ptr<RaySearch>> searches_;
+  std::vector<std::unique_ptr<SurfaceKernel>> methodKernels_;
+  std::optional<ResolvedMethod> resolved_;
+  Method resolvedFor_ = Method::Approx;
+  std::vector<double> resolvedParams_;
+  EnvironmentMap env_;
+  std::string envPath_;
   std::unique_ptr<EmbreeDevice> device_;
   std::unique_ptr<ModelScene> modelScene_;
   std::string deviceLine_;

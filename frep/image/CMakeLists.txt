@@ -11,5 +11,5 @@ foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
   endif()
 endforeach()
 
-add_library(frep_image atomic_file.cpp exr_io.cpp png_io.cpp)
+add_library(frep_image atomic_file.cpp environment_loader.cpp exr_io.cpp png_io.cpp)
 target_link_libraries(frep_image PRIVATE OpenEXR::OpenEXR OpenImageIO::OpenImageIO)

@@ -163,12 +163,15 @@ TEST(CpuSphere, DeviceLineAndMethod) {
   EXPECT_GE(info.milliseconds, 0.0);
 }
 
-TEST(CpuSphere, UnsupportedMethodIsARenderError) {
+// Issue 5: the interval method exists on the CPU now (tests/cpu_methods covers it fully).
+TEST(CpuSphere, IntervalMethodIsSupported) {
   Scene s = axisScene(9);
   s.method.method = Method::Interval;
   auto r = makeCpuRenderer(sphereProgram(kCentre, kRadius), {});
   RenderInfo info;
-  EXPECT_THROW(r->render(s, info), RenderError);
+  Frame f = r->render(s, info);
+  EXPECT_EQ(info.methodUsed, "interval");
+  EXPECT_EQ(f.hit[4 * 9 + 4], 1.0f);
 }
 
 TEST(CpuReference, AgreesWithFastModeAndClosedForm) {

@@ -1,0 +1,139 @@
+#!/usr/bin/env python3
+"""The methods benchmark of issues 5 and 6: `frep render --frames N` for each model x method x
+backend at 256x256, median ms and the error against the CPU reference mode (frep compare),
+plus the GPU(S) mode (shadows, one reflection and one refraction bounce) per model.
+
+  bench/methods/run_methods_bench.py [--build DIR] [--backend cpu|gpu|both] [--frames N]
+                                     [--size S] [--models m1,m2] [--methods approx,...]
+                                     [--no-secondary] [--keep DIR]
+
+The reference frames (frep render --reference, CPU double) are rendered once per model and
+size; methods that do not apply (analytic on a non-polynomial model) show "n/a".
+Prints markdown tables.
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+MODELS = ["cup", "metamorphosis", "fractal", "noise_csg", "shikki"]
+METHODS = ["approx", "analytic", "interval"]
+# Table 1 of the paper, GPU(S) column (fps)
+PAPER_GPU_S = {"cup": 60, "metamorphosis": 15, "fractal": 8, "noise_csg": 30, "shikki": 3}
+SECONDARY = ("\n# GPU(S) mode (bench/methods)\nshadows\nreflection_depth = 1\nrefraction_depth = 1\n"
+             "material.reflectivity = 0.25\nmaterial.transparency = 0.25\nmaterial.ior = 1.5\n")
+
+
+def run(cmd, timeout=1800):
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                       timeout=timeout)
+    return p.returncode, p.stdout
+
+
+def scene_for(model):
+    s = os.path.join(ROOT, "assets", "scenes", model + ".scene")
+    return s if os.path.exists(s) else None
+
+
+def render(frep, model, backend, method, frames, size, out, scene=None, reference=False):
+    cmd = [frep, "render", os.path.join(ROOT, "assets", "models", model + ".hf"),
+           "--size", "%dx%d" % (size, size), "-o", out]
+    if reference:
+        cmd += ["--reference"]
+    else:
+        cmd += ["--backend", backend, "--method", method, "--frames", str(frames)]
+    if scene:
+        cmd += ["--scene", scene]
+    rc, text = run(cmd)
+    m = re.search(r"median_ms=([0-9.]+)", text)
+    used = re.search(r"^method: (\w+)", text, re.M)
+    return rc, (float(m.group(1)) if m else None), (used.group(1) if used else None), text
+
+
+def compare(frep, a, b):
+    rc, text = run([frep, "compare", a, b])
+    mask = re.search(r"mask\s+\d+ disagree \(([0-9.]+)%", text)
+    depth = re.search(r"depth .* max ([0-9.eE+-]+|nan|inf) at", text)
+    color = re.search(r"color\s+([0-9.]+)% of pixels over", text)
+    return (mask.group(1) + "%" if mask else "?", depth.group(1) if depth else "?",
+            color.group(1) + "%" if color else "?")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--backend", default="both", choices=["cpu", "gpu", "both"])
+    ap.add_argument("--frames", type=int, default=5)
+    ap.add_argument("--size", type=int, default=256)
+    ap.add_argument("--models", default=",".join(MODELS))
+    ap.add_argument("--methods", default=",".join(METHODS))
+    ap.add_argument("--no-secondary", action="store_true")
+    ap.add_argument("--keep", default=None, help="folder for the EXR frames (default: temporary)")
+    a = ap.parse_args()
+    frep = os.path.join(a.build, "bin", "frep")
+    if not os.access(frep, os.X_OK):
+        sys.exit("no frep command at " + frep)
+    backends = ["cpu", "gpu"] if a.backend == "both" else [a.backend]
+    models = a.models.split(",")
+    work = a.keep or tempfile.mkdtemp(prefix="frep_methods_")
+    os.makedirs(work, exist_ok=True)
+    devices = {}
+
+    print("## Methods, %dx%d, median of %d frames; error against the CPU reference mode\n"
+          % (a.size, a.size, a.frames))
+    print("| model | backend | method | used | median ms | fps | mask differs | depth max rel | colour over |")
+    print("|---|---|---|---|---:|---:|---:|---:|---:|")
+    for model in models:
+        ref = os.path.join(work, "%s_ref_%d.exr" % (model, a.size))
+        if not os.path.exists(ref):
+            rc, _, _, text = render(frep, model, "cpu", "approx", 1, a.size, ref, reference=True)
+            if rc != 0:
+                print("| %s | reference failed: %s |" % (model, text.strip().splitlines()[-1:]))
+                continue
+        for backend in backends:
+            for method in a.methods.split(","):
+                out = os.path.join(work, "%s_%s_%s.exr" % (model, backend, method))
+                rc, ms, used, text = render(frep, model, backend, method, a.frames, a.size, out)
+                dev = re.search(r"device=(.*)$", text, re.M)
+                if dev:
+                    devices[backend] = dev.group(1)
+                if rc != 0 or ms is None:
+                    why = text.strip().splitlines()[-1] if text.strip() else "rc %d" % rc
+                    print("| %s | %s | %s | n/a | | | | | %s |" % (model, backend, method, why[:80]))
+                    continue
+                mask, depth, color = compare(frep, out, ref)
+                print("| %s | %s | %s | %s | %.1f | %.1f | %s | %s | %s |"
+                      % (model, backend, method, used, ms, 1000.0 / ms, mask, depth, color))
+
+    if not a.no_secondary:
+        print("\n## GPU(S) mode: shadows, reflection_depth 1, refraction_depth 1 (reflectivity 0.25,"
+              " transparency 0.25), method auto, %dx%d\n" % (a.size, a.size))
+        print("| model | backend | used | median ms | fps | paper GPU(S) fps |")
+        print("|---|---|---|---:|---:|---:|")
+        for model in models:
+            base = scene_for(model)
+            scene = os.path.join(work, model + "_secondary.scene")
+            with open(scene, "w") as f:
+                if base:
+                    f.write(open(base).read())
+                f.write(SECONDARY)
+            for backend in backends:
+                out = os.path.join(work, "%s_%s_secondary.exr" % (model, backend))
+                rc, ms, used, text = render(frep, model, backend, "auto", a.frames, a.size, out,
+                                            scene=scene)
+                if rc != 0 or ms is None:
+                    why = text.strip().splitlines()[-1] if text.strip() else "rc %d" % rc
+                    print("| %s | %s | n/a | | | %s |" % (model, backend, why[:80]))
+                    continue
+                print("| %s | %s | %s | %.1f | %.1f | %s |"
+                      % (model, backend, used, ms, 1000.0 / ms, PAPER_GPU_S.get(model, "")))
+    print()
+    for b, d in devices.items():
+        print("%s: %s" % (b, d))
+
+
+if __name__ == "__main__":
+    main()

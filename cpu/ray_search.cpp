@@ -1,0 +1,352 @@
+// The single-ray search of every method in both directions (see ray_search.h). The approx
+// search is docs/ray_methods.md steps 1-3 on h = sgn f (sgn = -1 for the exit search, where
+// "found" means f < 0 or no value).
+#include "cpu/ray_search.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "frep/scene/camera.h"
+#include "hfc/methods/interval_ray.h"
+
+namespace frep::cpu {
+
+namespace {
+constexpr int kChunk = 64;          // sign-search points per batch evaluator call
+constexpr int kStepDivisor = 8;     // reference mode: step / 8 (as ReferenceKernel)
+constexpr double kRefTol = 1e-7;    // reference mode tolerance (as ReferenceKernel)
+constexpr float kCentralH = 1e-3f;  // `normals = central`
+
+// Whether f at a sign-search point ends the search: inside for an entry, outside (or no
+// value) for an exit.
+template <typename T>
+inline bool found(T f, bool seekExit) {
+  return seekExit ? !(f >= 0) : (f >= 0);
+}
+
+// Step 3 of the approximate method on the bracket [a, b] (found(f(b)), !found(f(a))), from
+// t = b: safeguarded Newton on h = sgn f. vg(t, f, fp) gives f and dot(grad f, d) at t.
+template <typename T, class VG>
+T refineBracket(T a, T b, T fa, T fb, T tol, bool seekExit, bool reference, VG vg) {
+  const T sgn = seekExit ? T(-1) : T(1);
+  T ha = sgn * fa, hb = sgn * fb;
+  T t = b, f, fp;
+  vg(t, f, fp);
+  const int iters = static_cast<int>(std::clamp<T>(std::ceil(std::log2((b - a) / tol)), 1, 50));
+  for (int it = 0; it < iters; ++it) {
+    const T g = sgn * f, gp = sgn * fp;
+    if (reference && (g == 0 || (gp != 0 && std::fabs(g / gp) < T(1e-3) * tol))) {
+      if (g != 0) t -= g / gp;
+      break;  // converged (as ReferenceKernel)
+    }
+    T c = t - g / gp;
+    if (gp == 0 || !(c > a && c < b)) {
+      c = a - ha * (b - a) / (hb - ha);
+      if (!(c > a && c < b)) c = T(0.5) * (a + b);
+    }
+    t = c;
+    vg(t, f, fp);
+    if (found(f, seekExit))
+      b = t, hb = sgn * f;
+    else
+      a = t, ha = sgn * f;
+    if (b - a < tol) break;
+  }
+  return t;
+}
+}  // namespace
+
+RaySearch::RaySearch(const hfc::Program& program)
+    : aDim_(program.aDim),
+      sDim_(program.sDim),
+      batch_(program),
+      point_(program),
+      grad_(program),
+      interval_(program) {
+  for (auto* v : {&bx_, &by_, &bz_, &bf_, &bgx_, &bgy_, &bgz_}) v->resize(6 * kChunk);
+  battrs_.resize(static_cast<size_t>(std::max(sDim_, 1)) * 6 * kChunk);
+  for (int k = 0; k < sDim_; ++k) attrPtrs_.push_back(&battrs_[static_cast<size_t>(k) * 6 * kChunk]);
+  pattrs_.resize(std::max(sDim_, 1));
+  prepare(SearchMethod::Approx, false, MethodParams{}, {}, nullptr);
+}
+
+void RaySearch::prepare(SearchMethod method, bool reference, const MethodParams& mp,
+                        const std::vector<double>& params, const hfc::AnalyticModel* model) {
+  method_ = method;
+  reference_ = reference;
+  mp_ = mp;
+  model_ = model;
+  params_.assign(std::max(aDim_, 1), 0.0);
+  for (size_t i = 0; i < params_.size() && i < params.size(); ++i) params_[i] = params[i];
+  std::vector<float> pf(params_.begin(), params_.end());
+  batch_.setParams(pf);
+}
+
+void RaySearch::noteLoopCap() {
+  if (batch_.loopCapHit()) {
+    ++stats_.loopCapHits;
+    batch_.resetLoopCap();
+  }
+}
+
+double RaySearch::pointValue(const double p[3]) const {
+  double v;
+  hfc::EvalStatus st = point_.evalInto(std::span<const double>(p, 3), params_, v, {});
+  return st == hfc::EvalStatus::Ok ? v : NAN;
+}
+
+SearchHit RaySearch::find(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, bool withNormal) {
+  SearchHit h;
+  switch (method_) {
+    case SearchMethod::Approx:
+      h = reference_ ? findApproxDouble(o, d, t0, t1, seekExit)
+                     : findApproxFloat(o, d, t0, t1, seekExit);
+      break;
+    case SearchMethod::Analytic: {
+      if (!model_) return h;
+      hfc::AnalyticHit a;
+      if (reference_) {
+        const double od[3] = {o[0], o[1], o[2]}, dd[3] = {d[0], d[1], d[2]};
+        a = hfc::analyticIntersect<double>(*model_, od, dd, t0, t1, seekExit);
+      } else {
+        a = hfc::analyticIntersect<float>(*model_, o.data(), d.data(), t0, t1, seekExit);
+      }
+      h.hit = a.hit;
+      h.t = a.hit ? static_cast<float>(a.t) : INFINITY;
+      h.steps = a.roots;
+      break;
+    }
+    case SearchMethod::Interval:
+      h = findInterval(o, d, t0, t1, seekExit);
+      break;
+  }
+  if (h.hit && withNormal) h.n = normalAt(addv(o, scale(d, h.t)), d);
+  return h;
+}
+
+SearchHit RaySearch::findApproxFloat(Vec3 o, Vec3 d, float t0, float t1, bool seekExit) {
+  SearchHit h;
+  const float step = mp_.step;
+  const long maxSteps = std::max(mp_.maxSteps, 1);
+  auto evalTs = [&](const float* ts, int n) {
+    for (int j = 0; j < n; ++j) {
+      bx_[j] = o[0] + ts[j] * d[0];
+      by_[j] = o[1] + ts[j] * d[1];
+      bz_[j] = o[2] + ts[j] * d[2];
+    }
+    batch_.eval(bx_.data(), by_.data(), bz_.data(), bf_.data(), n);
+    noteLoopCap();
+  };
+  float ts[kChunk];
+  ts[0] = t0;
+  evalTs(ts, 1);
+  float fPrev = bf_[0], tPrev = t0;
+  if (found(fPrev, seekExit)) {
+    h.hit = true, h.t = t0, h.steps = 1;
+    return h;
+  }
+  float a = 0, b = 0, fa = 0, fb = 0;
+  bool bracketed = false;
+  for (long k0 = 1; !bracketed;) {
+    int c = 0;
+    for (; c < kChunk; ++c) {
+      const long k = k0 + c;
+      ts[c] = std::min(t0 + static_cast<float>(k) * step, t1);
+      if (ts[c] == t1 || k >= maxSteps) {
+        ++c;
+        break;
+      }
+    }
+    evalTs(ts, c);
+    for (int j = 0; j < c; ++j) {
+      const long k = k0 + j;
+      h.steps = static_cast<int>(std::min<long>(k, 1L << 30));
+      if (found(bf_[j], seekExit)) {
+        a = tPrev, fa = fPrev, b = ts[j], fb = bf_[j], bracketed = true;
+        break;
+      }
+      if (ts[j] == t1) return h;
+      if (k >= maxSteps) {
+        ++stats_.maxStepMisses;
+        return h;
+      }
+      tPrev = ts[j], fPrev = bf_[j];
+    }
+    k0 += c;
+  }
+  auto vg = [&](float t, float& f, float& fp) {
+    bx_[0] = o[0] + t * d[0], by_[0] = o[1] + t * d[1], bz_[0] = o[2] + t * d[2];
+    batch_.evalGrad(bx_.data(), by_.data(), bz_.data(), bf_.data(), bgx_.data(), bgy_.data(),
+                    bgz_.data(), 1);
+    noteLoopCap();
+    f = bf_[0];
+    fp = bgx_[0] * d[0] + bgy_[0] * d[1] + bgz_[0] * d[2];
+  };
+  h.hit = true;
+  h.t = refineBracket<float>(a, b, fa, fb, mp_.tolerance, seekExit, false, vg);
+  return h;
+}
+
+SearchHit RaySearch::findApproxDouble(Vec3 o3, Vec3 d3, float t0f, float t1f, bool seekExit) {
+  SearchHit h;
+  const double o[3] = {o3[0], o3[1], o3[2]}, d[3] = {d3[0], d3[1], d3[2]};
+  const double t0 = t0f, t1 = t1f;
+  const double step = static_cast<double>(mp_.step) / kStepDivisor;
+  const long maxSteps = static_cast<long>(std::max(mp_.maxSteps, 1)) * kStepDivisor;
+  auto f = [&](double t) {
+    const double p[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
+    return pointValue(p);
+  };
+  double a = t0, fa = f(t0), b = t0, fb = fa;
+  if (found(fa, seekExit)) {
+    h.hit = true, h.t = t0f, h.steps = 1;
+    return h;
+  }
+  for (long k = 1;; ++k) {
+    const double tk = std::min(t0 + static_cast<double>(k) * step, t1);
+    const double fk = f(tk);
+    h.steps = static_cast<int>(std::min<long>(k, 1L << 30));
+    if (found(fk, seekExit)) {
+      b = tk, fb = fk;
+      break;
+    }
+    if (tk == t1) return h;
+    if (k >= maxSteps) {
+      ++stats_.maxStepMisses;
+      return h;
+    }
+    a = tk, fa = fk;
+  }
+  auto vg = [&](double t, double& v, double& vp) {
+    const double p[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
+    hfc::GradientResult r = grad_.eval(p, params_);
+    const bool ok = r.status == hfc::EvalStatus::Ok;
+    v = ok ? r.value : NAN;
+    vp = ok ? r.grad[0] * d[0] + r.grad[1] * d[1] + r.grad[2] * d[2] : NAN;
+  };
+  h.hit = true;
+  h.t = static_cast<float>(refineBracket<double>(a, b, fa, fb, kRefTol, seekExit, true, vg));
+  return h;
+}
+
+SearchHit RaySearch::findInterval(Vec3 o3, Vec3 d3, float t0, float t1, bool seekExit) {
+  SearchHit h;
+  const double o[3] = {o3[0], o3[1], o3[2]}, d[3] = {d3[0], d3[1], d3[2]};
+  auto encl = [&](double ta, double tb, double& lo, double& hi) {
+    hfc::Interval r = interval_.evalSegment(o, d, hfc::Interval{ta, tb}, params_);
+    if (r.empty()) {
+      lo = hi = -INFINITY;  // no value anywhere on the segment: outside
+    } else {
+      lo = r.lo, hi = r.hi;
+    }
+  };
+  auto value = [&](double t) {
+    const double p[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
+    return pointValue(p);
+  };
+  hfc::IntervalRayOptions opt;
+  opt.tolerance = reference_ ? kRefTol : static_cast<double>(mp_.tolerance);
+  opt.stackDepth = mp_.intervalStack;
+  opt.fallbackStep = mp_.step;
+  opt.seekExit = seekExit;
+  hfc::IntervalRayHit r = hfc::intervalIntersect(encl, value, t0, t1, opt);
+  if (r.stackFull) ++stats_.stackOverflows;
+  h.hit = r.hit;
+  h.t = r.hit ? static_cast<float>(r.t) : INFINITY;
+  h.steps = r.pops;
+  return h;
+}
+
+Vec3 RaySearch::normalAt(Vec3 p, Vec3 d) {
+  float nx, ny, nz;
+  normals(1, &p[0], &p[1], &p[2], &d[0], &d[1], &d[2], &nx, &ny, &nz);
+  return {nx, ny, nz};
+}
+
+void RaySearch::normals(int n, const float* px, const float* py, const float* pz,
+                        const float* dx, const float* dy, const float* dz, float* nx, float* ny,
+                        float* nz) {
+  const bool central = mp_.normals == NormalMode::CentralDifference;
+  auto finish = [&](int i, double gx, double gy, double gz) {
+    const double len = std::sqrt(gx * gx + gy * gy + gz * gz);
+    if (len > 0 && std::isfinite(len)) {
+      nx[i] = static_cast<float>(-gx / len), ny[i] = static_cast<float>(-gy / len);
+      nz[i] = static_cast<float>(-gz / len);
+    } else {
+      nx[i] = -dx[i], ny[i] = -dy[i], nz[i] = -dz[i];  // no gradient: face the ray
+    }
+  };
+  if (reference_) {
+    for (int i = 0; i < n; ++i) {
+      const double p[3] = {px[i], py[i], pz[i]};
+      double g[3];
+      if (central) {
+        for (int k = 0; k < 3; ++k) {
+          double q[3] = {p[0], p[1], p[2]};
+          q[k] = p[k] + 1e-3;
+          const double hi = pointValue(q);
+          q[k] = p[k] - 1e-3;
+          g[k] = (hi - pointValue(q)) / 2e-3;
+        }
+      } else {
+        hfc::GradientResult r = grad_.eval(p, params_);
+        for (int k = 0; k < 3; ++k) g[k] = r.status == hfc::EvalStatus::Ok ? r.grad[k] : NAN;
+      }
+      finish(i, g[0], g[1], g[2]);
+    }
+    return;
+  }
+  for (int base = 0; base < n; base += kChunk) {
+    const int m = std::min(kChunk, n - base);
+    if (central) {
+      for (int q = 0; q < m; ++q)
+        for (int k = 0; k < 6; ++k) {
+          const float h = (k & 1) ? -kCentralH : kCentralH;
+          bx_[6 * q + k] = px[base + q] + (k / 2 == 0 ? h : 0.0f);
+          by_[6 * q + k] = py[base + q] + (k / 2 == 1 ? h : 0.0f);
+          bz_[6 * q + k] = pz[base + q] + (k / 2 == 2 ? h : 0.0f);
+        }
+      batch_.eval(bx_.data(), by_.data(), bz_.data(), bf_.data(), 6 * m);
+      noteLoopCap();
+      for (int q = 0; q < m; ++q) {
+        const float* v = &bf_[6 * q];
+        finish(base + q, (v[0] - v[1]) / (2 * kCentralH), (v[2] - v[3]) / (2 * kCentralH),
+               (v[4] - v[5]) / (2 * kCentralH));
+      }
+    } else {
+      batch_.evalGrad(px + base, py + base, pz + base, bf_.data(), bgx_.data(), bgy_.data(),
+                      bgz_.data(), m);
+      noteLoopCap();
+      for (int q = 0; q < m; ++q) finish(base + q, bgx_[q], bgy_[q], bgz_[q]);
+    }
+  }
+}
+
+void RaySearch::colors(const float* xs, const float* ys, const float* zs, float* r, float* g,
+                       float* b, int n) {
+  const int sd = sDim_;
+  if (reference_) {
+    for (int i = 0; i < n; ++i) {
+      const double p[3] = {xs[i], ys[i], zs[i]};
+      double v;
+      std::fill(pattrs_.begin(), pattrs_.end(), 0.0);
+      point_.evalInto(std::span<const double>(p, 3), params_, v, pattrs_);
+      r[i] = sd > 0 ? static_cast<float>(pattrs_[0]) : 0.0f;
+      g[i] = sd > 1 ? static_cast<float>(pattrs_[1]) : 0.0f;
+      b[i] = sd > 2 ? static_cast<float>(pattrs_[2]) : 0.0f;
+    }
+    return;
+  }
+  for (int base = 0; base < n; base += kChunk) {
+    const int m = std::min(kChunk, n - base);
+    batch_.evalWithAttrs(xs + base, ys + base, zs + base, bf_.data(), attrPtrs_.data(), m);
+    noteLoopCap();
+    for (int j = 0; j < m; ++j) {
+      r[base + j] = sd > 0 ? attrPtrs_[0][j] : 0.0f;
+      g[base + j] = sd > 1 ? attrPtrs_[1][j] : 0.0f;
+      b[base + j] = sd > 2 ? attrPtrs_[2][j] : 0.0f;
+    }
+  }
+}
+
+}  // namespace frep::cpu

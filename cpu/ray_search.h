@@ -1,0 +1,80 @@
+// One ray at a time, any method, either direction: the search the analytic and interval
+// kernels run per lane, and the exit search of refracted rays (docs/secondary_rays.md) for
+// every method, approx included (the sign search with the sign roles swapped). Fast mode
+// computes in float on the batch evaluator (the analytic solver in float, the interval
+// enclosures in double as the evaluator gives them); reference mode in double on the point
+// and gradient evaluators. One per rendering thread, never shared.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "frep/scene/scene.h"
+#include "hfc/batch/batch_evaluator.h"
+#include "hfc/eval/evaluators.h"
+#include "hfc/ir/ir.h"
+#include "hfc/methods/analytic.h"
+
+namespace frep::cpu {
+
+enum class SearchMethod { Approx, Analytic, Interval };
+
+struct SearchHit {
+  bool hit = false;
+  float t = INFINITY;
+  Vec3 n{0, 0, 0};  // unit outward normal (only when asked for)
+  int steps = 0;    // sign-search steps, candidate roots or interval pops
+};
+
+struct SearchStats {
+  long stackOverflows = 0;  // interval: full-stack events
+  long maxStepMisses = 0;   // approx: rays stopped at maxSteps
+  long loopCapHits = 0;     // batch evaluator calls that hit a loop cap
+};
+
+class RaySearch {
+ public:
+  explicit RaySearch(const hfc::Program& program);
+  // model: the analytic model for SearchMethod::Analytic (kept by pointer; must outlive the
+  // frame). reference: double precision; approx with step/8 and tolerance 1e-7.
+  void prepare(SearchMethod method, bool reference, const MethodParams& mp,
+               const std::vector<double>& params, const hfc::AnalyticModel* model);
+  // The first t in [t0, t1] where o + t d enters the solid (seekExit false) or leaves it.
+  // withNormal: also the outward normal at the hit.
+  SearchHit find(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, bool withNormal = true);
+  // Outward unit normals at n points (gradient or central differences, per MethodParams);
+  // a degenerate gradient gives -d.
+  void normals(int n, const float* px, const float* py, const float* pz, const float* dx,
+               const float* dy, const float* dz, float* nx, float* ny, float* nz);
+  Vec3 normalAt(Vec3 p, Vec3 d);
+  // Model colour s[1..3] at n points (0 where the model sets none).
+  void colors(const float* xs, const float* ys, const float* zs, float* r, float* g, float* b,
+              int n);
+  SearchStats& stats() { return stats_; }
+  SearchMethod method() const { return method_; }
+  bool reference() const { return reference_; }
+
+ private:
+  SearchHit findApproxFloat(Vec3 o, Vec3 d, float t0, float t1, bool seekExit);
+  SearchHit findApproxDouble(Vec3 o, Vec3 d, float t0, float t1, bool seekExit);
+  SearchHit findInterval(Vec3 o, Vec3 d, float t0, float t1, bool seekExit);
+  double pointValue(const double p[3]) const;
+  void noteLoopCap();
+
+  int aDim_, sDim_;
+  SearchMethod method_ = SearchMethod::Approx;
+  bool reference_ = false;
+  MethodParams mp_;
+  std::vector<double> params_;
+  const hfc::AnalyticModel* model_ = nullptr;
+  hfc::BatchEvaluator batch_;
+  hfc::PointEvaluator point_;
+  hfc::GradientEvaluator grad_;
+  hfc::IntervalEvaluator interval_;
+  std::vector<float> bx_, by_, bz_, bf_, bgx_, bgy_, bgz_, battrs_;
+  std::vector<float*> attrPtrs_;
+  std::vector<double> pattrs_;
+  SearchStats stats_;
+};
+
+}  // namespace frep::cpu
