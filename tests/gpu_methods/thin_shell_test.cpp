@@ -61,3 +61,39 @@ TEST(GpuThinShell, ApproxMissesIntervalDoesNot) {
 
 }  // namespace
 }  // namespace frep
+
+namespace frep {
+namespace {
+
+// A stack too small to bisect down to the tolerance: every crossing ray runs the fallback
+// search, which is counted (RenderInfo::stackOverflows) and still finds the wall.
+TEST(GpuThinShell, FullIntervalStackIsCountedNotMissed) {
+  std::string path = std::string(FREP_ASSETS_DIR) + "/models/tests/thin_shell.hf";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not written yet";
+  hfc::CompiledModel cm = hfc::compileFile(path);
+  ASSERT_TRUE(cm.ok);
+  Scene s = loadSceneFile(std::string(FREP_ASSETS_DIR) + "/scenes/tests/thin_shell.scene");
+  s.width = s.height = 24;
+  s.method.method = Method::Interval;
+  s.method.intervalStack = 3;
+  s.method.step = 0.002f;  // the fallback's sign search, fine enough for the wall
+  GpuOptions o;
+  o.context = "egl";
+  RenderInfo info;
+  Frame f = makeGpuRenderer(cm.program, path, o)->render(s, info);
+  CameraFrame cf = cameraFrame(s);
+  int crossing = 0, hits = 0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      Vec3 d = primaryDirection(cf, x, y, s.width, s.height);
+      double b2 = dot(cf.eye, d), disc = b2 * b2 - (dot(cf.eye, cf.eye) - 9.0);
+      if (disc < 0.05) continue;
+      ++crossing;
+      hits += f.hit[static_cast<size_t>(y) * s.width + x] == 1.0f;
+    }
+  EXPECT_GT(info.stackOverflows, crossing / 2);
+  EXPECT_EQ(hits, crossing);
+}
+
+}  // namespace
+}  // namespace frep
