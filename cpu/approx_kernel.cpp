@@ -278,7 +278,7 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
   const float *dx = e.dx + base, *dy = e.dy + base, *dz = e.dz + base;
   float *A = e.a + base, *FA = e.fa + base, *B = e.b + base, *FB = e.fb + base;
   for (int q = 0; q < n; ++q) {
-    t[q] = B[q];
+    t[q] = A[q];  // Newton from the near end finds the first root of a multi-root bracket
     if (A[q] == B[q]) {
       iters[q] = 0;  // hit at t0
     } else {
@@ -308,8 +308,14 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
     for (int j = 0; j < nLive; ++j) {
       const int q = live[j];
       const float gp = gxs[q] * dx[q] + gys[q] * dy[q] + gzs[q] * dz[q];
-      float c = t[q] - g[q] / gp;
-      if (gp == 0.0f || !(c > A[q] && c < B[q])) {
+      const float step = g[q] / gp;
+      float c = t[q] - step;
+      // a Newton step below tol/16 has converged: take it and stop (the bracket test would
+      // otherwise reject it at an end point and bisect away from the root)
+      const bool converged =
+          gp != 0.0f && std::fabs(step) < tol * (1.0f / 16.0f) && c >= A[q] && c <= B[q];
+      if (converged) iters[q] = it + 1;
+      if (!converged && (gp == 0.0f || !(c > A[q] && c < B[q]))) {
         c = A[q] - FA[q] * (B[q] - A[q]) / (FB[q] - FA[q]);
         if (!(c > A[q] && c < B[q])) c = 0.5f * (A[q] + B[q]);
       }

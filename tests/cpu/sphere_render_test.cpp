@@ -15,11 +15,9 @@ namespace {
 
 constexpr Vec3 kCentre{0.2f, -0.1f, 0.3f};
 constexpr double kRadius = 1.0;
-// The fast method's depth error on the sphere. Not the tolerance: the method of
-// docs/ray_methods.md runs its full iteration count, and once Newton has converged to float
-// precision its candidate no longer lies strictly inside the bracket, so the remaining
-// iterations bisect towards b and the final candidate ends up to ~(b - a) / 2^m away.
-constexpr double kFastDepthTol = 2e-3;
+// The fast method's depth error on the sphere: the scene tolerance (1e-4, world units)
+// plus float rounding of t (~30 units from the eye).
+constexpr double kFastDepthTol = 1.2e-4;
 
 Frame renderSphere(const Scene& s, const CpuOptions& opts, const Vec3* rgb = nullptr,
                    RenderInfo* infoOut = nullptr) {

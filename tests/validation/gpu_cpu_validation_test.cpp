@@ -72,16 +72,6 @@ TEST_P(GpuVsCpu, LayersAgree) {
   if (!renderGpu(m, gpu, why)) GTEST_SKIP() << "no GPU renderer here: " << why;
   Frame cpu = renderCpu(m, false);
   CompareThresholds t;  // the defaults are issue 4's thresholds
-  if (std::string(GetParam()) == "metamorphosis") {
-    // Known, from the method itself (docs/ray_methods.md step 3): the refinement runs its
-    // full iteration count, and once Newton has converged to float precision its candidate
-    // is no longer strictly inside the bracket, so the remaining iterations bisect towards
-    // one end and the final candidate walks off the root. GPU and CPU stall at different
-    // iterations on ~3% of this model's pixels (small f' along the ray), one of the two then
-    // being up to ~5e-3 relative off. Needs a convergence stop in the spec and both backends;
-    // until then this model gets a looser depth share here.
-    t.depthFrac = 0.95;
-  }
   CompareResult r = compareFrames(gpu, cpu, t);
   std::printf("[%s] GPU vs CPU 128x128:\n%s", GetParam(), formatReport(r, t).c_str());
   EXPECT_TRUE(r.maskOk) << "hit masks: " << r.maskDiff << " disagreements, "
