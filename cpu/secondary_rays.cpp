@@ -1,5 +1,8 @@
-// Shadows, reflection, refraction and the final combination for one pixel at a time
-// (docs/secondary_rays.md is the specification; the GPU passes follow the same page).
+// Shadows, reflection, refraction and the final combination (docs/secondary_rays.md is the
+// specification; the GPU passes follow the same page), a block of rows at a time and stage by
+// stage: every stage's rays go through Embree in 16-wide packets and their hits are refined
+// and coloured together (one evaluator call per Newton iteration for the whole block, as the
+// first-hit pass does), so the per-call cost of the batch evaluator is shared.
 //
 // The reflection chain beyond the first bounce (reflection_depth >= 2), which the page
 // words as "the chain continues from q with the same rule (weight multiplied by
@@ -25,11 +28,7 @@ namespace frep::cpu {
 
 namespace {
 
-struct EntryHit {
-  bool hit = false;
-  float t = 0;
-  Vec3 n{0, 0, 0};
-};
+constexpr int kRows = 2;  // rows per work item
 
 Vec3 reflectDir(Vec3 d, Vec3 n) { return sub(d, scale(n, 2.0f * dot(d, n))); }
 
@@ -41,125 +40,297 @@ Vec3 refractDir(Vec3 i, Vec3 n, float eta) {
   return sub(scale(i, eta), scale(n, eta * c + std::sqrt(k)));
 }
 
-class PixelShader {
- public:
-  PixelShader(const SecondaryWorker& w, const SecondaryJob& job)
-      : w_(w), job_(job), s_(*job.scene), m_(job.scene->material),
-        eps_(std::max(10.0f * job.scene->method.tolerance, 1e-3f)) {
-    initTraceContext(tc_, *w.kernel, nullptr, 0, false);
+// A set of rays of one stage, and their first entries.
+struct RaySet {
+  std::vector<Vec3> o, d;
+  std::vector<float> tnear, tfar;
+  std::vector<int> owner;  // index into the block's pixels
+  std::vector<char> hit;
+  std::vector<float> t;
+  std::vector<Vec3> n;
+  void clear() {
+    o.clear(), d.clear(), tnear.clear(), tfar.clear(), owner.clear();
   }
+  void add(Vec3 oo, Vec3 dd, float tn, float tf, int who) {
+    o.push_back(oo), d.push_back(dd), tnear.push_back(tn), tfar.push_back(tf), owner.push_back(who);
+  }
+  int size() const { return static_cast<int>(o.size()); }
+};
 
-  void shadePixel(size_t pix, int px, int py) {
+class BlockShader {
+ public:
+  BlockShader(const SecondaryWorker& w, const SecondaryJob& job)
+      : w_(w), job_(job), s_(*job.scene), m_(job.scene->material),
+        eps_(std::max(10.0f * job.scene->method.tolerance, 1e-3f)) {}
+
+  void shadeRows(int y0, int y1) {
     Frame& fr = *job_.frame;
-    const Vec3 d = primaryDirection(job_.camera, px, py, s_.width, s_.height);
-    const Vec3 o = job_.camera.eye;
-    const float t = fr.depth[pix];
-    const Vec3 p{o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
-    const Vec3 n{fr.normal[3 * pix], fr.normal[3 * pix + 1], fr.normal[3 * pix + 2]};
-    const Vec3 nf = dot(n, d) < 0 ? n : scale(n, -1.0f);
-    const Vec3 base = baseColor(p);
+    const int w = s_.width;
+    pix_.clear(), p_.clear(), n_.clear(), d_.clear(), nf_.clear();
+    for (int py = y0; py < y1; ++py)
+      for (int px = 0; px < w; ++px) {
+        const size_t i = static_cast<size_t>(py) * w + px;
+        if (fr.hit[i] == 0.0f) continue;
+        const Vec3 d = primaryDirection(job_.camera, px, py, s_.width, s_.height);
+        const Vec3 o = job_.camera.eye;
+        const float t = fr.depth[i];
+        const Vec3 n{fr.normal[3 * i], fr.normal[3 * i + 1], fr.normal[3 * i + 2]};
+        pix_.push_back(i);
+        p_.push_back({o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]});
+        d_.push_back(d);
+        n_.push_back(n);
+        nf_.push_back(dot(n, d) < 0 ? n : scale(n, -1.0f));
+      }
+    const int np = static_cast<int>(pix_.size());
+    if (np == 0) return;
 
-    bool shadowed[64] = {};
-    const size_t nl = std::min<size_t>(s_.lights.size(), 64);
-    if (s_.shadows)
-      for (size_t i = 0; i < nl; ++i) shadowed[i] = occluded(p, nf, s_.lights[i].position);
-    const Vec3 local = shadeBlinnPhong(s_, p, n, d, base, s_.shadows ? shadowed : nullptr);
+    // local colour with the shadow flags
+    baseColors(p_, base_);
+    const size_t nl = s_.lights.size();
+    shadowed_.assign(static_cast<size_t>(np) * std::max<size_t>(nl, 1), 0);
+    if (s_.shadows) {
+      for (size_t l = 0; l < nl; ++l) {
+        rays_.clear();
+        for (int i = 0; i < np; ++i) {
+          const Vec3 toL = sub(s_.lights[l].position, p_[i]);
+          const float dist = std::sqrt(dot(toL, toL));
+          if (!(eps_ <= dist)) continue;
+          rays_.add(addv(p_[i], scale(nf_[i], eps_)), normalize(toL), eps_, dist, i);
+        }
+        occludedSet(rays_);
+        for (int r = 0; r < rays_.size(); ++r)
+          if (rays_.hit[r]) shadowed_[static_cast<size_t>(rays_.owner[r]) * nl + l] = 1;
+      }
+    }
+    local_.resize(np);
+    for (int i = 0; i < np; ++i) {
+      bool flags[64] = {};
+      for (size_t l = 0; l < std::min<size_t>(nl, 64); ++l)
+        flags[l] = shadowed_[static_cast<size_t>(i) * nl + l] != 0;
+      local_[i] = shadeBlinnPhong(s_, p_[i], n_[i], d_[i], base_[i], s_.shadows ? flags : nullptr);
+    }
+
+    reflected_ = local_;
+    refracted_ = local_;
+    if (s_.reflectionDepth >= 1 && (m_.reflectivity > 0 || m_.transparency > 0)) reflectionChain(np);
+    if (s_.refractionDepth >= 1 && m_.transparency > 0) refraction(np);
 
     const float F0 = std::pow((m_.ior - 1.0f) / (m_.ior + 1.0f), 2.0f);
-    const float c = std::clamp(-dot(d, nf), 0.0f, 1.0f);
-    const float F = F0 + (1.0f - F0) * std::pow(1.0f - c, 5.0f);
-    const float kr = m_.reflectivity + m_.transparency * F;
-    const float kt = m_.transparency * (1.0f - F);
-    const float kl = std::max(0.0f, 1.0f - m_.reflectivity - m_.transparency);
-    Vec3 reflected = local, refracted = local;
-    if (s_.reflectionDepth >= 1 && (m_.reflectivity > 0 || m_.transparency > 0))
-      reflected = reflectedColor(p, d, nf, 1);
-    if (s_.refractionDepth >= 1 && m_.transparency > 0) refracted = refractedColor(p, d, nf);
-    for (int k = 0; k < 3; ++k)
-      fr.color[4 * pix + k] =
-          std::clamp(kl * local[k] + kr * reflected[k] + kt * refracted[k], 0.0f, 1.0f);
+    for (int i = 0; i < np; ++i) {
+      const float c = std::clamp(-dot(d_[i], nf_[i]), 0.0f, 1.0f);
+      const float F = F0 + (1.0f - F0) * std::pow(1.0f - c, 5.0f);
+      const float kr = m_.reflectivity + m_.transparency * F;
+      const float kt = m_.transparency * (1.0f - F);
+      const float kl = std::max(0.0f, 1.0f - m_.reflectivity - m_.transparency);
+      for (int k = 0; k < 3; ++k)
+        fr.color[4 * pix_[i] + k] = std::clamp(
+            kl * local_[i][k] + kr * reflected_[i][k] + kt * refracted_[i][k], 0.0f, 1.0f);
+    }
   }
 
  private:
-  Vec3 baseColor(Vec3 q) {
-    if (!job_.modelColor) return m_.color;
-    float r, g, b;
-    w_.search->colors(&q[0], &q[1], &q[2], &r, &g, &b, 1);
-    return {std::clamp(r, 0.0f, 1.0f), std::clamp(g, 0.0f, 1.0f), std::clamp(b, 0.0f, 1.0f)};
-  }
-
   Vec3 environment(Vec3 dir) const { return environmentColor(*job_.env, normalize(dir)); }
 
-  // Shadow ray: origin p + eps nf towards the light, range [eps, |L - p|].
-  bool occluded(Vec3 p, Vec3 nf, Vec3 lightPos) {
-    const Vec3 toL = sub(lightPos, p);
-    const float dist = std::sqrt(dot(toL, toL));
-    const Vec3 l = normalize(toL);
-    const Vec3 o = addv(p, scale(nf, eps_));
-    RTCRay ray;
-    ray.org_x = o[0], ray.org_y = o[1], ray.org_z = o[2];
-    ray.dir_x = l[0], ray.dir_y = l[1], ray.dir_z = l[2];
-    ray.tnear = eps_;
-    ray.tfar = dist;
-    ray.time = 0, ray.mask = 0xFFFFFFFFu, ray.id = 0, ray.flags = 0;
-    if (!(eps_ <= dist)) return false;
-    rtcOccluded1(job_.rtcScene, &tc_.context, &ray);
-    return ray.tfar < 0.0f;
+  // Model colour s[1..3] (clamped) or the material colour at each point.
+  void baseColors(const std::vector<Vec3>& q, std::vector<Vec3>& out) {
+    const int n = static_cast<int>(q.size());
+    out.assign(n, m_.color);
+    if (!job_.modelColor || n == 0) return;
+    for (auto* v : {&xs_, &ys_, &zs_, &rs_, &gs_, &bs_}) v->resize(n);
+    for (int i = 0; i < n; ++i) xs_[i] = q[i][0], ys_[i] = q[i][1], zs_[i] = q[i][2];
+    w_.search->colors(xs_.data(), ys_.data(), zs_.data(), rs_.data(), gs_.data(), bs_.data(), n);
+    for (int i = 0; i < n; ++i)
+      out[i] = {std::clamp(rs_[i], 0.0f, 1.0f), std::clamp(gs_[i], 0.0f, 1.0f),
+                std::clamp(bs_[i], 0.0f, 1.0f)};
   }
 
-  // The first entry along o + t dir, t >= 0, through the model geometry.
-  EntryHit trace(Vec3 o, Vec3 dir) {
-    RTCRayHit rh;
-    rh.ray.org_x = o[0], rh.ray.org_y = o[1], rh.ray.org_z = o[2];
-    rh.ray.dir_x = dir[0], rh.ray.dir_y = dir[1], rh.ray.dir_z = dir[2];
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = INFINITY;
-    rh.ray.time = 0, rh.ray.mask = 0xFFFFFFFFu, rh.ray.id = 0, rh.ray.flags = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(job_.rtcScene, &tc_.context, &rh);
-    EntryHit h;
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
-    h.hit = true;
-    h.t = rh.ray.tfar;
-    h.n = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
-    return h;
+  // Local Blinn-Phong at secondary hits (no shadows, no further rays): rays r with hit[r].
+  void localAtHits(const RaySet& rs, std::vector<Vec3>& out) {
+    std::vector<Vec3> q;
+    std::vector<int> which;
+    for (int r = 0; r < const_cast<RaySet&>(rs).size(); ++r)
+      if (rs.hit[r]) q.push_back(addv(rs.o[r], scale(rs.d[r], rs.t[r]))), which.push_back(r);
+    std::vector<Vec3> base;
+    baseColors(q, base);
+    out.assign(rs.o.size(), Vec3{0, 0, 0});
+    for (size_t j = 0; j < which.size(); ++j) {
+      const int r = which[j];
+      out[r] = shadeBlinnPhong(s_, q[j], rs.n[r], rs.d[r], base[j]);
+    }
   }
 
-  // Local Blinn-Phong at a secondary hit (no shadows, no further rays).
-  Vec3 localAt(Vec3 q, Vec3 nq, Vec3 dir) { return shadeBlinnPhong(s_, q, nq, dir, baseColor(q)); }
-
-  Vec3 reflectedColor(Vec3 p, Vec3 d, Vec3 nf, int level) {
-    const Vec3 r = normalize(reflectDir(d, nf));
-    const Vec3 o = addv(p, scale(nf, eps_));
-    const EntryHit h = trace(o, r);
-    if (!h.hit) return environment(r);
-    const Vec3 q = addv(o, scale(r, h.t));
-    const Vec3 local = localAt(q, h.n, r);
-    if (level >= s_.reflectionDepth || m_.reflectivity <= 0.0f) return local;
-    const Vec3 nqf = dot(h.n, r) < 0 ? h.n : scale(h.n, -1.0f);
-    const Vec3 next = reflectedColor(q, r, nqf, level + 1);
-    return addv(scale(local, 1.0f - m_.reflectivity), scale(next, m_.reflectivity));
+  static void fillRay(RTCRay16& ray, int j, Vec3 o, Vec3 d, float tn, float tf, unsigned id) {
+    ray.org_x[j] = o[0], ray.org_y[j] = o[1], ray.org_z[j] = o[2];
+    ray.dir_x[j] = d[0], ray.dir_y[j] = d[1], ray.dir_z[j] = d[2];
+    ray.tnear[j] = tn, ray.tfar[j] = tf, ray.time[j] = 0.0f;
+    ray.mask[j] = 0xFFFFFFFFu, ray.id[j] = id, ray.flags[j] = 0;
   }
 
-  Vec3 refractedColor(Vec3 p, Vec3 d, Vec3 nf) {
-    const Vec3 t1 = refractDir(d, nf, 1.0f / m_.ior);
-    if (dot(t1, t1) == 0.0f) return environment(reflectDir(d, nf));  // only when ior < 1
-    const Vec3 o = sub(p, scale(nf, eps_));
-    float ta, tb;
-    if (!clipToBox(o, t1, s_.boxMin, s_.boxMax, ta, tb)) return environment(t1);
-    const SearchHit ex = w_.search->find(o, t1, ta, tb, true, true);
-    if (!ex.hit) return environment(t1);
-    const Vec3 q = addv(o, scale(t1, ex.t));
-    const Vec3 n2 = ex.n;
-    const Vec3 inward = scale(n2, -1.0f);
-    Vec3 t2 = refractDir(t1, inward, m_.ior);
-    if (dot(t2, t2) == 0.0f) return environment(reflectDir(t1, inward));  // TIR
-    t2 = normalize(t2);
-    const Vec3 o2 = addv(q, scale(n2, eps_));
-    const EntryHit h = trace(o2, t2);
-    if (!h.hit) return environment(t2);
-    return localAt(addv(o2, scale(t2, h.t)), h.n, t2);
+  // Shadow rays: hit[r] = blocked.
+  void occludedSet(RaySet& rs) {
+    const int n = rs.size();
+    rs.hit.assign(n, 0);
+    TraceContext tc;
+    initTraceContext(tc, *w_.kernel, nullptr, 0, false);
+    for (int base = 0; base < n; base += 16) {
+      RTCRay16 ray;
+      alignas(64) int valid[16];
+      for (int j = 0; j < 16; ++j) {
+        const int r = base + j;
+        valid[j] = r < n ? -1 : 0;
+        if (r < n) fillRay(ray, j, rs.o[r], rs.d[r], rs.tnear[r], rs.tfar[r], 0);
+        else fillRay(ray, j, {0, 0, 0}, {0, 0, 1}, 0, -1, 0);
+      }
+      rtcOccluded16(valid, job_.rtcScene, &tc.context, &ray);
+      for (int j = 0; j < 16 && base + j < n; ++j) rs.hit[base + j] = ray.tfar[j] < 0.0f;
+    }
+  }
+
+  // First entries (t >= tnear), refined together when the kernel can defer.
+  void intersectSet(RaySet& rs) {
+    const int n = rs.size();
+    rs.hit.assign(n, 0);
+    rs.t.assign(n, 0.0f);
+    rs.n.assign(n, Vec3{0, 0, 0});
+    const bool defer = w_.kernel->canDefer();
+    pending_.resize(std::max(n, 1));
+    TraceContext tc;
+    initTraceContext(tc, *w_.kernel, nullptr, 0, false);
+    if (defer) tc.pending = pending_.data(), tc.stepsSize = n;
+    std::vector<int> deferred;
+    for (int base = 0; base < n; base += 16) {
+      RTCRayHit16 rh;
+      alignas(64) int valid[16];
+      for (int j = 0; j < 16; ++j) {
+        const int r = base + j;
+        valid[j] = r < n ? -1 : 0;
+        if (r < n) fillRay(rh.ray, j, rs.o[r], rs.d[r], rs.tnear[r], rs.tfar[r], r);
+        else fillRay(rh.ray, j, {0, 0, 0}, {0, 0, 1}, 0, -1, 0);
+        rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect16(valid, job_.rtcScene, &tc.context, &rh);
+      for (int j = 0; j < 16 && base + j < n; ++j) {
+        if (rh.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) continue;
+        const int r = base + j;
+        rs.hit[r] = 1;
+        rs.t[r] = rh.ray.tfar[j];
+        rs.n[r] = {rh.hit.Ng_x[j], rh.hit.Ng_y[j], rh.hit.Ng_z[j]};
+        if (defer) deferred.push_back(r);
+      }
+    }
+    if (deferred.empty()) return;
+    const int m = static_cast<int>(deferred.size());
+    for (auto* v : {&eox_, &eoy_, &eoz_, &edx_, &edy_, &edz_, &ea_, &efa_, &eb_, &efb_, &et_,
+                    &enx_, &eny_, &enz_})
+      v->resize(m);
+    for (int q = 0; q < m; ++q) {
+      const int r = deferred[q];
+      eox_[q] = rs.o[r][0], eoy_[q] = rs.o[r][1], eoz_[q] = rs.o[r][2];
+      edx_[q] = rs.d[r][0], edy_[q] = rs.d[r][1], edz_[q] = rs.d[r][2];
+      ea_[q] = pending_[r].a, efa_[q] = pending_[r].fa, eb_[q] = rs.t[r], efb_[q] = pending_[r].fb;
+    }
+    EntrySet e{m, eox_.data(), eoy_.data(), eoz_.data(), edx_.data(), edy_.data(), edz_.data(),
+               ea_.data(), efa_.data(), eb_.data(), efb_.data(), et_.data(), enx_.data(),
+               eny_.data(), enz_.data()};
+    w_.kernel->refineEntries(e);
+    for (int q = 0; q < m; ++q) {
+      const int r = deferred[q];
+      rs.t[r] = et_[q];
+      rs.n[r] = {enx_[q], eny_[q], enz_[q]};
+    }
+  }
+
+  void reflectionChain(int np) {
+    std::vector<float> weight(np, 1.0f);
+    std::vector<Vec3> acc(np, Vec3{0, 0, 0});
+    std::vector<Vec3> from = p_, fromD = d_, fromNf = nf_;
+    std::vector<int> active(np);
+    for (int i = 0; i < np; ++i) active[i] = i;
+    for (int level = 1; !active.empty(); ++level) {
+      rays_.clear();
+      for (int i : active) {
+        const Vec3 r = normalize(reflectDir(fromD[i], fromNf[i]));
+        rays_.add(addv(from[i], scale(fromNf[i], eps_)), r, 0.0f, INFINITY, i);
+      }
+      intersectSet(rays_);
+      std::vector<Vec3> local;
+      localAtHits(rays_, local);
+      std::vector<int> next;
+      const bool more = level < s_.reflectionDepth && m_.reflectivity > 0.0f;
+      for (int r = 0; r < rays_.size(); ++r) {
+        const int i = rays_.owner[r];
+        if (!rays_.hit[r]) {
+          acc[i] = addv(acc[i], scale(environment(rays_.d[r]), weight[i]));
+          continue;
+        }
+        if (!more) {
+          acc[i] = addv(acc[i], scale(local[r], weight[i]));
+          continue;
+        }
+        acc[i] = addv(acc[i], scale(local[r], weight[i] * (1.0f - m_.reflectivity)));
+        weight[i] *= m_.reflectivity;
+        const Vec3 nq = rays_.n[r];
+        from[i] = addv(rays_.o[r], scale(rays_.d[r], rays_.t[r]));
+        fromD[i] = rays_.d[r];
+        fromNf[i] = dot(nq, rays_.d[r]) < 0 ? nq : scale(nq, -1.0f);
+        next.push_back(i);
+      }
+      active.swap(next);
+    }
+    for (int i = 0; i < np; ++i) reflected_[i] = acc[i];
+  }
+
+  void refraction(int np) {
+    rays_.clear();  // the rays after the exit
+    std::vector<float> px, py, pz, dx, dy, dz, nx, ny, nz;
+    std::vector<int> exitOwner;
+    std::vector<Vec3> exitO, exitD;
+    std::vector<float> exitT;
+    for (int i = 0; i < np; ++i) {
+      const Vec3 t1 = refractDir(d_[i], nf_[i], 1.0f / m_.ior);
+      if (dot(t1, t1) == 0.0f) {  // only when ior < 1
+        refracted_[i] = environment(reflectDir(d_[i], nf_[i]));
+        continue;
+      }
+      const Vec3 o = sub(p_[i], scale(nf_[i], eps_));
+      float ta, tb;
+      if (!clipToBox(o, t1, s_.boxMin, s_.boxMax, ta, tb)) {
+        refracted_[i] = environment(t1);
+        continue;
+      }
+      const SearchHit ex = w_.search->find(o, t1, ta, tb, true, false);
+      if (!ex.hit) {
+        refracted_[i] = environment(t1);
+        continue;
+      }
+      const Vec3 q = addv(o, scale(t1, ex.t));
+      px.push_back(q[0]), py.push_back(q[1]), pz.push_back(q[2]);
+      dx.push_back(t1[0]), dy.push_back(t1[1]), dz.push_back(t1[2]);
+      exitOwner.push_back(i), exitO.push_back(q), exitD.push_back(t1);
+    }
+    const int ne = static_cast<int>(exitOwner.size());
+    nx.resize(ne), ny.resize(ne), nz.resize(ne);
+    if (ne > 0)
+      w_.search->normals(ne, px.data(), py.data(), pz.data(), dx.data(), dy.data(), dz.data(),
+                         nx.data(), ny.data(), nz.data());
+    for (int e = 0; e < ne; ++e) {
+      const int i = exitOwner[e];
+      const Vec3 n2{nx[e], ny[e], nz[e]};
+      const Vec3 inward = scale(n2, -1.0f);
+      Vec3 t2 = refractDir(exitD[e], inward, m_.ior);
+      if (dot(t2, t2) == 0.0f) {  // total internal reflection
+        refracted_[i] = environment(reflectDir(exitD[e], inward));
+        continue;
+      }
+      t2 = normalize(t2);
+      rays_.add(addv(exitO[e], scale(n2, eps_)), t2, 0.0f, INFINITY, i);
+    }
+    intersectSet(rays_);
+    std::vector<Vec3> local;
+    localAtHits(rays_, local);
+    for (int r = 0; r < rays_.size(); ++r)
+      refracted_[rays_.owner[r]] = rays_.hit[r] ? local[r] : environment(rays_.d[r]);
   }
 
   const SecondaryWorker& w_;
@@ -167,7 +338,14 @@ class PixelShader {
   const Scene& s_;
   const Material& m_;
   const float eps_;
-  TraceContext tc_;
+  std::vector<size_t> pix_;
+  std::vector<Vec3> p_, n_, d_, nf_, base_, local_, reflected_, refracted_;
+  std::vector<char> shadowed_;
+  RaySet rays_;
+  std::vector<PendingEntry> pending_;
+  std::vector<float> xs_, ys_, zs_, rs_, gs_, bs_;
+  std::vector<float> eox_, eoy_, eoz_, edx_, edy_, edz_, ea_, efa_, eb_, efb_, et_, enx_, eny_,
+      enz_;
 };
 
 }  // namespace
@@ -179,8 +357,7 @@ bool wantsSecondaryRays(const Scene& s) {
 }
 
 void shadeSecondary(const std::vector<SecondaryWorker>& workers, const SecondaryJob& job) {
-  const int w = job.scene->width, h = job.scene->height;
-  constexpr int kRows = 4;  // rows per work item
+  const int h = job.scene->height;
   const int items = (h + kRows - 1) / kRows;
   std::atomic<int> next{0};
   std::mutex errorMutex;
@@ -189,13 +366,9 @@ void shadeSecondary(const std::vector<SecondaryWorker>& workers, const Secondary
     _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
     _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
     try {
-      PixelShader shader(*sw, job);
+      BlockShader shader(*sw, job);
       for (int it = next.fetch_add(1); it < items; it = next.fetch_add(1))
-        for (int py = it * kRows; py < std::min(h, (it + 1) * kRows); ++py)
-          for (int px = 0; px < w; ++px) {
-            const size_t pix = static_cast<size_t>(py) * w + px;
-            if (job.frame->hit[pix] != 0.0f) shader.shadePixel(pix, px, py);
-          }
+        shader.shadeRows(it * kRows, std::min(h, (it + 1) * kRows));
     } catch (...) {
       next = items;
       std::lock_guard<std::mutex> lock(errorMutex);
