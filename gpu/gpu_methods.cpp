@@ -95,11 +95,14 @@ hfc::GlslModel emitForMethod(const hfc::Program& program, RootMethod method,
 }
 
 void setAnalyticUniforms(PassChain& chain, const std::vector<float>& poly) {
-  const ShaderProgram& p = chain.pass(0).program();
-  GLint loc = p.location("hf_poly");
-  if (loc < 0) loc = p.location("hf_poly[0]");
-  if (loc >= 0 && !poly.empty())
-    glProgramUniform1fv(p.id(), loc, static_cast<GLsizei>(poly.size()), poly.data());
+  // every pass that searches roots: first_hit and the secondary-ray passes
+  for (size_t i = 0; i < chain.size(); ++i) {
+    const ShaderProgram& p = chain.pass(i).program();
+    GLint loc = p.location("hf_poly");
+    if (loc < 0) loc = p.location("hf_poly[0]");
+    if (loc >= 0 && !poly.empty())
+      glProgramUniform1fv(p.id(), loc, static_cast<GLsizei>(poly.size()), poly.data());
+  }
 }
 
 }  // namespace frep::gpu

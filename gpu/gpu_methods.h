@@ -31,7 +31,7 @@ const char* methodName(RootMethod m);
 hfc::GlslModel emitForMethod(const hfc::Program& program, RootMethod method,
                              const std::string& analyticCode);
 
-// Uploads hf_poly to the first-hit pass (coefficients depend on a[]).
+// Uploads hf_poly to every pass of the chain that has it (coefficients depend on a[]).
 void setAnalyticUniforms(PassChain& chain, const std::vector<float>& poly);
 
 }  // namespace frep::gpu

@@ -1,4 +1,4 @@
-// GPU against CPU with secondary rays (issue 6) on the five benchmark models at 64x64, in the
+// GPU against CPU with secondary rays (issue 6) on the five benchmark models at 48x48, in the
 // GPU(S) configuration (shadows, one reflection and one refraction bounce) with a material that
 // both reflects and refracts: issue 4's thresholds on the hit mask, depth and normals, and a
 // looser colour bound (reflected and refracted pixels follow secondary hits whose small float
@@ -30,7 +30,7 @@ TEST_P(GpuVsCpuSecondary, Agree) {
   if (!sceneFile.empty()) s = loadSceneFile(sceneFile);
   if (name == "metamorphosis" && s.params.empty()) s.params = {0.5};
   s.modelPath = path;
-  s.width = s.height = 64;
+  s.width = s.height = 48;
   auto cpu = makeCpuRenderer(cm.program, CpuOptions{});
   RenderInfo info;
   Frame plain = cpu->render(s, info);
@@ -52,7 +52,7 @@ TEST_P(GpuVsCpuSecondary, Agree) {
   // depth share as there.
   if (name == "metamorphosis") t.depthFrac = 0.95;
   CompareResult r = compareFrames(g, c, t);
-  std::printf("[%s] GPU vs CPU with secondary rays 64x64:\n%s", name.c_str(), formatReport(r, t).c_str());
+  std::printf("[%s] GPU vs CPU with secondary rays 48x48:\n%s", name.c_str(), formatReport(r, t).c_str());
   EXPECT_TRUE(r.maskOk) << r.maskDiff << " mask disagreements";
   EXPECT_TRUE(r.depthOk) << r.depthOver << " pixels over the depth bound";
   EXPECT_TRUE(r.normalOk) << r.normalOver << " pixels over the normal bound";

@@ -26,7 +26,7 @@ std::unique_ptr<Renderer> rendererFor(const std::string& source) {
   return makeGpuRenderer(cm.program, "test.hf", o);
 }
 
-Scene baseScene(Vec3 eye, Vec3 target, float box) {
+Scene baseScene(Vec3 eye, Vec3 target, float box, Method method) {
   Scene s;
   s.width = s.height = 64;
   s.camera.autoFrame = false;
@@ -35,6 +35,7 @@ Scene baseScene(Vec3 eye, Vec3 target, float box) {
   s.boxMin = {-box, -box, -box};
   s.boxMax = {box, box, box};
   s.method.step = 0.02f;
+  s.method.method = method;
   return s;
 }
 
@@ -61,11 +62,16 @@ void forPixels(const Scene& s, const std::function<void(size_t, Vec3)>& fn) {
 
 // A sphere of radius 1 at (0, 1.5, 0) over a floor (top face y = 0), the light straight above:
 // floor points whose segment to the light passes through the sphere get only the ambient term.
-TEST(GpuSecondary, SphereShadowOnPlaneInTheRightPlace) {
+// Each scene runs with every root-search method (the scenes are CSGs of quadrics and planes, so
+// the analytic method applies): the secondary passes search with the scene's method, the slab's
+// exit search included.
+class GpuSecondary : public testing::TestWithParam<Method> {};
+
+TEST_P(GpuSecondary, SphereShadowOnPlaneInTheRightPlace) {
   auto r = rendererFor(
       "m(x[3], a[1]) { array c[3], v[3]; c = [0, 1.5, 0]; v = [-5, -1, -5];\n"
       "  m = hfSphere(x, c, 1) | hfBlock(x, v, 10, 1, 10); }\n");
-  Scene s = baseScene({0, 6, 7}, {0, 0, 0}, 5.5f);
+  Scene s = baseScene({0, 6, 7}, {0, 0, 0}, 5.5f, GetParam());
   s.lights = {Light{{0, 20, 0}, {1, 1, 1}}};
   s.shadows = true;
   RenderInfo info;
@@ -95,9 +101,9 @@ TEST(GpuSecondary, SphereShadowOnPlaneInTheRightPlace) {
 
 // A perfect mirror sphere (radius 2) alone: every hit pixel is the procedural environment in
 // the reflected direction (kl = 0, kr = 1).
-TEST(GpuSecondary, MirrorSphereShowsTheEnvironment) {
+TEST_P(GpuSecondary, MirrorSphereShowsTheEnvironment) {
   auto r = rendererFor("m(x[3], a[1]) { array c[3]; c = [0, 0, 0]; m = hfSphere(x, c, 2); }\n");
-  Scene s = baseScene({0, 1, 8}, {0, 0, 0}, 2.5f);
+  Scene s = baseScene({0, 1, 8}, {0, 0, 0}, 2.5f, GetParam());
   s.material.reflectivity = 1.0f;
   s.reflectionDepth = 1;
   RenderInfo info;
@@ -122,13 +128,13 @@ TEST(GpuSecondary, MirrorSphereShowsTheEnvironment) {
 // The same mirror in the textured box (assets/env/box, six checkered faces): every hit pixel
 // is frep::environmentColor of the loaded cube map in the reflected direction (face choice and
 // bilinear filter as on the CPU).
-TEST(GpuSecondary, MirrorSphereShowsTheCubeMap) {
+TEST_P(GpuSecondary, MirrorSphereShowsTheCubeMap) {
   std::string env = std::string(FREP_ASSETS_DIR) + "/env/box";
   if (!std::filesystem::exists(env + "/px.png")) GTEST_SKIP() << env << " missing";
   EnvironmentMap map = loadEnvironmentMap(env);
   ASSERT_FALSE(map.empty());
   auto r = rendererFor("m(x[3], a[1]) { array c[3]; c = [0, 0, 0]; m = hfSphere(x, c, 2); }\n");
-  Scene s = baseScene({0, 1, 8}, {0, 0, 0}, 2.5f);
+  Scene s = baseScene({0, 1, 8}, {0, 0, 0}, 2.5f, GetParam());
   s.material.reflectivity = 1.0f;
   s.reflectionDepth = 1;
   s.environment = env;
@@ -154,11 +160,11 @@ TEST(GpuSecondary, MirrorSphereShowsTheCubeMap) {
 // seen at an angle: the wall's edge seen through the slab moves by the lateral shift Snell's
 // law gives (ior 1.5). Expected colour: F local(slab) + (1 - F) refracted, where the refracted
 // ray leaves parallel to d, displaced, and shows the wall's shading or the environment.
-TEST(GpuSecondary, GlassSlabDisplacesTheWallEdgeBySnell) {
+TEST_P(GpuSecondary, GlassSlabDisplacesTheWallEdgeBySnell) {
   auto r = rendererFor(
       "m(x[3], a[1]) { array v[3], w[3]; v = [-4, -4, -0.5]; w = [0, -4, -3];\n"
       "  m = hfBlock(x, v, 8, 8, 1) | hfBlock(x, w, 4, 8, 0.5); }\n");
-  Scene s = baseScene({7, 0.5f, 7}, {0, 0, -1}, 4.5f);
+  Scene s = baseScene({7, 0.5f, 7}, {0, 0, -1}, 4.5f, GetParam());
   s.material.transparency = 1.0f;
   s.material.ior = 1.5f;
   s.refractionDepth = 1;
@@ -197,6 +203,14 @@ TEST(GpuSecondary, GlassSlabDisplacesTheWallEdgeBySnell) {
   EXPECT_GT(moved, 20);
   EXPECT_LT(bad, checked / 100 + 1) << bad << " of " << checked;
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, GpuSecondary,
+                         testing::Values(Method::Approx, Method::Analytic, Method::Interval),
+                         [](const testing::TestParamInfo<Method>& i) {
+                           return std::string(i.param == Method::Approx     ? "approx"
+                                              : i.param == Method::Analytic ? "analytic"
+                                                                            : "interval");
+                         });
 
 }  // namespace
 }  // namespace frep
