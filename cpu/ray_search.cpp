@@ -126,6 +126,28 @@ SearchHit RaySearch::find(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, boo
 
 SearchHit RaySearch::findApproxFloat(Vec3 o, Vec3 d, float t0, float t1, bool seekExit) {
   SearchHit h;
+  float a, fa, b, fb;
+  if (!approxBracket(o, d, t0, t1, seekExit, a, fa, b, fb, h.steps)) return h;
+  h.hit = true;
+  if (a == b) {
+    h.t = t0;
+    return h;
+  }
+  auto vg = [&](float t, float& f, float& fp) {
+    bx_[0] = o[0] + t * d[0], by_[0] = o[1] + t * d[1], bz_[0] = o[2] + t * d[2];
+    batch_.evalGrad(bx_.data(), by_.data(), bz_.data(), bf_.data(), bgx_.data(), bgy_.data(),
+                    bgz_.data(), 1);
+    noteLoopCap();
+    f = bf_[0];
+    fp = bgx_[0] * d[0] + bgy_[0] * d[1] + bgz_[0] * d[2];
+  };
+  h.t = refineBracket<float>(a, b, fa, fb, mp_.tolerance, seekExit, false, vg);
+  return h;
+}
+
+bool RaySearch::approxBracket(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, float& a,
+                              float& fa, float& b, float& fb, int& steps) {
+  steps = 0;
   const float step = mp_.step;
   const long maxSteps = std::max(mp_.maxSteps, 1);
   auto evalTs = [&](const float* ts, int n) {
@@ -142,10 +164,9 @@ SearchHit RaySearch::findApproxFloat(Vec3 o, Vec3 d, float t0, float t1, bool se
   evalTs(ts, 1);
   float fPrev = bf_[0], tPrev = t0;
   if (found(fPrev, seekExit)) {
-    h.hit = true, h.t = t0, h.steps = 1;
-    return h;
+    a = b = t0, fa = fb = fPrev, steps = 1;
+    return true;
   }
-  float a = 0, b = 0, fa = 0, fb = 0;
   bool bracketed = false;
   for (long k0 = 1; !bracketed;) {
     int c = 0;
@@ -160,31 +181,21 @@ SearchHit RaySearch::findApproxFloat(Vec3 o, Vec3 d, float t0, float t1, bool se
     evalTs(ts, c);
     for (int j = 0; j < c; ++j) {
       const long k = k0 + j;
-      h.steps = static_cast<int>(std::min<long>(k, 1L << 30));
+      steps = static_cast<int>(std::min<long>(k, 1L << 30));
       if (found(bf_[j], seekExit)) {
         a = tPrev, fa = fPrev, b = ts[j], fb = bf_[j], bracketed = true;
         break;
       }
-      if (ts[j] == t1) return h;
+      if (ts[j] == t1) return false;
       if (k >= maxSteps) {
         ++stats_.maxStepMisses;
-        return h;
+        return false;
       }
       tPrev = ts[j], fPrev = bf_[j];
     }
     k0 += c;
   }
-  auto vg = [&](float t, float& f, float& fp) {
-    bx_[0] = o[0] + t * d[0], by_[0] = o[1] + t * d[1], bz_[0] = o[2] + t * d[2];
-    batch_.evalGrad(bx_.data(), by_.data(), bz_.data(), bf_.data(), bgx_.data(), bgy_.data(),
-                    bgz_.data(), 1);
-    noteLoopCap();
-    f = bf_[0];
-    fp = bgx_[0] * d[0] + bgy_[0] * d[1] + bgz_[0] * d[2];
-  };
-  h.hit = true;
-  h.t = refineBracket<float>(a, b, fa, fb, mp_.tolerance, seekExit, false, vg);
-  return h;
+  return true;
 }
 
 SearchHit RaySearch::findApproxDouble(Vec3 o3, Vec3 d3, float t0f, float t1f, bool seekExit) {

@@ -47,6 +47,10 @@ class RaySearch {
   void normals(int n, const float* px, const float* py, const float* pz, const float* dx,
                const float* dy, const float* dz, float* nx, float* ny, float* nz);
   Vec3 normalAt(Vec3 p, Vec3 d);
+  // Fast approx only: steps 1-2 of the search (no refinement). True when found, with the
+  // bracket [a, b] (found at b, not at a; a == b: found at t0) and f at both ends.
+  bool approxBracket(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, float& a, float& fa,
+                     float& b, float& fb, int& steps);
   // Model colour s[1..3] at n points (0 where the model sets none).
   void colors(const float* xs, const float* ys, const float* zs, float* r, float* g, float* b,
               int n);

@@ -286,7 +286,10 @@ class BlockShader {
     std::vector<float> px, py, pz, dx, dy, dz, nx, ny, nz;
     std::vector<int> exitOwner;
     std::vector<Vec3> exitO, exitD;
-    std::vector<float> exitT;
+    std::vector<float> ea, efa, eb, efb;
+    // fast approx: exit brackets refined together by the kernel's batched Newton
+    const bool batchExit = w_.search->method() == SearchMethod::Approx &&
+                           !w_.search->reference() && w_.kernel->canDefer();
     for (int i = 0; i < np; ++i) {
       const Vec3 t1 = refractDir(d_[i], nf_[i], 1.0f / m_.ior);
       if (dot(t1, t1) == 0.0f) {  // only when ior < 1
@@ -297,6 +300,18 @@ class BlockShader {
       float ta, tb;
       if (!clipToBox(o, t1, s_.boxMin, s_.boxMax, ta, tb)) {
         refracted_[i] = environment(t1);
+        continue;
+      }
+      if (batchExit) {
+        // the bracket now, the refinement below for all exits together
+        float a, fa, b, fb;
+        int steps;
+        if (!w_.search->approxBracket(o, t1, ta, tb, true, a, fa, b, fb, steps)) {
+          refracted_[i] = environment(t1);
+          continue;
+        }
+        exitOwner.push_back(i), exitO.push_back(o), exitD.push_back(t1);
+        ea.push_back(a), efa.push_back(fa), eb.push_back(b), efb.push_back(fb);
         continue;
       }
       const SearchHit ex = w_.search->find(o, t1, ta, tb, true, false);
@@ -311,7 +326,8 @@ class BlockShader {
     }
     const int ne = static_cast<int>(exitOwner.size());
     nx.resize(ne), ny.resize(ne), nz.resize(ne);
-    if (ne > 0)
+    if (batchExit && ne > 0) refineExits(exitO, exitD, ea, efa, eb, efb, nx, ny, nz);
+    else if (ne > 0)
       w_.search->normals(ne, px.data(), py.data(), pz.data(), dx.data(), dy.data(), dz.data(),
                          nx.data(), ny.data(), nz.data());
     for (int e = 0; e < ne; ++e) {
@@ -331,6 +347,28 @@ class BlockShader {
     localAtHits(rays_, local);
     for (int r = 0; r < rays_.size(); ++r)
       refracted_[rays_.owner[r]] = rays_.hit[r] ? local[r] : environment(rays_.d[r]);
+  }
+
+  // The exit brackets [a, b] along (o, d) (inside at a, outside at b), refined by the kernel
+  // on the reversed rays (o, -d), where they are entry brackets [-b, -a]: o becomes the exit
+  // point, with its outward normal in n.
+  void refineExits(std::vector<Vec3>& o, const std::vector<Vec3>& d, const std::vector<float>& a,
+                   const std::vector<float>& fa, const std::vector<float>& b,
+                   const std::vector<float>& fb, std::vector<float>& nx, std::vector<float>& ny,
+                   std::vector<float>& nz) {
+    const int m = static_cast<int>(o.size());
+    for (auto* v : {&eox_, &eoy_, &eoz_, &edx_, &edy_, &edz_, &ea_, &efa_, &eb_, &efb_, &et_})
+      v->resize(m);
+    for (int q = 0; q < m; ++q) {
+      eox_[q] = o[q][0], eoy_[q] = o[q][1], eoz_[q] = o[q][2];
+      edx_[q] = -d[q][0], edy_[q] = -d[q][1], edz_[q] = -d[q][2];
+      ea_[q] = -b[q], efa_[q] = fb[q], eb_[q] = -a[q], efb_[q] = fa[q];
+    }
+    EntrySet e{m, eox_.data(), eoy_.data(), eoz_.data(), edx_.data(), edy_.data(), edz_.data(),
+               ea_.data(), efa_.data(), eb_.data(), efb_.data(), et_.data(), nx.data(),
+               ny.data(), nz.data()};
+    w_.kernel->refineEntries(e);
+    for (int q = 0; q < m; ++q) o[q] = addv(o[q], scale(d[q], -et_[q]));
   }
 
   const SecondaryWorker& w_;
