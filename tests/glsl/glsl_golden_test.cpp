@@ -14,7 +14,29 @@
 #include "hfc/compile.h"
 #endif
 
+namespace hfc::glsl {
+extern const char* const kPrelude_value;
+extern const char* const kPrelude_dual;
+extern const char* const kPrelude_interval;
+}  // namespace hfc::glsl
+
 namespace {
+
+// The prelude is the same for every model and lives in hfc/glsl/prelude/*.glsl: a golden
+// file holds only what the emitter generated for its program, with a marker in its place.
+std::string withoutPrelude(std::string code) {
+  const std::pair<const char*, const char*> parts[] = {{"value", hfc::glsl::kPrelude_value},
+                                                       {"dual", hfc::glsl::kPrelude_dual},
+                                                       {"interval", hfc::glsl::kPrelude_interval}};
+  for (const auto& [name, text] : parts) {
+    std::string t(text);
+    while (!t.empty() && t.back() == '\n') t.pop_back();
+    size_t at = code.find(t);
+    if (at != std::string::npos)
+      code.replace(at, t.size(), std::string("// [prelude: hfc/glsl/prelude/") + name + ".glsl]");
+  }
+  return code;
+}
 
 std::string readFile(const std::filesystem::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -23,7 +45,8 @@ std::string readFile(const std::filesystem::path& p) {
   return s.str();
 }
 
-void checkGolden(const std::string& name, const std::string& code) {
+void checkGolden(const std::string& name, const std::string& emitted) {
+  const std::string code = withoutPrelude(emitted);
   const std::filesystem::path path = std::filesystem::path(FREP_GLSL_GOLDEN_DIR) / (name + ".glsl");
   const char* update = std::getenv("FREP_UPDATE_GOLDEN");
   if (update && std::string(update) == "1") {
