@@ -10,17 +10,18 @@
 uniform float u_eps;
 
 #if !defined(HF_METHOD_INTERVAL) && !defined(HF_METHOD_ANALYTIC)
-// root_approx's refineRoot on sgn * f: the bracket is [a, b] with sgn f(a) < 0 <= sgn f(b).
+// root_approx's refineRoot (keep the two identical) on sgn * f: the bracket is [a, b] with sgn f(a) < 0 <= sgn f(b).
 // Newton's candidate and the regula falsi point do not change with the sign of f.
 float refineRootDir(vec3 o, vec3 d, float a, float fa, float b, float fb, float sgn) {
   float ratio = (b - a) / u_tol;
   int n = ratio > 1.0 ? clamp(int(ceil(log2(ratio))), 1, 50) : 1;
-  float t = b;
+  float t = a;  // Newton from the near end (docs/ray_methods.md 3)
   for (int i = 0; i < n; ++i) {
     vec4 g = hf_gradient(o + t * d);
     float gp = dot(g.xyz, d);
     float c = (gp != 0.0) ? t - g.w / gp : a;
-    if (gp == 0.0 || !(c > a && c < b)) {
+    bool converged = gp != 0.0 && abs(g.w / gp) < u_tol * (1.0 / 16.0) && c >= a && c <= b;
+    if (!converged && (gp == 0.0 || !(c > a && c < b))) {
       float den = fb - fa;
       c = (den != 0.0) ? a - fa * (b - a) / den : 0.5 * (a + b);
       if (!(c > a && c < b)) c = 0.5 * (a + b);
@@ -34,7 +35,7 @@ float refineRootDir(vec3 o, vec3 d, float a, float fa, float b, float fb, float 
       fa = fc;
     }
     t = c;
-    if (b - a < u_tol) break;
+    if (converged || b - a < u_tol) break;
   }
   return t;
 }

@@ -47,10 +47,6 @@ TEST_P(GpuVsCpuSecondary, Agree) {
   CompareThresholds t;
   t.maxColor = 0.1;
   t.colorFrac = 0.97;
-  // metamorphosis: the refinement drift documented in tests/validation (the primary hits of
-  // ~3% of its pixels differ by up to ~5e-3 relative between the backends): the same looser
-  // depth share as there.
-  if (name == "metamorphosis") t.depthFrac = 0.95;
   CompareResult r = compareFrames(g, c, t);
   std::printf("[%s] GPU vs CPU with secondary rays 48x48:\n%s", name.c_str(), formatReport(r, t).c_str());
   EXPECT_TRUE(r.maskOk) << r.maskDiff << " mask disagreements";
