@@ -148,7 +148,7 @@ class BlockShader {
   void localAtHits(const RaySet& rs, std::vector<Vec3>& out) {
     std::vector<Vec3> q;
     std::vector<int> which;
-    for (int r = 0; r < const_cast<RaySet&>(rs).size(); ++r)
+    for (int r = 0; r < rs.size(); ++r)
       if (rs.hit[r]) q.push_back(addv(rs.o[r], scale(rs.d[r], rs.t[r]))), which.push_back(r);
     std::vector<Vec3> base;
     baseColors(q, base);

@@ -5,10 +5,14 @@ plus the GPU(S) mode (shadows, one reflection and one refraction bounce) per mod
 
   bench/methods/run_methods_bench.py [--build DIR] [--backend cpu|gpu|both] [--frames N]
                                      [--size S] [--models m1,m2] [--methods approx,...]
+                                     [--error-size S] [--timeout SEC]
                                      [--no-secondary] [--keep DIR]
 
 The reference frames (frep render --reference, CPU double) are rendered once per model and
-size; methods that do not apply (analytic on a non-polynomial model) show "n/a".
+size; methods that do not apply (analytic on a non-polynomial model) show "n/a". The
+reference mode is slow (double, one ray at a time): --error-size renders the error columns at a
+smaller size (each method once more at that size) while the timings stay at --size. A render
+that runs past --timeout seconds shows "timeout".
 Prints markdown tables.
 """
 import argparse
@@ -21,15 +25,24 @@ import tempfile
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 MODELS = ["cup", "metamorphosis", "fractal", "noise_csg", "shikki"]
 METHODS = ["approx", "analytic", "interval"]
-# Table 1 of the paper, GPU(S) column (fps)
-PAPER_GPU_S = {"cup": 60, "metamorphosis": 15, "fractal": 8, "noise_csg": 30, "shikki": 3}
+# Table 1 of the paper (shared/reference/benchmark-models.md), GPU(S) column (fps)
+PAPER_GPU_S = {"cup": 60, "metamorphosis": 20, "fractal": 8, "noise_csg": 30, "shikki": 3}
+# GPU(S) (shared/reference/benchmark-models.md): primary rays, shadow rays, one reflection and
+# one refraction bounce, and an environment map (the textured box of assets/env/box).
 SECONDARY = ("\n# GPU(S) mode (bench/methods)\nshadows\nreflection_depth = 1\nrefraction_depth = 1\n"
-             "material.reflectivity = 0.25\nmaterial.transparency = 0.25\nmaterial.ior = 1.5\n")
+             "material.reflectivity = 0.25\nmaterial.transparency = 0.25\nmaterial.ior = 1.5\n"
+             "environment = " + os.path.join(ROOT, "assets", "env", "box") + "\n")
 
 
-def run(cmd, timeout=1800):
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                       timeout=timeout)
+TIMEOUT = 300
+
+
+def run(cmd, timeout=None):
+    try:
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                           timeout=timeout or TIMEOUT)
+    except subprocess.TimeoutExpired:
+        return 124, "timeout after %d s" % (timeout or TIMEOUT)
     return p.returncode, p.stdout
 
 
@@ -70,9 +83,14 @@ def main():
     ap.add_argument("--size", type=int, default=256)
     ap.add_argument("--models", default=",".join(MODELS))
     ap.add_argument("--methods", default=",".join(METHODS))
+    ap.add_argument("--error-size", type=int, default=None)
+    ap.add_argument("--timeout", type=int, default=300)
     ap.add_argument("--no-secondary", action="store_true")
     ap.add_argument("--keep", default=None, help="folder for the EXR frames (default: temporary)")
     a = ap.parse_args()
+    global TIMEOUT
+    TIMEOUT = a.timeout
+    esize = a.error_size or a.size
     frep = os.path.join(a.build, "bin", "frep")
     if not os.access(frep, os.X_OK):
         sys.exit("no frep command at " + frep)
@@ -82,14 +100,14 @@ def main():
     os.makedirs(work, exist_ok=True)
     devices = {}
 
-    print("## Methods, %dx%d, median of %d frames; error against the CPU reference mode\n"
-          % (a.size, a.size, a.frames))
+    print("## Methods, %dx%d, median of %d frames; error against the CPU reference mode at %dx%d\n"
+          % (a.size, a.size, a.frames, esize, esize))
     print("| model | backend | method | used | median ms | fps | mask differs | depth max rel | colour over |")
     print("|---|---|---|---|---:|---:|---:|---:|---:|")
     for model in models:
-        ref = os.path.join(work, "%s_ref_%d.exr" % (model, a.size))
+        ref = os.path.join(work, "%s_ref_%d.exr" % (model, esize))
         if not os.path.exists(ref):
-            rc, _, _, text = render(frep, model, "cpu", "approx", 1, a.size, ref, reference=True)
+            rc, _, _, text = render(frep, model, "cpu", "approx", 1, esize, ref, reference=True)
             if rc != 0:
                 print("| %s | reference failed: %s |" % (model, text.strip().splitlines()[-1:]))
                 continue
@@ -104,13 +122,16 @@ def main():
                     why = text.strip().splitlines()[-1] if text.strip() else "rc %d" % rc
                     print("| %s | %s | %s | n/a | | | | | %s |" % (model, backend, method, why[:80]))
                     continue
+                if esize != a.size:
+                    out = os.path.join(work, "%s_%s_%s_%d.exr" % (model, backend, method, esize))
+                    render(frep, model, backend, method, 1, esize, out)
                 mask, depth, color = compare(frep, out, ref)
                 print("| %s | %s | %s | %s | %.1f | %.1f | %s | %s | %s |"
                       % (model, backend, method, used, ms, 1000.0 / ms, mask, depth, color))
 
     if not a.no_secondary:
         print("\n## GPU(S) mode: shadows, reflection_depth 1, refraction_depth 1 (reflectivity 0.25,"
-              " transparency 0.25), method auto, %dx%d\n" % (a.size, a.size))
+              " transparency 0.25), environment assets/env/box, method auto, %dx%d\n" % (a.size, a.size))
         print("| model | backend | used | median ms | fps | paper GPU(S) fps |")
         print("|---|---|---|---:|---:|---:|")
         for model in models:
