@@ -47,17 +47,23 @@ GlslModel emitGlsl(const Program& p, const GlslOptions& opts) {
   if (opts.emitGradient) w.block(glsl::kPrelude_dual);
   if (opts.emitInterval) w.block(glsl::kPrelude_interval);
 
+  // One body for the value and the attributes: hf_value drops s, and the GLSL compiler
+  // removes the attribute stores it does not need after inlining.
   const std::string result = glsl::named("v", p.result);
-  emitFunction(w, p, glsl::valueForm(), layout, loopCap, "float hf_value(vec3 p)",
-               {"return " + result + ";"});
-
-  std::vector<std::string> attrs;
+  std::vector<std::string> tail;
   for (int i = 0; i < sDim; ++i) {
     std::string v = i < static_cast<int>(p.attrSlots.size()) ? layout.ref(p.attrSlots[i]) : "0.0";
-    attrs.push_back("s[" + std::to_string(i) + "] = " + v + ";");
+    tail.push_back("s[" + std::to_string(i) + "] = " + v + ";");
   }
+  tail.push_back("return " + result + ";");
   emitFunction(w, p, glsl::valueForm(), layout, loopCap,
-               "void hf_attrs(vec3 p, out float s[HF_S_DIM])", attrs);
+               "float hf_eval(vec3 p, out float s[HF_S_DIM])", tail);
+  w.setSourceLine(0);
+  w.line("float hf_value(vec3 p) {");
+  w.line("  float s[HF_S_DIM];");
+  w.line("  return hf_eval(p, s);");
+  w.line("}");
+  w.line("void hf_attrs(vec3 p, out float s[HF_S_DIM]) { hf_eval(p, s); }");
   if (opts.emitGradient)
     emitFunction(w, p, glsl::gradientForm(), layout, loopCap, "vec4 hf_gradient(vec3 p)",
                  {"return " + result + ";"});

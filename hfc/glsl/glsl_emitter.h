@@ -21,6 +21,7 @@ struct GlslOptions {
 // The emitted code defines (names are fixed; passes rely on them):
 //   uniform float hf_a[HF_A_DIM];                 -- parameters (HF_A_DIM = max(aDim,1))
 //   #define HF_A_DIM / HF_S_DIM
+//   float hf_eval(vec3 p, out float s[HF_S_DIM]); -- f(p) and the attributes (one body)
 //   float hf_value(vec3 p);                      -- f(p)
 //   void  hf_attrs(vec3 p, out float s[HF_S_DIM]); -- s after evaluating at p (from zeros)
 //   vec4  hf_gradient(vec3 p);                   -- (df/dx, df/dy, df/dz, f)

@@ -6,93 +6,7 @@ bool hf_loop_cap_hit = false;
 // [prelude: hfc/glsl/prelude/value.glsl]
 // [prelude: hfc/glsl/prelude/dual.glsl]
 // [prelude: hfc/glsl/prelude/interval.glsl]
-float hf_value(vec3 p) {
-  float r0 = p.x;
-  float r1 = p.y;
-  float r2 = p.z;
-  float r3 = 0.0;
-  float r4 = 0.0;
-  float r9 = 0.0;
-  float r10 = 0.0;
-  float m0[4] = float[4](0.0, 0.0, 0.0, 0.0);
-  float v0 = p.x;
-  r0 = v0;
-  float v2 = p.y;
-  r1 = v2;
-  float v4 = p.z;
-  r2 = v4;
-  float v6 = r0;
-  float v7 = 1.0;
-  float v8 = (v7 * v6);
-  m0[0] = v8;
-  float v10 = r0;
-  float v11 = 2.0;
-  float v12 = (v11 * v10);
-  m0[1] = v12;
-  float v14 = r0;
-  float v15 = 3.0;
-  float v16 = (v15 * v14);
-  m0[2] = v16;
-  float v18 = r0;
-  float v19 = 4.0;
-  float v20 = (v19 * v18);
-  m0[3] = v20;
-  float v22 = 1.0;
-  r9 = v22;
-  float v24 = 0.0;
-  r10 = v24;
-  bool ld26 = false;
-  for (int it26 = 0; it26 < 100000; ++it26) {
-    float v27 = r1;
-    float v28 = 2.0;
-    float v29 = (v28 + v27);
-    float v30 = r9;
-    float v31 = float(v30 <= v29);
-    if (!hf_truth(v31)) { ld26 = true; break; }
-    float v33 = r9;
-    float v34 = m0[hf_index(v33, 4)];
-    float v35 = r10;
-    float v36 = (v35 + v34);
-    r10 = v36;
-    float v38 = 1.0;
-    float v39 = r9;
-    float v40 = (v39 + v38);
-    r9 = v40;
-  }
-  if (!ld26) hf_loop_cap_hit = true;
-  float v43 = 0.0;
-  float v44 = r2;
-  float v45 = float(v44 > v43);
-  if (hf_truth(v45)) {
-    float v47 = r2;
-    float v48 = 2.4000001;
-    float v49 = 2.0;
-    float v50 = r0;
-    float v51 = (v50 * v49);
-    float v52 = (v51 + v48);
-    m0[hf_index(v52, 4)] = v47;
-    float v54 = 1.0;
-    r3 = v54;
-  } else {
-    float v57 = r10;
-    r4 = v57;
-  }
-  float v60 = 3.0;
-  float v61 = m0[hf_index(v60, 4)];
-  float v62 = 2.0;
-  float v63 = m0[hf_index(v62, 4)];
-  float v64 = 0.0;
-  float v65 = r0;
-  float v66 = float(v65 < v64);
-  float v67 = (hf_truth(v66) ? v63 : v61);
-  float v68 = r10;
-  float v69 = (v68 + v67);
-  float v70 = r2;
-  float v71 = (v70 * v70);
-  float v72 = (v69 - v71);
-  return v72;
-}
-void hf_attrs(vec3 p, out float s[HF_S_DIM]) {
+float hf_eval(vec3 p, out float s[HF_S_DIM]) {
   float r0 = p.x;
   float r1 = p.y;
   float r2 = p.z;
@@ -178,7 +92,13 @@ void hf_attrs(vec3 p, out float s[HF_S_DIM]) {
   float v72 = (v69 - v71);
   s[0] = r3;
   s[1] = r4;
+  return v72;
 }
+float hf_value(vec3 p) {
+  float s[HF_S_DIM];
+  return hf_eval(p, s);
+}
+void hf_attrs(vec3 p, out float s[HF_S_DIM]) { hf_eval(p, s); }
 vec4 hf_gradient(vec3 p) {
   vec4 r0 = vec4(1.0, 0.0, 0.0, p.x);
   vec4 r1 = vec4(0.0, 1.0, 0.0, p.y);

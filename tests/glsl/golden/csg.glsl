@@ -6,60 +6,7 @@ bool hf_loop_cap_hit = false;
 // [prelude: hfc/glsl/prelude/value.glsl]
 // [prelude: hfc/glsl/prelude/dual.glsl]
 // [prelude: hfc/glsl/prelude/interval.glsl]
-float hf_value(vec3 p) {
-  float r0 = p.x;
-  float r1 = p.y;
-  float r2 = p.z;
-  float r3 = 0.0;
-  float v0 = p.x;
-  r0 = v0;
-  float v2 = p.y;
-  r1 = v2;
-  float v4 = p.z;
-  r2 = v4;
-  float v6 = r2;
-  float v7 = (v6 * v6);
-  float v8 = r1;
-  float v9 = (v8 * v8);
-  float v10 = r0;
-  float v11 = (v10 * v10);
-  float v12 = (v11 + v9);
-  float v13 = (v12 + v7);
-  float v14 = 1.0;
-  float v15 = (v14 - v13);
-  float v16 = 1.29999995;
-  float v17 = r2;
-  float v18 = (v17 * v16);
-  float v19 = (v18 * v18);
-  float v20 = 0.25;
-  float v21 = (v20 - v19);
-  float v22 = 0.5;
-  float v23 = r1;
-  float v24 = (v23 * v22);
-  float v25 = exp(v24);
-  float v26 = 3.0;
-  float v27 = r0;
-  float v28 = (v27 * v26);
-  float v29 = sin(v28);
-  float v30 = (v29 - v25);
-  float v31 = 2.0;
-  float v32 = r0;
-  float v33 = (v32 + v31);
-  float v34 = r1;
-  float v35 = hf_atan2(v34, v33);
-  float v36 = hf_ror(v15, v21);
-  float v37 = 1.70000005;
-  float v38 = (v30 + v37);
-  float v39 = hf_rand(v36, v38);
-  float v40 = 0.899999976;
-  float v41 = (v35 - v40);
-  float v42 = hf_rsub(v39, v41);
-  float v43 = 0.0;
-  float v44 = max(v35, v43);
-  r3 = v44;
-  return v42;
-}
-void hf_attrs(vec3 p, out float s[HF_S_DIM]) {
+float hf_eval(vec3 p, out float s[HF_S_DIM]) {
   float r0 = p.x;
   float r1 = p.y;
   float r2 = p.z;
@@ -111,7 +58,13 @@ void hf_attrs(vec3 p, out float s[HF_S_DIM]) {
   float v44 = max(v35, v43);
   r3 = v44;
   s[0] = r3;
+  return v42;
 }
+float hf_value(vec3 p) {
+  float s[HF_S_DIM];
+  return hf_eval(p, s);
+}
+void hf_attrs(vec3 p, out float s[HF_S_DIM]) { hf_eval(p, s); }
 vec4 hf_gradient(vec3 p) {
   vec4 r0 = vec4(1.0, 0.0, 0.0, p.x);
   vec4 r1 = vec4(0.0, 1.0, 0.0, p.y);

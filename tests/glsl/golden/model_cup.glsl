@@ -6,64 +6,7 @@ bool hf_loop_cap_hit = false;
 // [prelude: hfc/glsl/prelude/value.glsl]
 // [prelude: hfc/glsl/prelude/dual.glsl]
 // [prelude: hfc/glsl/prelude/interval.glsl]
-float hf_value(vec3 p) {
-  float r0 = p.x;
-  float r1 = p.y;
-  float r2 = p.z;
-  float r3 = 0.0;
-  float r4 = 0.0;
-  float r5 = 0.0;
-  float r6 = 0.0;
-  float r7 = 0.0;
-  float r8 = 0.0;
-  float r9 = 0.0;
-  float r10 = 0.0;
-  float r11 = 0.0;
-  float v0 = p.x;
-  float v1 = p.y;
-  float v2 = p.z;
-  float v3 = 0.0;
-  r3 = v3;
-  float v5 = 3.5;
-  float v6 = (v1 - v5);
-  float v7 = (v2 * v2);
-  float v8 = (v6 * v6);
-  float v9 = (v0 * v0);
-  float v10 = 33.1776009;
-  float v11 = (v10 - v9);
-  float v12 = (v11 - v8);
-  float v13 = (v12 - v7);
-  float v14 = 30.9136009;
-  float v15 = (v14 - v9);
-  float v16 = (v15 - v8);
-  float v17 = (v16 - v7);
-  float v18 = hf_rsub(v13, v17);
-  float v19 = hf_rsub(v18, v1);
-  float v20 = 0.0625;
-  float v21 = 5.4000001;
-  float v22 = (v1 - v21);
-  float v23 = (v22 * v22);
-  float v24 = (v20 * v23);
-  float v25 = (v24 - v9);
-  float v26 = (v25 - v7);
-  float v27 = 4.19999981;
-  float v28 = (v1 - v27);
-  float v29 = (v28 * v28);
-  float v30 = (v20 * v29);
-  float v31 = (v30 - v9);
-  float v32 = (v31 - v7);
-  float v33 = (-v1);
-  float v34 = 1.95000005;
-  float v35 = (v33 - v34);
-  float v36 = 2.5999999;
-  float v37 = (v1 + v36);
-  float v38 = hf_rand(v35, v37);
-  float v39 = hf_rand(v26, v38);
-  float v40 = hf_rsub(v39, v32);
-  float v41 = hf_ror(v19, v40);
-  return v41;
-}
-void hf_attrs(vec3 p, out float s[HF_S_DIM]) {
+float hf_eval(vec3 p, out float s[HF_S_DIM]) {
   float r0 = p.x;
   float r1 = p.y;
   float r2 = p.z;
@@ -119,7 +62,13 @@ void hf_attrs(vec3 p, out float s[HF_S_DIM]) {
   float v40 = hf_rsub(v39, v32);
   float v41 = hf_ror(v19, v40);
   s[0] = r3;
+  return v41;
 }
+float hf_value(vec3 p) {
+  float s[HF_S_DIM];
+  return hf_eval(p, s);
+}
+void hf_attrs(vec3 p, out float s[HF_S_DIM]) { hf_eval(p, s); }
 vec4 hf_gradient(vec3 p) {
   vec4 r0 = vec4(1.0, 0.0, 0.0, p.x);
   vec4 r1 = vec4(0.0, 1.0, 0.0, p.y);

@@ -6,29 +6,7 @@ bool hf_loop_cap_hit = false;
 // [prelude: hfc/glsl/prelude/value.glsl]
 // [prelude: hfc/glsl/prelude/dual.glsl]
 // [prelude: hfc/glsl/prelude/interval.glsl]
-float hf_value(vec3 p) {
-  float r0 = p.x;
-  float r1 = p.y;
-  float r2 = p.z;
-  float r3 = 0.0;
-  float r4 = 0.0;
-  float r5 = 0.0;
-  float r6 = 0.0;
-  float v0 = p.x;
-  float v1 = p.y;
-  float v2 = p.z;
-  float v3 = 0.0;
-  r3 = v3;
-  float v5 = (v2 * v2);
-  float v6 = (v1 * v1);
-  float v7 = (v0 * v0);
-  float v8 = 16.0;
-  float v9 = (v8 - v7);
-  float v10 = (v9 - v6);
-  float v11 = (v10 - v5);
-  return v11;
-}
-void hf_attrs(vec3 p, out float s[HF_S_DIM]) {
+float hf_eval(vec3 p, out float s[HF_S_DIM]) {
   float r0 = p.x;
   float r1 = p.y;
   float r2 = p.z;
@@ -49,7 +27,13 @@ void hf_attrs(vec3 p, out float s[HF_S_DIM]) {
   float v10 = (v9 - v6);
   float v11 = (v10 - v5);
   s[0] = r3;
+  return v11;
 }
+float hf_value(vec3 p) {
+  float s[HF_S_DIM];
+  return hf_eval(p, s);
+}
+void hf_attrs(vec3 p, out float s[HF_S_DIM]) { hf_eval(p, s); }
 vec4 hf_gradient(vec3 p) {
   vec4 r0 = vec4(1.0, 0.0, 0.0, p.x);
   vec4 r1 = vec4(0.0, 1.0, 0.0, p.y);

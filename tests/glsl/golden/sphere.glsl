@@ -6,52 +6,7 @@ bool hf_loop_cap_hit = false;
 // [prelude: hfc/glsl/prelude/value.glsl]
 // [prelude: hfc/glsl/prelude/dual.glsl]
 // [prelude: hfc/glsl/prelude/interval.glsl]
-float hf_value(vec3 p) {
-  float r0 = p.x;
-  float r1 = p.y;
-  float r2 = p.z;
-  float r3 = 0.0;
-  float r4 = 0.0;
-  float r5 = 0.0;
-  float v0 = p.x;
-  r0 = v0;
-  float v2 = p.y;
-  r1 = v2;
-  float v4 = p.z;
-  r2 = v4;
-  float v6 = 2.0;
-  float v7 = hf_a[0];
-  float v8 = hf_pow(v7, v6);
-  float v9 = r2;
-  float v10 = (v9 * v9);
-  float v11 = r1;
-  float v12 = (v11 * v11);
-  float v13 = r0;
-  float v14 = (v13 * v13);
-  float v15 = (v14 + v12);
-  float v16 = (v15 + v10);
-  float v17 = 1.0;
-  float v18 = r0;
-  float v19 = (v18 + v17);
-  float v20 = 0.5;
-  float v21 = (v20 * v19);
-  r3 = v21;
-  float v23 = 1.0;
-  float v24 = r1;
-  float v25 = (v24 + v23);
-  float v26 = 0.5;
-  float v27 = (v26 * v25);
-  r4 = v27;
-  float v29 = 1.0;
-  float v30 = r2;
-  float v31 = (v30 + v29);
-  float v32 = 0.5;
-  float v33 = (v32 * v31);
-  r5 = v33;
-  float v35 = (v8 - v16);
-  return v35;
-}
-void hf_attrs(vec3 p, out float s[HF_S_DIM]) {
+float hf_eval(vec3 p, out float s[HF_S_DIM]) {
   float r0 = p.x;
   float r1 = p.y;
   float r2 = p.z;
@@ -97,7 +52,13 @@ void hf_attrs(vec3 p, out float s[HF_S_DIM]) {
   s[0] = r3;
   s[1] = r4;
   s[2] = r5;
+  return v35;
 }
+float hf_value(vec3 p) {
+  float s[HF_S_DIM];
+  return hf_eval(p, s);
+}
+void hf_attrs(vec3 p, out float s[HF_S_DIM]) { hf_eval(p, s); }
 vec4 hf_gradient(vec3 p) {
   vec4 r0 = vec4(1.0, 0.0, 0.0, p.x);
   vec4 r1 = vec4(0.0, 1.0, 0.0, p.y);
