@@ -24,13 +24,15 @@ inline bool found(T f, bool seekExit) {
   return seekExit ? !(f >= 0) : (f >= 0);
 }
 
-// Step 3 of the approximate method on the bracket [a, b] (found(f(b)), !found(f(a))), from
-// t = b: safeguarded Newton on h = sgn f. vg(t, f, fp) gives f and dot(grad f, d) at t.
+// Step 3 of the approximate method on the bracket [a, b] (found(f(b)), !found(f(a))):
+// safeguarded Newton on h = sgn f. vg(t, f, fp) gives f and dot(grad f, d) at t. Fast mode as
+// docs/ray_methods.md (from the near end a, converged when a Newton step is below tol/16, as
+// ApproxKernel); reference mode as ReferenceKernel (from b, converged below tol/1000).
 template <typename T, class VG>
 T refineBracket(T a, T b, T fa, T fb, T tol, bool seekExit, bool reference, VG vg) {
   const T sgn = seekExit ? T(-1) : T(1);
   T ha = sgn * fa, hb = sgn * fb;
-  T t = b, f, fp;
+  T t = reference ? b : a, f, fp;
   vg(t, f, fp);
   const int iters = static_cast<int>(std::clamp<T>(std::ceil(std::log2((b - a) / tol)), 1, 50));
   for (int it = 0; it < iters; ++it) {
@@ -40,6 +42,7 @@ T refineBracket(T a, T b, T fa, T fb, T tol, bool seekExit, bool reference, VG v
       break;  // converged (as ReferenceKernel)
     }
     T c = t - g / gp;
+    if (!reference && gp != 0 && std::fabs(g / gp) < tol / 16 && c >= a && c <= b) return c;
     if (gp == 0 || !(c > a && c < b)) {
       c = a - ha * (b - a) / (hb - ha);
       if (!(c > a && c < b)) c = T(0.5) * (a + b);
