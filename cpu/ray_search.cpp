@@ -271,6 +271,74 @@ SearchHit RaySearch::findInterval(Vec3 o3, Vec3 d3, float t0, float t1, bool see
   return h;
 }
 
+void RaySearch::refineMany(int n, const Vec3* o, const Vec3* d, const float* a0,
+                           const float* fa0, const float* b0, const float* fb0, bool seekExit,
+                           float* t) {
+  const float tol = mp_.tolerance, sgn = seekExit ? -1.0f : 1.0f;
+  for (int base = 0; base < n; base += kChunk) {
+    const int m = std::min(kChunk, n - base);
+    float A[kChunk], B[kChunk], HA[kChunk], HB[kChunk], T[kChunk];
+    int iters[kChunk], live[kChunk], nLive = 0;
+    for (int q = 0; q < m; ++q) {
+      const int i = base + q;
+      A[q] = a0[i], B[q] = b0[i], HA[q] = sgn * fa0[i], HB[q] = sgn * fb0[i], T[q] = A[q];
+      if (A[q] == B[q]) continue;  // found at t0
+      const float r = std::ceil(std::log2((B[q] - A[q]) / tol));
+      iters[q] = r >= 1.0f ? static_cast<int>(std::min(r, 50.0f)) : 1;
+      live[nLive++] = q;
+    }
+    float G[kChunk], GP[kChunk];
+    auto evalAt = [&](const int* which, int k) {
+      for (int j = 0; j < k; ++j) {
+        const int q = which[j], i = base + q;
+        bx_[j] = o[i][0] + T[q] * d[i][0];
+        by_[j] = o[i][1] + T[q] * d[i][1];
+        bz_[j] = o[i][2] + T[q] * d[i][2];
+      }
+      batch_.evalGrad(bx_.data(), by_.data(), bz_.data(), bf_.data(), bgx_.data(), bgy_.data(),
+                      bgz_.data(), k);
+      noteLoopCap();
+      for (int j = 0; j < k; ++j) {
+        const int q = which[j], i = base + q;
+        G[q] = sgn * bf_[j];
+        GP[q] = sgn * (bgx_[j] * d[i][0] + bgy_[j] * d[i][1] + bgz_[j] * d[i][2]);
+      }
+    };
+    if (nLive > 0) evalAt(live, nLive);
+    for (int it = 0; nLive > 0; ++it) {
+      int still = 0;
+      int evalList[kChunk], nEval = 0;
+      for (int j = 0; j < nLive; ++j) {
+        const int q = live[j];
+        const float step = G[q] / GP[q];
+        float c = T[q] - step;
+        if (GP[q] != 0.0f && std::fabs(step) < tol * (1.0f / 16.0f) && c >= A[q] && c <= B[q]) {
+          T[q] = c;  // converged
+          continue;
+        }
+        if (GP[q] == 0.0f || !(c > A[q] && c < B[q])) {
+          c = A[q] - HA[q] * (B[q] - A[q]) / (HB[q] - HA[q]);
+          if (!(c > A[q] && c < B[q])) c = 0.5f * (A[q] + B[q]);
+        }
+        T[q] = c;
+        evalList[nEval++] = q;
+      }
+      if (nEval > 0) evalAt(evalList, nEval);
+      for (int j = 0; j < nEval; ++j) {
+        const int q = evalList[j];
+        const float f = sgn * G[q];  // G holds h = sgn f
+        if (found(f, seekExit))
+          B[q] = T[q], HB[q] = G[q];
+        else
+          A[q] = T[q], HA[q] = G[q];
+        if (it + 1 < iters[q] && !(B[q] - A[q] < tol)) live[still++] = q;
+      }
+      nLive = still;
+    }
+    for (int q = 0; q < m; ++q) t[base + q] = T[q];
+  }
+}
+
 Vec3 RaySearch::normalAt(Vec3 p, Vec3 d) {
   float nx, ny, nz;
   normals(1, &p[0], &p[1], &p[2], &d[0], &d[1], &d[2], &nx, &ny, &nz);

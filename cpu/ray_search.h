@@ -51,6 +51,11 @@ class RaySearch {
   // bracket [a, b] (found at b, not at a; a == b: found at t0) and f at both ends.
   bool approxBracket(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, float& a, float& fa,
                      float& b, float& fb, int& steps);
+  // Fast approx only: step 3 for n brackets at once (one evaluator call per Newton iteration
+  // for all of them), as docs/ray_methods.md with the sign roles swapped when seekExit; t[i]
+  // the refined hits (a == b: t = a).
+  void refineMany(int n, const Vec3* o, const Vec3* d, const float* a, const float* fa,
+                  const float* b, const float* fb, bool seekExit, float* t);
   // Model colour s[1..3] at n points (0 where the model sets none).
   void colors(const float* xs, const float* ys, const float* zs, float* r, float* g, float* b,
               int n);

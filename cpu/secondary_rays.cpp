@@ -287,9 +287,8 @@ class BlockShader {
     std::vector<int> exitOwner;
     std::vector<Vec3> exitO, exitD;
     std::vector<float> ea, efa, eb, efb;
-    // fast approx: exit brackets refined together by the kernel's batched Newton
-    const bool batchExit = w_.search->method() == SearchMethod::Approx &&
-                           !w_.search->reference() && w_.kernel->canDefer();
+    // fast approx: the exit brackets now, refined together below (batched Newton)
+    const bool batchExit = w_.search->method() == SearchMethod::Approx && !w_.search->reference();
     for (int i = 0; i < np; ++i) {
       const Vec3 t1 = refractDir(d_[i], nf_[i], 1.0f / m_.ior);
       if (dot(t1, t1) == 0.0f) {  // only when ior < 1
@@ -326,8 +325,18 @@ class BlockShader {
     }
     const int ne = static_cast<int>(exitOwner.size());
     nx.resize(ne), ny.resize(ne), nz.resize(ne);
-    if (batchExit && ne > 0) refineExits(exitO, exitD, ea, efa, eb, efb, nx, ny, nz);
-    else if (ne > 0)
+    if (batchExit && ne > 0) {
+      for (auto* v : {&px, &py, &pz, &dx, &dy, &dz}) v->resize(ne);
+      for (int e = 0; e < ne; ++e) dx[e] = exitD[e][0], dy[e] = exitD[e][1], dz[e] = exitD[e][2];
+      std::vector<float> te(ne);
+      w_.search->refineMany(ne, exitO.data(), exitD.data(), ea.data(), efa.data(), eb.data(),
+                            efb.data(), true, te.data());
+      for (int e = 0; e < ne; ++e) {
+        exitO[e] = addv(exitO[e], scale(exitD[e], te[e]));
+        px[e] = exitO[e][0], py[e] = exitO[e][1], pz[e] = exitO[e][2];
+      }
+    }
+    if (ne > 0)
       w_.search->normals(ne, px.data(), py.data(), pz.data(), dx.data(), dy.data(), dz.data(),
                          nx.data(), ny.data(), nz.data());
     for (int e = 0; e < ne; ++e) {
@@ -347,28 +356,6 @@ class BlockShader {
     localAtHits(rays_, local);
     for (int r = 0; r < rays_.size(); ++r)
       refracted_[rays_.owner[r]] = rays_.hit[r] ? local[r] : environment(rays_.d[r]);
-  }
-
-  // The exit brackets [a, b] along (o, d) (inside at a, outside at b), refined by the kernel
-  // on the reversed rays (o, -d), where they are entry brackets [-b, -a]: o becomes the exit
-  // point, with its outward normal in n.
-  void refineExits(std::vector<Vec3>& o, const std::vector<Vec3>& d, const std::vector<float>& a,
-                   const std::vector<float>& fa, const std::vector<float>& b,
-                   const std::vector<float>& fb, std::vector<float>& nx, std::vector<float>& ny,
-                   std::vector<float>& nz) {
-    const int m = static_cast<int>(o.size());
-    for (auto* v : {&eox_, &eoy_, &eoz_, &edx_, &edy_, &edz_, &ea_, &efa_, &eb_, &efb_, &et_})
-      v->resize(m);
-    for (int q = 0; q < m; ++q) {
-      eox_[q] = o[q][0], eoy_[q] = o[q][1], eoz_[q] = o[q][2];
-      edx_[q] = -d[q][0], edy_[q] = -d[q][1], edz_[q] = -d[q][2];
-      ea_[q] = -b[q], efa_[q] = fb[q], eb_[q] = -a[q], efb_[q] = fa[q];
-    }
-    EntrySet e{m, eox_.data(), eoy_.data(), eoz_.data(), edx_.data(), edy_.data(), edz_.data(),
-               ea_.data(), efa_.data(), eb_.data(), efb_.data(), et_.data(), nx.data(),
-               ny.data(), nz.data()};
-    w_.kernel->refineEntries(e);
-    for (int q = 0; q < m; ++q) o[q] = addv(o[q], scale(d[q], -et_[q]));
   }
 
   const SecondaryWorker& w_;
