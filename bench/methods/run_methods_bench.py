@@ -100,11 +100,13 @@ def main():
     os.makedirs(work, exist_ok=True)
     devices = {}
 
-    print("## Methods, %dx%d, median of %d frames; error against the CPU reference mode at %dx%d\n"
-          % (a.size, a.size, a.frames, esize, esize))
-    print("| model | backend | method | used | median ms | fps | mask differs | depth max rel | colour over |")
-    print("|---|---|---|---|---:|---:|---:|---:|---:|")
-    for model in models:
+    methods = [m for m in a.methods.split(",") if m]  # --methods "": GPU(S) table only
+    if methods:
+        print("## Methods, %dx%d, median of %d frames; error against the CPU reference mode at %dx%d\n"
+              % (a.size, a.size, a.frames, esize, esize))
+        print("| model | backend | method | used | median ms | fps | mask differs | depth max rel | colour over |")
+        print("|---|---|---|---|---:|---:|---:|---:|---:|")
+    for model in (models if methods else []):
         ref = os.path.join(work, "%s_ref_%d.exr" % (model, esize))
         if not os.path.exists(ref):
             rc, _, _, text = render(frep, model, "cpu", "approx", 1, esize, ref, reference=True)
@@ -112,7 +114,7 @@ def main():
                 print("| %s | reference failed: %s |" % (model, text.strip().splitlines()[-1:]))
                 continue
         for backend in backends:
-            for method in a.methods.split(","):
+            for method in methods:
                 out = os.path.join(work, "%s_%s_%s.exr" % (model, backend, method))
                 rc, ms, used, text = render(frep, model, backend, method, a.frames, a.size, out)
                 dev = re.search(r"device=(.*)$", text, re.M)
