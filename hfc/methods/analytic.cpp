@@ -223,12 +223,40 @@ AnalyticRecognition recogniseAnalytic(const Program& p, std::span<const double> 
     if (maxSp > 64) {
       r.model.reset();
       r.reason = "the CSG tree is deeper than 64";
+    } else {
+      for (const Poly3& leaf : r.model->leaves) {
+        std::vector<SparseTerm> terms;
+        for (int m = 0; m < kMonomials; ++m)
+          if (leaf.c[m] != 0.0) {
+            auto e = monomialExponents(m);
+            terms.push_back({leaf.c[m], {static_cast<unsigned char>(e[0]),
+                                         static_cast<unsigned char>(e[1]),
+                                         static_cast<unsigned char>(e[2])}});
+          }
+        r.model->sparse.push_back(std::move(terms));
+      }
     }
   }
   return r;
 }
 
 double csgCombine(const AnalyticModel& m, const double* leafValues) { return combine(m, leafValues); }
+
+// P(o + s d) for a leaf given by its non-zero terms, with the powers of (o + s d) per axis
+// precomputed once per ray (pw[axis][e][k] = coefficient of s^k in (o + s d)^e).
+template <typename T>
+void restrictSparse(const std::vector<SparseTerm>& terms, const T pw[3][5][5], T q[5]) {
+  for (int k = 0; k < 5; ++k) q[k] = 0;
+  for (const SparseTerm& term : terms) {
+    const int ex = term.e[0], ey = term.e[1], ez = term.e[2];
+    T xy[5] = {0, 0, 0, 0, 0};
+    for (int a = 0; a <= ex; ++a)
+      for (int b = 0; b <= ey; ++b) xy[a + b] += pw[0][ex][a] * pw[1][ey][b];
+    const T c = T(term.c);
+    for (int ab = 0; ab <= ex + ey; ++ab)
+      for (int cz = 0; cz <= ez; ++cz) q[ab + cz] += c * xy[ab] * pw[2][ez][cz];
+  }
+}
 
 template <typename T>
 AnalyticHit analyticIntersect(const AnalyticModel& m, const T o[3], const T d[3], T t0, T t1,
@@ -239,27 +267,42 @@ AnalyticHit analyticIntersect(const AnalyticModel& m, const T o[3], const T d[3]
   const T o0[3] = {o[0] + t0 * d[0], o[1] + t0 * d[1], o[2] + t0 * d[2]};
   const T span = t1 - t0;
   const size_t L = m.leaves.size();
-  std::vector<T> q(5 * L);
-  std::vector<T> roots;
-  roots.reserve(4 * L);
+  T stackQ[5 * kAnalyticStackLeaves], stackRoots[4 * kAnalyticStackLeaves], stackV[kAnalyticStackLeaves];
+  std::vector<T> heapQ, heapRoots, heapV;
+  T *q = stackQ, *roots = stackRoots, *values = stackV;
+  if (L > static_cast<size_t>(kAnalyticStackLeaves)) {
+    heapQ.resize(5 * L);
+    heapRoots.resize(4 * L);
+    heapV.resize(L);
+    q = heapQ.data(), roots = heapRoots.data(), values = heapV.data();
+  }
+  T pw[3][5][5] = {};
+  for (int ax = 0; ax < 3; ++ax) {
+    pw[ax][0][0] = 1;
+    for (int e = 1; e <= m.maxDegree; ++e)
+      for (int k = 0; k <= e; ++k)
+        pw[ax][e][k] = o0[ax] * pw[ax][e - 1][k] + (k > 0 ? d[ax] * pw[ax][e - 1][k - 1] : T(0));
+  }
+  const bool haveSparse = m.sparse.size() == L;
+  int nRoots = 0;
   for (size_t i = 0; i < L; ++i) {
-    restrictToRay(m.leaves[i], o0, d, &q[5 * i]);
+    if (haveSparse) restrictSparse(m.sparse[i], pw, &q[5 * i]);
+    else restrictToRay(m.leaves[i], o0, d, &q[5 * i]);
     T r[4];
     int n = solve::solvePolynomial(&q[5 * i], m.leaves[i].degree, r);
     for (int k = 0; k < n; ++k)
-      if (r[k] > T(0) && r[k] < span) roots.push_back(r[k]);
+      if (r[k] > T(0) && r[k] < span) roots[nRoots++] = r[k];
   }
-  std::sort(roots.begin(), roots.end());
-  h.roots = static_cast<int>(roots.size());
-  std::vector<T> values(L);
+  std::sort(roots, roots + nRoots);
+  h.roots = nRoots;
   auto inside = [&](T s) {
-    for (size_t i = 0; i < L; ++i) values[i] = solve::hornerEval(&q[5 * i], 4, s);
-    return combine(m, values.data()) >= T(0);
+    for (size_t i = 0; i < L; ++i) values[i] = solve::hornerEval(&q[5 * i], m.leaves[i].degree, s);
+    return combine(m, values) >= T(0);
   };
   T segStart = 0;
-  for (size_t k = 0; k <= roots.size(); ++k) {
-    T segEnd = k < roots.size() ? roots[k] : span;
-    if (k < roots.size() && segEnd <= segStart) continue;
+  for (int k = 0; k <= nRoots; ++k) {
+    T segEnd = k < nRoots ? roots[k] : span;
+    if (k < nRoots && segEnd <= segStart) continue;
     if (inside(T(0.5) * (segStart + segEnd)) != seekExit) {
       h.hit = true;
       h.t = t0 + segStart;

@@ -25,11 +25,21 @@ struct CsgNode {
   int leaf = -1;  // for Leaf
 };
 
+// A leaf's non-zero monomials, for restricting it to a ray without scanning all 35.
+struct SparseTerm {
+  double c;
+  unsigned char e[3];
+};
+
 struct AnalyticModel {
   std::vector<Poly3> leaves;
   std::vector<CsgNode> postfix;  // evaluation order; the result is the last node
   int maxDegree = 0;
+  std::vector<std::vector<SparseTerm>> sparse;  // per leaf, filled by recogniseAnalytic
 };
+
+// Leaves the ray routine handles without allocating (larger trees use the heap).
+constexpr int kAnalyticStackLeaves = 64;
 
 struct AnalyticRecognition {
   std::optional<AnalyticModel> model;
