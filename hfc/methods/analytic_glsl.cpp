@@ -21,21 +21,27 @@ const char* kAxis = "xyz";
 
 // Name of binom(e, k) o^(e-k) d^k along an axis, declared by emitPowers.
 std::string powerTerm(int axis, int e, int k) {
-  return std::string("p") + kAxis[axis] + std::to_string(e) + std::to_string(k);
+  std::ostringstream n;
+  n << 'p' << kAxis[axis] << e << k;
+  return n.str();
 }
 
+// o.x^e as ox<e>, d.x^e as dx<e>, and every binom(e, k) o^(e-k) d^k term, per axis.
 void emitPowers(std::ostringstream& os, int maxDeg) {
   for (int ax = 0; ax < 3; ++ax) {
-    std::string o = std::string("o.") + kAxis[ax], d = std::string("d.") + kAxis[ax];
+    const char a = kAxis[ax];
     for (int e = 1; e <= maxDeg; ++e) {
-      os << "  float o" << kAxis[ax] << e << " = " << (e == 1 ? o : "o" + std::string(1, kAxis[ax]) + std::to_string(e - 1) + " * " + o) << ";\n";
-      os << "  float d" << kAxis[ax] << e << " = " << (e == 1 ? d : "d" + std::string(1, kAxis[ax]) + std::to_string(e - 1) + " * " + d) << ";\n";
+      os << "  float o" << a << e << " = o." << a;
+      if (e > 1) os << " * o" << a << e - 1;
+      os << ";\n  float d" << a << e << " = d." << a;
+      if (e > 1) os << " * d" << a << e - 1;
+      os << ";\n";
     }
     for (int e = 1; e <= maxDeg; ++e)
       for (int k = 0; k <= e; ++k) {
         os << "  float " << powerTerm(ax, e, k) << " = " << binomial(e, k) << ".0";
-        if (e - k > 0) os << " * o" << kAxis[ax] << (e - k);
-        if (k > 0) os << " * d" << kAxis[ax] << k;
+        if (e - k > 0) os << " * o" << a << (e - k);
+        if (k > 0) os << " * d" << a << k;
         os << ";\n";
       }
   }
