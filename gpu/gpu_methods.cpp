@@ -1,24 +1,25 @@
 // Method choice and per-method GLSL for the GPU renderer.
 #include "gpu/gpu_methods.h"
 
+#include <algorithm>
+
 #include "frep/scene/renderer.h"
 #include "hfc/methods/analytic.h"
 #include "hfc/methods/analytic_glsl.h"
+#include "hfc/methods/method_choice.h"
 
 namespace frep::gpu {
 
 namespace {
 
-hfc::AnalyticRecognition recognise(const hfc::Program& p, const Scene& s) {
-  std::vector<double> params(std::max<size_t>(p.aDim, s.params.size()), 0.0);
-  for (size_t i = 0; i < s.params.size(); ++i) params[i] = s.params[i];
-  return hfc::recogniseAnalytic(p, params);
-}
-
-void fillAnalytic(MethodChoice& c, const hfc::AnalyticModel& m) {
-  c.method = RootMethod::Analytic;
-  c.analyticCode = hfc::emitAnalyticGlsl(m);
-  c.analyticPoly = hfc::analyticUniforms(m);
+hfc::RayMethod toHfc(Method m) {
+  switch (m) {
+    case Method::Approx: return hfc::RayMethod::Approx;
+    case Method::Analytic: return hfc::RayMethod::Analytic;
+    case Method::Interval: return hfc::RayMethod::Interval;
+    case Method::Auto: break;
+  }
+  return hfc::RayMethod::Auto;
 }
 
 }  // namespace
@@ -35,40 +36,34 @@ const char* methodName(RootMethod m) {
 MethodChoice chooseMethod(const Scene& scene, const hfc::Program* program,
                           const hfc::GlslModel& glsl) {
   MethodChoice c;
-  switch (scene.method.method) {
-    case Method::Approx:
-      c.reason = "requested";
-      return c;
-    case Method::Interval:
-      if (!program && glsl.code.find("hf_interval(") == std::string::npos)
-        throw RenderError("the interval method needs the model's interval form (hf_interval)");
-      c.method = RootMethod::Interval;
-      c.reason = "requested";
-      return c;
-    case Method::Analytic: {
-      if (!program) throw RenderError("the analytic method needs the compiled model");
-      hfc::AnalyticRecognition r = recognise(*program, scene);
-      if (!r.model)
-        throw RenderError("the analytic method does not apply to this model: " + r.reason +
-                          " (use --method approx or interval)");
-      fillAnalytic(c, *r.model);
-      c.reason = "requested";
-      return c;
-    }
-    case Method::Auto: {
-      if (!program) {
-        c.reason = "auto: approximate (no compiled model for the analytic test)";
+  if (!program) {  // a renderer made from GLSL: no IR to recognise
+    switch (scene.method.method) {
+      case Method::Analytic: throw RenderError("the analytic method needs the compiled model");
+      case Method::Interval:
+        if (glsl.code.find("hf_interval(") == std::string::npos)
+          throw RenderError("the interval method needs the model's interval form (hf_interval)");
+        c.method = RootMethod::Interval;
+        c.reason = "requested";
         return c;
-      }
-      hfc::AnalyticRecognition r = recognise(*program, scene);
-      if (r.model) {
-        fillAnalytic(c, *r.model);
-        c.reason = "auto: a CSG of polynomials of degree <= 4";
-      } else {
-        c.reason = "auto: approximate, not analytic: " + r.reason;
-      }
-      return c;
+      case Method::Auto: c.reason = "auto: approximate (no compiled model for the analytic test)"; return c;
+      case Method::Approx: c.reason = "requested"; return c;
     }
+  }
+  // the rule is hfc's (hfc/methods/method_choice.h), shared with the CPU renderer
+  std::vector<double> params(std::max<size_t>(program->aDim, scene.params.size()), 0.0);
+  for (size_t i = 0; i < scene.params.size(); ++i) params[i] = scene.params[i];
+  hfc::MethodChoice h = hfc::chooseMethod(*program, params, toHfc(scene.method.method));
+  if (!h.ok)
+    throw RenderError("the analytic method does not apply to this model: " + h.reason +
+                      " (use --method approx or interval)");
+  c.reason = h.reason;
+  if (h.method == hfc::RayMethod::Interval) c.method = RootMethod::Interval;
+  if (h.method == hfc::RayMethod::Analytic) {
+    hfc::AnalyticRecognition r = hfc::recogniseAnalytic(*program, params);
+    if (!r.model) throw RenderError("the analytic method does not apply to this model: " + r.reason);
+    c.method = RootMethod::Analytic;
+    c.analyticCode = hfc::emitAnalyticGlsl(*r.model);
+    c.analyticPoly = hfc::analyticUniforms(*r.model);
   }
   return c;
 }
