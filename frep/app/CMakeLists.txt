@@ -14,7 +14,7 @@ add_executable(frep
   validate_command.cpp)
 target_link_libraries(frep PRIVATE frep_compare frep_scene frep_image)
 if(TARGET hfc_lower)
-  target_link_libraries(frep PRIVATE hfc_lower)
+  target_link_libraries(frep PRIVATE hfc_lower hfc_methods)
   target_compile_definitions(frep PRIVATE FREP_HAVE_HFC)
 endif()
 if(TARGET frep_gpu)

@@ -1,10 +1,15 @@
 // Backend factories behind FREP_HAVE_GPU / FREP_HAVE_CPU, and the GPU-to-CPU fallback.
 #include "frep/app/backend.h"
 
+#include <algorithm>
 #include <iostream>
+#include <vector>
 
 #include "frep/app/commands.h"
 
+#ifdef FREP_HAVE_HFC
+#include "hfc/methods/method_choice.h"
+#endif
 #ifdef FREP_HAVE_GPU
 #include "gpu/gpu_renderer.h"
 #endif
@@ -80,6 +85,16 @@ ActiveRenderer start(const std::string& name, const RenderJob& job, const Backen
 }  // namespace
 
 ActiveRenderer startRenderer(const RenderJob& job, const BackendChoice& choice) {
+#ifdef FREP_HAVE_HFC
+  // A model the analytic method cannot take is refused here, once: it is not a GPU failure,
+  // so falling back to the CPU backend would only repeat the refusal.
+  if (job.scene.method.method == Method::Analytic) {
+    std::vector<double> a(job.scene.params.begin(), job.scene.params.end());
+    a.resize(std::max<size_t>(a.size(), std::max(job.program.aDim, 1)), 0.0);
+    hfc::MethodChoice c = hfc::chooseMethod(job.program, a, hfc::RayMethod::Analytic);
+    if (!c.ok) throw AppError("--method analytic: " + c.reason);
+  }
+#endif
   std::string first = choice.backend == "auto" ? "gpu" : choice.backend;
   try {
     return start(first, job, choice);

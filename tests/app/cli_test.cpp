@@ -147,6 +147,16 @@ TEST(Cli, ModelErrorsAreReportedWithPosition) {
   EXPECT_NE(r.out.find("broken.hf:3:"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(d / "out.png"));
 }
+
+TEST(Cli, AnalyticRefusalNamesTheCulpritOnceWithoutFallback) {
+  fs::path d = tempDir("analytic");
+  write(d / "wavy.hf", "my_model(x[3], a[1])\n{\n  my_model = 9 - x[1]^2 - x[2]^2 - x[3]^2 + sin(x[1]);\n}\n");
+  CmdResult r = frep("render " + q(d / "wavy.hf") + " --method analytic -o " + q(d / "out.png"));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find("non-polynomial operation 'sin' at 3:"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("falling back"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "out.png"));
+}
 #endif
 
 #if defined(FREP_TEST_HFC) && (defined(FREP_TEST_CPU) || defined(FREP_TEST_GPU))
