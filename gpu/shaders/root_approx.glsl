@@ -7,8 +7,9 @@ uniform int u_maxSteps;    // cap on sign-search steps
 
 float hfAlong(vec3 o, vec3 d, float t) { return hf_value(o + t * d); }
 
-// Root in the bracket [a, b] with fa < 0 <= fb.
-float refineRoot(vec3 o, vec3 d, float a, float fa, float b, float fb) {
+// Root in the bracket [a, b] with sgn f(a) < 0 <= sgn f(b) (sgn = -1: the exit of a ray
+// inside the solid). Newton's candidate and the regula falsi point do not depend on sgn.
+float refineRootDir(vec3 o, vec3 d, float a, float fa, float b, float fb, float sgn) {
   float ratio = (b - a) / u_tol;
   int n = ratio > 1.0 ? clamp(int(ceil(log2(ratio))), 1, 50) : 1;
   float t = a;  // Newton from the near end finds the first root of a multi-root bracket
@@ -25,7 +26,7 @@ float refineRoot(vec3 o, vec3 d, float a, float fa, float b, float fb) {
       if (!(c > a && c < b)) c = 0.5 * (a + b);
     }
     float fc = hfAlong(o, d, c);
-    if (fc >= 0.0) {
+    if (sgn * fc >= 0.0) {
       b = c;
       fb = fc;
     } else {
@@ -38,17 +39,19 @@ float refineRoot(vec3 o, vec3 d, float a, float fa, float b, float fb) {
   return t;
 }
 
-// First entry (f going from < 0 to >= 0) along o + t d in [t0, t1]. steps: sign-search steps.
-// k = 0 is the box entry itself (inside there: hit at t0, steps = 1). One call site of
-// hf_value for the whole search: Mesa inlines every call, and big models compile slowly.
-bool approxFirstHit(vec3 o, vec3 d, float t0, float t1, out float t, out int steps) {
+// First crossing along o + t d in [t0, t1]: entry (f from < 0 to >= 0), or with seekExit the
+// exit (sign roles swapped). steps: sign-search steps. k = 0 is the range start itself
+// (already on the far side: hit at t0, steps = 1). One call site of hf_value for the whole
+// search: Mesa inlines every call, and big models compile slowly.
+bool approxHitDir(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t, out int steps) {
+  float sgn = seekExit ? -1.0 : 1.0;
   float ta = t0, fa = 0.0, tb = t0, fb = 0.0;
   bool found = false;
   int k = 0;
   for (;; ++k) {
     float tk = k == 0 ? t0 : min(t0 + float(k) * u_step, t1);
     float fk = hfAlong(o, d, tk);
-    if (fk >= 0.0) {
+    if (sgn * fk >= 0.0) {
       tb = tk;
       fb = fk;
       found = true;
@@ -66,6 +69,10 @@ bool approxFirstHit(vec3 o, vec3 d, float t0, float t1, out float t, out int ste
   }
   steps = k;
   if (!found) return false;
-  t = refineRoot(o, d, ta, fa, tb, fb);
+  t = refineRootDir(o, d, ta, fa, tb, fb, sgn);
   return true;
+}
+
+bool approxFirstHit(vec3 o, vec3 d, float t0, float t1, out float t, out int steps) {
+  return approxHitDir(o, d, t0, t1, false, t, steps);
 }
