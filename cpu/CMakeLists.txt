@@ -19,8 +19,13 @@ add_library(frep_cpu
   ray_search.cpp
   reference_kernel.cpp
   secondary_rays.cpp
+  skip_proxy.cpp
   tile_renderer.cpp
   user_geometry.cpp)
+# No FMA contraction: a sample point o + (t0 + k step) d must round the same way whether the
+# compiler puts it in a vector loop body or its scalar tail, or the result would depend on how
+# the samples were batched.
+target_compile_options(frep_cpu PRIVATE -ffp-contract=off)
 target_link_libraries(frep_cpu PUBLIC hfc_ir PRIVATE hfc_batch hfc_eval hfc_methods embree Threads::Threads)
 if(TARGET frep_image)  # loadEnvironmentMap (cube maps for secondary rays)
   target_link_libraries(frep_cpu PRIVATE frep_image)

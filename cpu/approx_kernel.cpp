@@ -3,8 +3,10 @@
 #include "cpu/approx_kernel.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
+#include "cpu/skip_proxy.h"
 #include "frep/scene/camera.h"
 
 namespace frep::cpu {
@@ -19,6 +21,7 @@ constexpr int kMinChunk = 4;
 constexpr int kMaxChunk = 256;
 constexpr int kCapacity = kMaxLanes * 64 > kTargetPoints ? kMaxLanes * 64 : kTargetPoints;
 constexpr float kCentralH = 1e-3f;
+constexpr int kMaxRanges = 16;  // sample ranges per lane from the sign grid
 
 enum class LaneState : unsigned char { Searching, Bracketed, HitAtStart, Miss };
 }  // namespace
@@ -28,6 +31,10 @@ struct ApproxKernel::Lane {
   int k = -1;               // last sign-search index evaluated
   float fPrev = 0;          // f at t_k
   float a = 0, b = 0, fa = 0, fb = 0;  // bracket, f(a) < 0 <= f(b)
+  // The sample ranges still to search, [ranges[2r], ranges[2r + 1]] for r in [range, nRanges):
+  // [0, last] without a sign grid; with one, the samples it cannot prove to be outside.
+  int range = 0, nRanges = 0;
+  int ranges[2 * kMaxRanges];
 };
 
 ApproxKernel::ApproxKernel(const hfc::Program& program)
@@ -135,14 +142,37 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
   const int maxSteps = std::max(method_.maxSteps, 1);
   int active[kMaxLanes], start[kMaxLanes], count[kMaxLanes], last[kMaxLanes];
   int nActive = 0;
+  auto tAt = [&](int i, int k) { return std::min(rays.t0[i] + static_cast<float>(k) * step, rays.t1[i]); };
+  auto miss = [&](int i) {
+    lanes[i].state = LaneState::Miss;
+    rays.steps[i] = std::max(last[i], 1);
+    if (tAt(i, last[i]) != rays.t1[i]) ++stats_.maxStepMisses;
+  };
+  float proxySpans[kMaxLanes][2 * SkipProxy::kMaxSpans];
+  int nProxySpans[kMaxLanes];
+  if (proxy_) proxy_->spans(rays, proxySpans, nProxySpans);
   for (int i = 0; i < rays.n; ++i) {
     // last[i]: the first k >= 1 with t_k == t1, capped at maxSteps.
     const float t0 = rays.t0[i], t1 = rays.t1[i];
-    float q = std::ceil((t1 - t0) / step);
-    int k = q < 1.0f ? 1 : (q > static_cast<float>(maxSteps) ? maxSteps + 1 : static_cast<int>(q));
-    while (k > 1 && t0 + static_cast<float>(k - 1) * step >= t1) --k;
-    while (k <= maxSteps && t0 + static_cast<float>(k) * step < t1) ++k;
-    last[i] = std::min(k, maxSteps);
+    last[i] = hfc::lastSampleIndex(t0, t1, step, maxSteps);
+    Lane& L = lanes[i];
+    if (proxy_) {
+      L.nRanges = hfc::rangesFromSpans(proxySpans[i], nProxySpans[i], t0, step, last[i],
+                                       L.ranges, kMaxRanges);
+    } else if (grid_) {
+      const float o[3] = {rays.ox[i], rays.oy[i], rays.oz[i]};
+      const float d[3] = {rays.dx[i], rays.dy[i], rays.dz[i]};
+      L.nRanges = hfc::searchRanges(*grid_, o, d, t0, t1, step, last[i], hfc::CellSign::Outside,
+                                    L.ranges, kMaxRanges);
+    } else {
+      L.nRanges = 1, L.ranges[0] = 0, L.ranges[1] = last[i];
+    }
+    if (L.nRanges == 0) {
+      miss(i);
+      continue;
+    }
+    L.k = L.ranges[0] - 1;
+    L.fPrev = -FLT_MIN;  // a skipped sample: proven outside
     active[nActive++] = i;
   }
   while (nActive > 0) {
@@ -150,14 +180,15 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
     // near its end cannot take goes to the others, so every call is a full evaluator chunk.
     int budget = kTargetPoints;
     const int share = std::max(kTargetPoints / nActive, kMinChunk);
+    auto rangeEnd = [&](int i) { return lanes[i].ranges[2 * lanes[i].range + 1]; };
     for (int a = 0; a < nActive; ++a) {
       const int i = active[a];
-      count[a] = std::min(std::min(share, budget), last[i] - lanes[i].k);
+      count[a] = std::min(std::min(share, budget), rangeEnd(i) - lanes[i].k);
       budget -= count[a];
     }
     for (int a = 0; a < nActive && budget > 0; ++a) {
       const int i = active[a];
-      const int extra = std::min(budget, std::min(kMaxChunk, last[i] - lanes[i].k) - count[a]);
+      const int extra = std::min(budget, std::min(kMaxChunk, rangeEnd(i) - lanes[i].k) - count[a]);
       if (extra > 0) count[a] += extra, budget -= extra;
     }
     int m = 0;
@@ -182,7 +213,6 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
         continue;
       }
       const int j = firstInside(f, c);
-      auto tAt = [&](int k) { return std::min(rays.t0[i] + static_cast<float>(k) * step, rays.t1[i]); };
       if (j < c) {
         const int k = k0 + j;
         rays.steps[i] = std::max(k, 1);
@@ -190,20 +220,22 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
           L.state = LaneState::HitAtStart;
         } else {
           L.state = LaneState::Bracketed;
-          L.a = tAt(k - 1);
+          L.a = tAt(i, k - 1);
           L.fa = j > 0 ? f[j - 1] : L.fPrev;
-          L.b = tAt(k);
+          L.b = tAt(i, k);
           L.fb = f[j];
         }
         continue;
       }
       L.k = k0 + c - 1;
       L.fPrev = f[c - 1];
-      if (L.k >= last[i]) {
-        L.state = LaneState::Miss;
-        rays.steps[i] = std::max(L.k, 1);
-        if (tAt(L.k) != rays.t1[i]) ++stats_.maxStepMisses;
-        continue;
+      if (L.k >= rangeEnd(i)) {
+        if (++L.range == L.nRanges) {
+          miss(i);
+          continue;
+        }
+        L.k = L.ranges[2 * L.range] - 1;
+        L.fPrev = -FLT_MIN;
       }
       active[still++] = i;
     }

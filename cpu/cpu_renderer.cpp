@@ -19,10 +19,12 @@
 #include "cpu/ray_search.h"
 #include "cpu/reference_kernel.h"
 #include "cpu/secondary_rays.h"
+#include "cpu/skip_proxy.h"
 #include "cpu/tile_renderer.h"
 #include "cpu/user_geometry.h"
 #include "frep/scene/camera.h"
 #include "frep/scene/environment.h"
+#include "hfc/methods/sign_grid.h"
 
 namespace frep::cpu {
 
@@ -77,7 +79,13 @@ class CpuRenderer : public Renderer {
 
     std::vector<SurfaceKernel*> kernels;
     const bool approx = rm.method == SearchMethod::Approx;
+    const hfc::SignGrid* grid = approx && !opts_.reference ? signGridFor(scene) : nullptr;
     for (size_t i = 0; i < kernels_.size(); ++i) {
+      if (auto* fast = dynamic_cast<ApproxKernel*>(kernels_[i].get())) {
+        fast->setSignGrid(grid);
+        fast->setSkipProxy(grid && !std::getenv("FREP_NO_PROXY") ? proxy_.get() : nullptr);
+      }
+      searches_[i]->setSignGrid(grid);
       SurfaceKernel* k = approx ? kernels_[i].get() : methodKernels_[i].get();
       k->prepare(scene.method, scene.params);
       k->stats() = {};
@@ -161,6 +169,39 @@ class CpuRenderer : public Renderer {
     }
   }
 
+  // The sign grid of the approx search for this box, parameters and resolution, built on
+  // first use and kept while they stay the same (like the Embree scene); nullptr when off or
+  // when the build went over its budget.
+  const hfc::SignGrid* signGridFor(const Scene& scene) {
+    const int res = scene.method.signGrid;
+    if (res <= 0) return nullptr;
+    if (!grid_ || gridBoxMin_ != scene.boxMin || gridBoxMax_ != scene.boxMax ||
+        gridParams_ != scene.params || gridRes_ != res) {
+      const double lo[3] = {scene.boxMin[0], scene.boxMin[1], scene.boxMin[2]};
+      const double hi[3] = {scene.boxMax[0], scene.boxMax[1], scene.boxMax[2]};
+      hfc::SignGridOptions opt;
+      opt.resolution = res;
+      opt.threads = static_cast<int>(kernels_.size());
+      grid_ = std::make_unique<hfc::SignGrid>(hfc::SignGrid::build(program_, scene.params, lo, hi, opt));
+      gridBoxMin_ = scene.boxMin, gridBoxMax_ = scene.boxMax;
+      gridParams_ = scene.params, gridRes_ = res;
+      proxy_.reset();
+      if (!grid_->empty()) proxy_ = std::make_unique<SkipProxy>(device_->get(), *grid_);
+      device_->check("building the sign-grid proxy");
+      const hfc::SignGridStats& st = grid_->stats();
+      if (std::getenv("FREP_CPU_STATS"))
+        std::fprintf(stderr,
+                     "frep cpu: sign grid %dx%dx%d%s, %.1f%% of cells proven outside, %.1f%% "
+                     "inside, %ld interval evaluations, %.1f ms, %ld proxy faces\n",
+                     grid_->dims()[0], grid_->dims()[1], grid_->dims()[2],
+                     st.abandoned ? " (abandoned: over its budget)" : "",
+                     st.cells ? 100.0 * st.outside / st.cells : 0.0,
+                     st.cells ? 100.0 * st.inside / st.cells : 0.0, st.evaluations, st.milliseconds,
+                     proxy_ ? proxy_->faces() : 0L);
+    }
+    return grid_->empty() ? nullptr : grid_.get();
+  }
+
   void loadEnvironment(const Scene& scene) {
     if (scene.environment == envPath_) return;
     if (scene.environment.empty()) {
@@ -187,6 +228,11 @@ class CpuRenderer : public Renderer {
   std::string envPath_;
   std::unique_ptr<EmbreeDevice> device_;
   std::unique_ptr<ModelScene> modelScene_;
+  std::unique_ptr<hfc::SignGrid> grid_;
+  std::unique_ptr<SkipProxy> proxy_;  // grid_'s search region as Embree faces
+  Vec3 gridBoxMin_{0, 0, 0}, gridBoxMax_{0, 0, 0};
+  std::vector<double> gridParams_;
+  int gridRes_ = 0;
   std::string deviceLine_;
 };
 

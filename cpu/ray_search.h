@@ -14,6 +14,7 @@
 #include "hfc/eval/evaluators.h"
 #include "hfc/ir/ir.h"
 #include "hfc/methods/analytic.h"
+#include "hfc/methods/sign_grid.h"
 
 namespace frep::cpu {
 
@@ -59,6 +60,9 @@ class RaySearch {
   // Model colour s[1..3] at n points (0 where the model sets none).
   void colors(const float* xs, const float* ys, const float* zs, float* r, float* g, float* b,
               int n);
+  // Empty-space skipping for the fast approx search in both directions (nullptr: none); the
+  // grid must outlive the searches, and the hits are the same either way.
+  void setSignGrid(const hfc::SignGrid* grid) { grid_ = grid; }
   SearchStats& stats() { return stats_; }
   SearchMethod method() const { return method_; }
   bool reference() const { return reference_; }
@@ -76,6 +80,7 @@ class RaySearch {
   MethodParams mp_;
   std::vector<double> params_;
   const hfc::AnalyticModel* model_ = nullptr;
+  const hfc::SignGrid* grid_ = nullptr;
   hfc::BatchEvaluator batch_;
   hfc::PointEvaluator point_;
   hfc::GradientEvaluator grad_;

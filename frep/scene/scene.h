@@ -44,6 +44,7 @@ struct MethodParams {
   float tolerance = 1e-4f;    // root tolerance in t (world units)
   int maxSteps = 4096;        // cap on sign-search steps per ray
   int intervalStack = 32;     // interval bisection stack depth
+  int signGrid = 64;          // CPU sign search: sign-grid cells on the box's long side (0 = off)
   NormalMode normals = NormalMode::Gradient;
 };
 

@@ -152,6 +152,7 @@ const std::map<std::string, Setter>& setters() {
       {"method.step", [](Scene& s, auto& v, auto&) { s.method.step = real(v, 0, 1e6, true); }},
       {"method.tolerance", [](Scene& s, auto& v, auto&) { s.method.tolerance = real(v, 0, 1e6, true); }},
       {"method.max_steps", [](Scene& s, auto& v, auto&) { s.method.maxSteps = integer(v, 1, 100000000); }},
+      {"method.grid", [](Scene& s, auto& v, auto&) { s.method.signGrid = integer(v, 0, 1024); }},
       {"method.interval_stack", [](Scene& s, auto& v, auto&) { s.method.intervalStack = integer(v, 1, 1024); }},
       {"normals", [](Scene& s, auto& v, auto&) {
          if (v == "gradient") s.method.normals = NormalMode::Gradient;

@@ -14,15 +14,14 @@ ValueId displacement(Call& k, Builder& b) {
   ValueId den = b.add(b.add(b.constant(1.0), b.sq(b.div(f1, k.real(3)))), b.sq(b.div(f2, k.real(4))));
   return b.div(k.real(2), den);
 }
+// The R-function part is the ROr / RAnd op (same formula, same rounding), so that the interval
+// evaluator bounds it as the monotone function it is instead of term by term (which loses
+// everything to cancellation when one argument is large).
 HF_LIB_FN(blendUni, "hfBlendUni") {
-  ValueId f1 = k.real(0), f2 = k.real(1);
-  ValueId u = b.add(b.add(f1, f2), b.unary(Op::Sqrt, b.add(b.sq(f1), b.sq(f2))));
-  return b.add(u, displacement(k, b));
+  return b.add(rUni(b, k.real(0), k.real(1)), displacement(k, b));
 }
 HF_LIB_FN(blendInt, "hfBlendInt") {
-  ValueId f1 = k.real(0), f2 = k.real(1);
-  ValueId u = b.sub(b.add(f1, f2), b.unary(Op::Sqrt, b.add(b.sq(f1), b.sq(f2))));
-  return b.add(u, displacement(k, b));
+  return b.add(rInt(b, k.real(0), k.real(1)), displacement(k, b));
 }
 
 // Inside the band |f2 - f1| <= r: root of 2d^2 + b d + c = 0 (0 if the discriminant is

@@ -11,7 +11,7 @@ target_link_libraries(cpu_tests PRIVATE frep_cpu hfc_batch hfc_eval embree GTest
 gtest_discover_tests(cpu_tests PROPERTIES LABELS "unit;render")
 
 if(TARGET hfc_lower AND TARGET frep_scene)
-  add_executable(cpu_model_tests model_render_test.cpp)
+  add_executable(cpu_model_tests model_render_test.cpp sign_grid_render_test.cpp)
   target_link_libraries(cpu_model_tests PRIVATE frep_cpu hfc_lower frep_scene GTest::gtest_main)
   target_compile_definitions(cpu_model_tests PRIVATE
     FREP_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")

@@ -1,0 +1,143 @@
+// Building the proxy (one quad per cell face between the search region and proven-outside
+// space or the grid's edge, with its outward axis recorded) and tracing packets against it.
+#include "cpu/skip_proxy.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "frep/scene/scene.h"
+
+namespace frep::cpu {
+
+namespace {
+bool searchable(const hfc::SignGrid& g, int i, int j, int k) {
+  const int* n = g.dims();
+  if (i < 0 || j < 0 || k < 0 || i >= n[0] || j >= n[1] || k >= n[2]) return false;
+  return g.at(i, j, k) != hfc::CellSign::Outside;
+}
+}  // namespace
+
+SkipProxy::SkipProxy(RTCDevice device, const hfc::SignGrid& grid) : grid_(grid) {
+  const int* n = grid.dims();
+  const float *lo = grid.lo(), *size = grid.cellSize();
+  std::vector<float> verts;
+  auto corner = [&](int i, int j, int k) {
+    verts.push_back(lo[0] + static_cast<float>(i) * size[0]);
+    verts.push_back(lo[1] + static_cast<float>(j) * size[1]);
+    verts.push_back(lo[2] + static_cast<float>(k) * size[2]);
+  };
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        if (!searchable(grid, i, j, k)) continue;
+        for (int axis = 0; axis < 3; ++axis)
+          for (int side = 0; side < 2; ++side) {
+            int c[3] = {i, j, k};
+            c[axis] += side ? 1 : -1;
+            if (searchable(grid, c[0], c[1], c[2])) continue;
+            // the face's four corners, the plane at index (axis) = cell + side
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            int p[3] = {i, j, k};
+            p[axis] += side;
+            for (int q = 0; q < 4; ++q) {
+              int w[3] = {p[0], p[1], p[2]};
+              w[u] += (q == 1 || q == 2);
+              w[v] += (q >= 2);
+              corner(w[0], w[1], w[2]);
+            }
+            outward_.push_back(static_cast<signed char>(side ? axis + 1 : -(axis + 1)));
+          }
+      }
+  scene_ = rtcNewScene(device);
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+  const size_t nq = outward_.size();
+  if (nq > 0) {
+    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_QUAD);
+    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                           RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                           4 * nq));
+    std::copy(verts.begin(), verts.end(), vb);
+    auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, 4 * sizeof(unsigned), nq));
+    for (size_t q = 0; q < 4 * nq; ++q) ib[q] = static_cast<unsigned>(q);
+    rtcCommitGeometry(geom);
+    rtcAttachGeometry(scene_, geom);
+    rtcReleaseGeometry(geom);
+  }
+  rtcCommitScene(scene_);
+}
+
+SkipProxy::~SkipProxy() {
+  if (scene_) rtcReleaseScene(scene_);
+}
+
+void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* nSpans) const {
+  // Trace 1 from t0: the first face. Trace 2 (rays that start in the region and left it at
+  // an exit face): the next entry face.
+  int valid[16];
+  RTCRayHit16 rh;
+  bool startsInside[kMaxLanes];
+  auto trace = [&](const float* tnear) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    for (int i = 0; i < 16; ++i) {
+      const bool on = i < rays.n && tnear[i] <= rays.t1[i];
+      valid[i] = on ? -1 : 0;
+      const int s = on ? i : 0;
+      rh.ray.org_x[i] = rays.ox[s], rh.ray.org_y[i] = rays.oy[s], rh.ray.org_z[i] = rays.oz[s];
+      rh.ray.dir_x[i] = rays.dx[s], rh.ray.dir_y[i] = rays.dy[s], rh.ray.dir_z[i] = rays.dz[s];
+      rh.ray.tnear[i] = on ? tnear[i] : 0.0f;
+      rh.ray.tfar[i] = rays.t1[s];
+      rh.ray.time[i] = 0, rh.ray.mask[i] = ~0u, rh.ray.id[i] = i, rh.ray.flags[i] = 0;
+      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, scene_, &ctx, &rh);
+  };
+  // Whether lane i's hit is an entry face (its outward normal against the ray).
+  auto entering = [&](int i) {
+    const int o = outward_[rh.hit.primID[i]];
+    const float d = (o == 1 || o == -1) ? rays.dx[i] : (o == 2 || o == -2) ? rays.dy[i] : rays.dz[i];
+    return (o > 0 ? d : -d) < 0;
+  };
+  float tnear[kMaxLanes];
+  for (int i = 0; i < rays.n; ++i) {
+    const float t = rays.t0[i] + 1e-4f * grid_.cellSize()[0];
+    const float p[3] = {rays.ox[i] + t * rays.dx[i], rays.oy[i] + t * rays.dy[i],
+                        rays.oz[i] + t * rays.dz[i]};
+    startsInside[i] = grid_.at(p) != hfc::CellSign::Outside;
+    tnear[i] = rays.t0[i];
+  }
+  trace(tnear);
+  bool second = false;
+  for (int i = 0; i < rays.n; ++i) {
+    float* s = spans[i];
+    const bool hit = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    const float th = rh.ray.tfar[i];
+    tnear[i] = INFINITY;
+    if (!startsInside[i]) {
+      if (!hit) {
+        nSpans[i] = 0;  // never enters the region
+      } else {
+        // an exit face first means an entry was missed in rounding: search it all
+        s[0] = entering(i) ? th : rays.t0[i], s[1] = rays.t1[i], nSpans[i] = 1;
+      }
+    } else if (!hit || entering(i)) {
+      s[0] = rays.t0[i], s[1] = rays.t1[i], nSpans[i] = 1;  // stays in (or rounding): all
+    } else {
+      s[0] = rays.t0[i], s[1] = th, nSpans[i] = 1;
+      tnear[i] = th + 1e-5f * grid_.cellSize()[0] + 4e-7f * std::fabs(th);  // the next entry
+      second = true;
+    }
+  }
+  if (!second) return;
+  trace(tnear);
+  for (int i = 0; i < rays.n; ++i) {
+    if (tnear[i] == INFINITY || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+    // an exit face here: the entry was within the nudge past the first exit
+    float* s = spans[i];
+    s[2] = entering(i) ? rh.ray.tfar[i] : s[1], s[3] = rays.t1[i], nSpans[i] = 2;
+  }
+}
+
+}  // namespace frep::cpu
