@@ -109,6 +109,7 @@ class CpuRenderer : public Renderer {
       sj.frame = &frame;
       sj.modelColor = job.modelColor;
       sj.env = &env_;
+      sj.exitProxy = grid && !std::getenv("FREP_NO_PROXY") ? exitProxy_.get() : nullptr;
       std::vector<SecondaryWorker> workers;
       for (size_t i = 0; i < kernels.size(); ++i) workers.push_back({kernels[i], searches_[i].get()});
       shadeSecondary(workers, sj);
@@ -186,7 +187,11 @@ class CpuRenderer : public Renderer {
       gridBoxMin_ = scene.boxMin, gridBoxMax_ = scene.boxMax;
       gridParams_ = scene.params, gridRes_ = res;
       proxy_.reset();
-      if (!grid_->empty()) proxy_ = std::make_unique<SkipProxy>(device_->get(), *grid_);
+      exitProxy_.reset();
+      if (!grid_->empty()) {
+        proxy_ = std::make_unique<SkipProxy>(device_->get(), *grid_, hfc::CellSign::Outside);
+        exitProxy_ = std::make_unique<SkipProxy>(device_->get(), *grid_, hfc::CellSign::Inside);
+      }
       device_->check("building the sign-grid proxy");
       const hfc::SignGridStats& st = grid_->stats();
       if (std::getenv("FREP_CPU_STATS"))
@@ -229,7 +234,8 @@ class CpuRenderer : public Renderer {
   std::unique_ptr<EmbreeDevice> device_;
   std::unique_ptr<ModelScene> modelScene_;
   std::unique_ptr<hfc::SignGrid> grid_;
-  std::unique_ptr<SkipProxy> proxy_;  // grid_'s search region as Embree faces
+  std::unique_ptr<SkipProxy> proxy_;      // grid_'s entry-search region as Embree faces
+  std::unique_ptr<SkipProxy> exitProxy_;  // and its exit-search region
   Vec3 gridBoxMin_{0, 0, 0}, gridBoxMax_{0, 0, 0};
   std::vector<double> gridParams_;
   int gridRes_ = 0;

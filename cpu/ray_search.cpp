@@ -150,7 +150,8 @@ SearchHit RaySearch::findApproxFloat(Vec3 o, Vec3 d, float t0, float t1, bool se
 }
 
 bool RaySearch::approxBracket(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, float& a,
-                              float& fa, float& b, float& fb, int& steps) {
+                              float& fa, float& b, float& fb, int& steps, const float* spans,
+                              int nSpans) {
   constexpr int kMaxRanges = 16;
   const float step = mp_.step;
   const int last = hfc::lastSampleIndex(t0, t1, step, std::max(mp_.maxSteps, 1));
@@ -160,7 +161,9 @@ bool RaySearch::approxBracket(Vec3 o, Vec3 d, float t0, float t1, bool seekExit,
   int ranges[2 * kMaxRanges];
   int nRanges = 1;
   ranges[0] = 0, ranges[1] = last;
-  if (grid_)
+  if (nSpans >= 0)
+    nRanges = hfc::rangesFromSpans(spans, nSpans, t0, step, last, ranges, kMaxRanges);
+  else if (grid_)
     nRanges = hfc::searchRanges(*grid_, o.data(), d.data(), t0, t1, step, last,
                                 seekExit ? hfc::CellSign::Inside : hfc::CellSign::Outside,
                                 ranges, kMaxRanges);

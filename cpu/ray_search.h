@@ -50,8 +50,11 @@ class RaySearch {
   Vec3 normalAt(Vec3 p, Vec3 d);
   // Fast approx only: steps 1-2 of the search (no refinement). True when found, with the
   // bracket [a, b] (found at b, not at a; a == b: found at t0) and f at both ends.
+  // spans/nSpans (nSpans >= 0): where the samples must be evaluated, as SkipProxy::spans
+  // gives them; otherwise the sign grid's walk (or every sample without a grid).
   bool approxBracket(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, float& a, float& fa,
-                     float& b, float& fb, int& steps);
+                     float& b, float& fb, int& steps, const float* spans = nullptr,
+                     int nSpans = -1);
   // Fast approx only: step 3 for n brackets at once (one evaluator call per Newton iteration
   // for all of them), as docs/ray_methods.md with the sign roles swapped when seekExit; t[i]
   // the refined hits (a == b: t = a).

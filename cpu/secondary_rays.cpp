@@ -15,12 +15,14 @@
 #include <xmmintrin.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <exception>
 #include <mutex>
 #include <thread>
 
+#include "cpu/skip_proxy.h"
 #include "cpu/user_geometry.h"
 #include "frep/scene/shading.h"
 
@@ -281,6 +283,40 @@ class BlockShader {
     for (int i = 0; i < np; ++i) reflected_[i] = acc[i];
   }
 
+  // The exit searches' spans from the exit proxy, 16 refracted rays per packet (the same
+  // rays and ranges refraction() searches; lanes that leave the box get none).
+  void exitSpans(int np) {
+    exitSpans_.resize(np);
+    exitSpanCount_.assign(np, 0);
+    RayBatch batch;
+    int owner[kMaxLanes];
+    auto flush = [&] {
+      if (batch.n == 0) return;
+      float spans[kMaxLanes][2 * SkipProxy::kMaxSpans];
+      int count[kMaxLanes];
+      job_.exitProxy->spans(batch, spans, count);
+      for (int j = 0; j < batch.n; ++j) {
+        std::copy(spans[j], spans[j] + 2 * SkipProxy::kMaxSpans, exitSpans_[owner[j]].begin());
+        exitSpanCount_[owner[j]] = count[j];
+      }
+      batch.n = 0;
+    };
+    for (int i = 0; i < np; ++i) {
+      const Vec3 t1 = refractDir(d_[i], nf_[i], 1.0f / m_.ior);
+      if (dot(t1, t1) == 0.0f) continue;
+      const Vec3 o = sub(p_[i], scale(nf_[i], eps_));
+      float ta, tb;
+      if (!clipToBox(o, t1, s_.boxMin, s_.boxMax, ta, tb)) continue;
+      const int j = batch.n++;
+      owner[j] = i;
+      batch.ox[j] = o[0], batch.oy[j] = o[1], batch.oz[j] = o[2];
+      batch.dx[j] = t1[0], batch.dy[j] = t1[1], batch.dz[j] = t1[2];
+      batch.t0[j] = ta, batch.t1[j] = tb;
+      if (batch.n == kMaxLanes) flush();
+    }
+    flush();
+  }
+
   void refraction(int np) {
     rays_.clear();  // the rays after the exit
     std::vector<float> px, py, pz, dx, dy, dz, nx, ny, nz;
@@ -289,6 +325,7 @@ class BlockShader {
     std::vector<float> ea, efa, eb, efb;
     // fast approx: the exit brackets now, refined together below (batched Newton)
     const bool batchExit = w_.search->method() == SearchMethod::Approx && !w_.search->reference();
+    if (batchExit && job_.exitProxy) exitSpans(np);
     for (int i = 0; i < np; ++i) {
       const Vec3 t1 = refractDir(d_[i], nf_[i], 1.0f / m_.ior);
       if (dot(t1, t1) == 0.0f) {  // only when ior < 1
@@ -305,7 +342,10 @@ class BlockShader {
         // the bracket now, the refinement below for all exits together
         float a, fa, b, fb;
         int steps;
-        if (!w_.search->approxBracket(o, t1, ta, tb, true, a, fa, b, fb, steps)) {
+        const bool spansKnown = job_.exitProxy != nullptr;
+        if (!w_.search->approxBracket(o, t1, ta, tb, true, a, fa, b, fb, steps,
+                                      spansKnown ? exitSpans_[i].data() : nullptr,
+                                      spansKnown ? exitSpanCount_[i] : -1)) {
           refracted_[i] = environment(t1);
           continue;
         }
@@ -369,6 +409,8 @@ class BlockShader {
   RaySet rays_;
   std::vector<PendingEntry> pending_;
   std::vector<float> xs_, ys_, zs_, rs_, gs_, bs_;
+  std::vector<std::array<float, 2 * SkipProxy::kMaxSpans>> exitSpans_;
+  std::vector<int> exitSpanCount_;
   std::vector<float> eox_, eoy_, eoz_, edx_, edy_, edz_, ea_, efa_, eb_, efb_, et_, enx_, eny_,
       enz_;
 };

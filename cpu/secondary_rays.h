@@ -19,6 +19,8 @@
 
 namespace frep::cpu {
 
+class SkipProxy;
+
 struct SecondaryJob {
   const Scene* scene = nullptr;
   CameraFrame camera;
@@ -26,6 +28,7 @@ struct SecondaryJob {
   Frame* frame = nullptr;
   bool modelColor = false;               // program sDim >= 3: colour from s[1..3]
   const EnvironmentMap* env = nullptr;   // empty: the procedural default
+  const SkipProxy* exitProxy = nullptr;  // sign-grid proxy for exit searches (fast approx)
 };
 
 // One rendering thread's tools: the kernel the Embree callbacks use for entries (shadow and

@@ -1,5 +1,6 @@
-// Building the proxy (one quad per cell face between the search region and proven-outside
-// space or the grid's edge, with its outward axis recorded) and tracing packets against it.
+// Building the proxy (the cell faces between the search region and skippable space or the
+// grid's edge, merged into rectangles per plane, each with its outward axis recorded) and
+// tracing packets against it.
 #include "cpu/skip_proxy.h"
 
 #include <algorithm>
@@ -10,14 +11,15 @@
 namespace frep::cpu {
 
 namespace {
-bool searchable(const hfc::SignGrid& g, int i, int j, int k) {
+bool searchable(const hfc::SignGrid& g, hfc::CellSign skip, int i, int j, int k) {
   const int* n = g.dims();
   if (i < 0 || j < 0 || k < 0 || i >= n[0] || j >= n[1] || k >= n[2]) return false;
-  return g.at(i, j, k) != hfc::CellSign::Outside;
+  return g.at(i, j, k) != skip;
 }
 }  // namespace
 
-SkipProxy::SkipProxy(RTCDevice device, const hfc::SignGrid& grid) : grid_(grid) {
+SkipProxy::SkipProxy(RTCDevice device, const hfc::SignGrid& grid, hfc::CellSign skip)
+    : grid_(grid), skip_(skip) {
   const int* n = grid.dims();
   const float *lo = grid.lo(), *size = grid.cellSize();
   std::vector<float> verts;
@@ -26,28 +28,44 @@ SkipProxy::SkipProxy(RTCDevice device, const hfc::SignGrid& grid) : grid_(grid) 
     verts.push_back(lo[1] + static_cast<float>(j) * size[1]);
     verts.push_back(lo[2] + static_cast<float>(k) * size[2]);
   };
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
-        if (!searchable(grid, i, j, k)) continue;
-        for (int axis = 0; axis < 3; ++axis)
-          for (int side = 0; side < 2; ++side) {
-            int c[3] = {i, j, k};
-            c[axis] += side ? 1 : -1;
-            if (searchable(grid, c[0], c[1], c[2])) continue;
-            // the face's four corners, the plane at index (axis) = cell + side
-            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-            int p[3] = {i, j, k};
-            p[axis] += side;
+  // Per axis, side and plane: the mask of faces (a searchable cell whose neighbour across
+  // the plane is not), merged greedily into rectangles.
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    std::vector<char> mask(static_cast<size_t>(n[u]) * n[v]);
+    for (int side = 0; side < 2; ++side)
+      for (int plane = 0; plane < n[axis]; ++plane) {
+        for (int b = 0; b < n[v]; ++b)
+          for (int a = 0; a < n[u]; ++a) {
+            int c[3];
+            c[axis] = plane, c[u] = a, c[v] = b;
+            int o[3] = {c[0], c[1], c[2]};
+            o[axis] += side ? 1 : -1;
+            mask[static_cast<size_t>(b) * n[u] + a] =
+                searchable(grid, skip, c[0], c[1], c[2]) && !searchable(grid, skip, o[0], o[1], o[2]);
+          }
+        for (int b = 0; b < n[v]; ++b)
+          for (int a = 0; a < n[u]; ++a) {
+            if (!mask[static_cast<size_t>(b) * n[u] + a]) continue;
+            int wa = 1, hb = 1;
+            while (a + wa < n[u] && mask[static_cast<size_t>(b) * n[u] + a + wa]) ++wa;
+            for (bool grow = true; grow && b + hb < n[v];) {
+              for (int x = a; x < a + wa; ++x) grow = grow && mask[static_cast<size_t>(b + hb) * n[u] + x];
+              if (grow) ++hb;
+            }
+            for (int y = b; y < b + hb; ++y)
+              for (int x = a; x < a + wa; ++x) mask[static_cast<size_t>(y) * n[u] + x] = 0;
             for (int q = 0; q < 4; ++q) {
-              int w[3] = {p[0], p[1], p[2]};
-              w[u] += (q == 1 || q == 2);
-              w[v] += (q >= 2);
+              int w[3];
+              w[axis] = plane + side;
+              w[u] = a + ((q == 1 || q == 2) ? wa : 0);
+              w[v] = b + (q >= 2 ? hb : 0);
               corner(w[0], w[1], w[2]);
             }
             outward_.push_back(static_cast<signed char>(side ? axis + 1 : -(axis + 1)));
           }
       }
+  }
   scene_ = rtcNewScene(device);
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
@@ -81,6 +99,7 @@ void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* 
   auto trace = [&](const float* tnear) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     for (int i = 0; i < 16; ++i) {
       const bool on = i < rays.n && tnear[i] <= rays.t1[i];
       valid[i] = on ? -1 : 0;
@@ -105,7 +124,7 @@ void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* 
     const float t = rays.t0[i] + 1e-4f * grid_.cellSize()[0];
     const float p[3] = {rays.ox[i] + t * rays.dx[i], rays.oy[i] + t * rays.dy[i],
                         rays.oz[i] + t * rays.dz[i]};
-    startsInside[i] = grid_.at(p) != hfc::CellSign::Outside;
+    startsInside[i] = grid_.at(p) != skip_;
     tnear[i] = rays.t0[i];
   }
   trace(tnear);
