@@ -150,13 +150,17 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
   };
   float proxySpans[kMaxLanes][2 * SkipProxy::kMaxSpans];
   int nProxySpans[kMaxLanes];
-  if (proxy_) proxy_->spans(rays, proxySpans, nProxySpans);
+  const bool ownSpans = proxy_ && !rays.haveSpans;
+  if (ownSpans) proxy_->spans(rays, proxySpans, nProxySpans);
   for (int i = 0; i < rays.n; ++i) {
     // last[i]: the first k >= 1 with t_k == t1, capped at maxSteps.
     const float t0 = rays.t0[i], t1 = rays.t1[i];
     last[i] = hfc::lastSampleIndex(t0, t1, step, maxSteps);
     Lane& L = lanes[i];
-    if (proxy_) {
+    if (rays.haveSpans && rays.nSpans[i] >= 0) {
+      L.nRanges = hfc::rangesFromSpans(rays.spans[i], rays.nSpans[i], t0, step, last[i],
+                                       L.ranges, kMaxRanges);
+    } else if (ownSpans) {
       L.nRanges = hfc::rangesFromSpans(proxySpans[i], nProxySpans[i], t0, step, last[i],
                                        L.ranges, kMaxRanges);
     } else if (grid_) {

@@ -99,6 +99,7 @@ class CpuRenderer : public Renderer {
     job.rtcScene = modelScene_->get();
     job.frame = &frame;
     job.modelColor = program_.sDim >= 3;
+    if (grid && !std::getenv("FREP_NO_PROXY")) job.proxy = proxy_.get();
     renderAllTiles(kernels, job);
     device_->check("tracing");
     if (wantsSecondaryRays(scene)) {
@@ -110,6 +111,7 @@ class CpuRenderer : public Renderer {
       sj.modelColor = job.modelColor;
       sj.env = &env_;
       sj.exitProxy = grid && !std::getenv("FREP_NO_PROXY") ? exitProxy_.get() : nullptr;
+      sj.entryProxy = job.proxy;
       std::vector<SecondaryWorker> workers;
       for (size_t i = 0; i < kernels.size(); ++i) workers.push_back({kernels[i], searches_[i].get()});
       shadeSecondary(workers, sj);

@@ -11,6 +11,7 @@
 namespace frep::cpu {
 
 constexpr int kMaxLanes = 16;  // Embree's widest packet
+constexpr int kMaxSpans = 2;   // sign-grid spans per ray (SkipProxy)
 
 struct RayBatch {
   int n = 0;  // lanes in use, 0..kMaxLanes
@@ -26,6 +27,11 @@ struct RayBatch {
   // t = b with the bracket in a/fa/fb and no normal; refineEntries finishes them later, in
   // bigger batches. A hit at t0 comes back with a = b = t0.
   bool deferRefine = false;
+  // Optional (haveSpans): where each lane's sign search must sample, as SkipProxy::spans
+  // gives it ([ta, tb] pairs; nSpans 0: nowhere). Without them the kernel finds its own.
+  bool haveSpans = false;
+  const float* spans[kMaxLanes];
+  int nSpans[kMaxLanes];
   // Outputs: hit flag, ray parameter of the hit, unit outward normal, sign-search steps.
   bool hit[kMaxLanes];
   float t[kMaxLanes];

@@ -168,21 +168,54 @@ class BlockShader {
     ray.mask[j] = 0xFFFFFFFFu, ray.id[j] = id, ray.flags[j] = 0;
   }
 
+  // With the sign-grid proxy: the packet's spans into the context's arrays (by ray id), and
+  // the lanes that cannot hit taken out of the trace. False: nothing left to trace.
+  bool prefilter(int* valid, const RTCRay16& ray, TraceContext& tc) {
+    if (!job_.entryProxy) return true;
+    float ps[16][2 * kMaxSpans];
+    int pn[16], missSteps[16];
+    bool wanted[16];
+    for (int j = 0; j < 16; ++j) wanted[j] = valid[j] == -1;
+    job_.entryProxy->prefilter(valid, ray, s_.boxMin, s_.boxMax, s_.method.step,
+                               std::max(s_.method.maxSteps, 1), ps, pn, missSteps);
+    bool any = false;
+    for (int j = 0; j < 16; ++j) {
+      const unsigned id = ray.id[j];
+      if (!wanted[j] || id >= spans_.size()) continue;  // padding lanes carry id 0
+      std::copy(ps[j], ps[j] + 2 * kMaxSpans, spans_[id].begin());
+      nSpans_[id] = pn[j];
+      any = any || valid[j] == -1;
+    }
+    return any;
+  }
+
+  // Sizes the span arrays for n rays and hands them to the context.
+  void useSpans(TraceContext& tc, int n) {
+    if (!job_.entryProxy) return;
+    spans_.resize(n);
+    nSpans_.assign(n, -1);
+    tc.spans = reinterpret_cast<const float(*)[2 * kMaxSpans]>(spans_.data());
+    tc.nSpans = nSpans_.data();
+    tc.stepsSize = n;
+  }
+
   // Shadow rays: hit[r] = blocked.
   void occludedSet(RaySet& rs) {
     const int n = rs.size();
     rs.hit.assign(n, 0);
     TraceContext tc;
     initTraceContext(tc, *w_.kernel, nullptr, 0, false);
+    useSpans(tc, n);
     for (int base = 0; base < n; base += 16) {
       RTCRay16 ray;
       alignas(64) int valid[16];
       for (int j = 0; j < 16; ++j) {
         const int r = base + j;
         valid[j] = r < n ? -1 : 0;
-        if (r < n) fillRay(ray, j, rs.o[r], rs.d[r], rs.tnear[r], rs.tfar[r], 0);
+        if (r < n) fillRay(ray, j, rs.o[r], rs.d[r], rs.tnear[r], rs.tfar[r], r);
         else fillRay(ray, j, {0, 0, 0}, {0, 0, 1}, 0, -1, 0);
       }
+      if (!prefilter(valid, ray, tc)) continue;
       rtcOccluded16(valid, job_.rtcScene, &tc.context, &ray);
       for (int j = 0; j < 16 && base + j < n; ++j) rs.hit[base + j] = ray.tfar[j] < 0.0f;
     }
@@ -199,6 +232,7 @@ class BlockShader {
     TraceContext tc;
     initTraceContext(tc, *w_.kernel, nullptr, 0, false);
     if (defer) tc.pending = pending_.data(), tc.stepsSize = n;
+    useSpans(tc, n);
     std::vector<int> deferred;
     for (int base = 0; base < n; base += 16) {
       RTCRayHit16 rh;
@@ -211,7 +245,7 @@ class BlockShader {
         rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
       }
-      rtcIntersect16(valid, job_.rtcScene, &tc.context, &rh);
+      if (prefilter(valid, rh.ray, tc)) rtcIntersect16(valid, job_.rtcScene, &tc.context, &rh);
       for (int j = 0; j < 16 && base + j < n; ++j) {
         if (rh.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) continue;
         const int r = base + j;
@@ -409,6 +443,8 @@ class BlockShader {
   RaySet rays_;
   std::vector<PendingEntry> pending_;
   std::vector<float> xs_, ys_, zs_, rs_, gs_, bs_;
+  std::vector<std::array<float, 2 * kMaxSpans>> spans_;  // entry spans by ray id
+  std::vector<int> nSpans_;
   std::vector<std::array<float, 2 * SkipProxy::kMaxSpans>> exitSpans_;
   std::vector<int> exitSpanCount_;
   std::vector<float> eox_, eoy_, eoz_, edx_, edy_, edz_, ea_, efa_, eb_, efb_, et_, enx_, eny_,

@@ -28,7 +28,8 @@ struct SecondaryJob {
   Frame* frame = nullptr;
   bool modelColor = false;               // program sDim >= 3: colour from s[1..3]
   const EnvironmentMap* env = nullptr;   // empty: the procedural default
-  const SkipProxy* exitProxy = nullptr;  // sign-grid proxy for exit searches (fast approx)
+  const SkipProxy* entryProxy = nullptr;  // sign-grid proxies (fast approx): entry searches
+  const SkipProxy* exitProxy = nullptr;   // and exit searches
 };
 
 // One rendering thread's tools: the kernel the Embree callbacks use for entries (shadow and

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "frep/scene/camera.h"
 #include "frep/scene/scene.h"
 
 namespace frep::cpu {
@@ -156,6 +157,43 @@ void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* 
     // an exit face here: the entry was within the nudge past the first exit
     float* s = spans[i];
     s[2] = entering(i) ? rh.ray.tfar[i] : s[1], s[3] = rays.t1[i], nSpans[i] = 2;
+  }
+}
+
+void SkipProxy::prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 boxMax, float step,
+                          int maxSteps, float (*spans)[2 * kMaxSpans], int* nSpans,
+                          int* missSteps) const {
+  RayBatch rays;
+  int lane[kMaxLanes];
+  rays.n = 0;
+  for (int j = 0; j < 16; ++j) {
+    nSpans[j] = 0, missSteps[j] = 0;
+    if (valid[j] != -1) continue;
+    const Vec3 o{ray.org_x[j], ray.org_y[j], ray.org_z[j]};
+    const Vec3 d{ray.dir_x[j], ray.dir_y[j], ray.dir_z[j]};
+    float t0, t1;  // as the model geometry clips it (user_geometry.cpp)
+    const bool overlap = clipToBox(o, d, boxMin, boxMax, t0, t1);
+    t0 = std::max(t0, ray.tnear[j]);
+    t1 = std::min(t1, ray.tfar[j]);
+    if (!overlap || !(t0 <= t1)) continue;  // Embree's callback skips it the same way
+    const int i = rays.n++;
+    lane[i] = j;
+    rays.ox[i] = o[0], rays.oy[i] = o[1], rays.oz[i] = o[2];
+    rays.dx[i] = d[0], rays.dy[i] = d[1], rays.dz[i] = d[2];
+    rays.t0[i] = t0, rays.t1[i] = t1;
+  }
+  if (rays.n == 0) return;
+  float s[kMaxLanes][2 * kMaxSpans];
+  int ns[kMaxLanes];
+  this->spans(rays, s, ns);
+  for (int i = 0; i < rays.n; ++i) {
+    const int j = lane[i];
+    std::copy(s[i], s[i] + 2 * kMaxSpans, spans[j]);
+    nSpans[j] = ns[i];
+    if (ns[i] == 0) {
+      valid[j] = 0;
+      missSteps[j] = std::max(hfc::lastSampleIndex(rays.t0[i], rays.t1[i], step, maxSteps), 1);
+    }
   }
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cpu/ray_batch.h"
+#include "frep/scene/scene.h"
 #include "hfc/methods/sign_grid.h"
 
 namespace frep::cpu {
@@ -24,12 +25,19 @@ class SkipProxy {
   SkipProxy(const SkipProxy&) = delete;
   SkipProxy& operator=(const SkipProxy&) = delete;
 
-  static constexpr int kMaxSpans = 2;
+  static constexpr int kMaxSpans = cpu::kMaxSpans;
   // For each lane of rays (origin, unit direction, [t0, t1]): up to kMaxSpans spans [ta, tb]
   // (spans[i][0..3]) that hold every sample the search may not skip; nSpans[i] = 0: the ray
   // stays in skippable space.
   void spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* nSpans) const;
   long faces() const { return static_cast<long>(outward_.size()); }
+
+  // Before a 16-wide packet is traced against the model over [boxMin, boxMax]: every valid
+  // lane's spans (spans[lane], nSpans[lane]), and valid[lane] cleared where there are none
+  // (the lane cannot hit; missSteps[lane] is then what the full search would have counted,
+  // for the steps layer, with the method's step and maxSteps).
+  void prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 boxMax, float step,
+                 int maxSteps, float (*spans)[2 * kMaxSpans], int* nSpans, int* missSteps) const;
 
  private:
   const hfc::SignGrid& grid_;

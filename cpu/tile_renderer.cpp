@@ -11,6 +11,7 @@
 #include <mutex>
 #include <thread>
 
+#include "cpu/skip_proxy.h"
 #include "cpu/user_geometry.h"
 #include "frep/scene/shading.h"
 
@@ -45,6 +46,11 @@ void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
   TraceContext tc;
   initTraceContext(tc, kernel, steps, kTilePixels);
   if (defer) tc.pending = pending;
+  // With a sign-grid proxy: each packet's spans first; lanes without any cannot hit and
+  // are not traced against the model at all.
+  float spans[kTilePixels][2 * kMaxSpans];
+  int nSpans[kTilePixels];
+  if (job.proxy) tc.spans = spans, tc.nSpans = nSpans;
   TileHits hits;
 
   for (int by = y0; by < y1; by += kPacketSide) {
@@ -68,7 +74,25 @@ void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
         rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
       }
-      rtcIntersect16(valid, job.rtcScene, &tc.context, &rh);
+      alignas(64) int traced[16];
+      std::copy(valid, valid + 16, traced);
+      bool any = true;
+      if (job.proxy) {
+        float ps[16][2 * kMaxSpans];
+        int pn[16], missSteps[16];
+        job.proxy->prefilter(traced, rh.ray, s.boxMin, s.boxMax, s.method.step,
+                             std::max(s.method.maxSteps, 1), ps, pn, missSteps);
+        any = false;
+        for (int j = 0; j < 16; ++j) {
+          if (!valid[j]) continue;
+          const unsigned id = rh.ray.id[j];
+          std::copy(ps[j], ps[j] + 2 * kMaxSpans, spans[id]);
+          nSpans[id] = pn[j];
+          if (traced[j]) any = true;
+          else steps[id] = missSteps[j];
+        }
+      }
+      if (any) rtcIntersect16(traced, job.rtcScene, &tc.context, &rh);
       for (int j = 0; j < 16; ++j) {
         if (!valid[j]) continue;
         const int px = bx + j % kPacketSide, py = by + j / kPacketSide;

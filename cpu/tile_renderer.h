@@ -23,6 +23,7 @@ struct FrameJob {
   RTCScene rtcScene = nullptr;
   Frame* frame = nullptr;      // already sized to scene->width x scene->height
   bool modelColor = false;     // program sDim >= 3: colour from s[1..3]
+  const class SkipProxy* proxy = nullptr;  // sign-grid proxy: packets are prefiltered with it
 };
 
 // Renders tile (tx, ty) of the job's frame with one kernel.

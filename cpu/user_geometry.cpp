@@ -23,6 +23,7 @@ void boundsFunc(const RTCBoundsFunctionArguments* args) {
 int gatherLanes(const int* valid, RTCRayN* ray, unsigned N, const ModelScene::Box& box,
                 RayBatch& rays, int* lane, TraceContext* tc) {
   rays.n = 0;
+  rays.haveSpans = tc->spans != nullptr;
   for (unsigned i = 0; i < N; ++i) {
     if (valid[i] != -1) continue;
     Vec3 o{RTCRayN_org_x(ray, N, i), RTCRayN_org_y(ray, N, i), RTCRayN_org_z(ray, N, i)};
@@ -38,6 +39,12 @@ int gatherLanes(const int* valid, RTCRayN* ray, unsigned N, const ModelScene::Bo
     }
     const int j = rays.n++;
     lane[j] = static_cast<int>(i);
+    if (tc->spans) {
+      const unsigned id = RTCRayN_id(ray, N, i);
+      const bool known = id < static_cast<unsigned>(tc->stepsSize);
+      rays.spans[j] = known ? tc->spans[id] : nullptr;
+      rays.nSpans[j] = known ? tc->nSpans[id] : -1;  // -1: the kernel finds them
+    }
     rays.ox[j] = o[0], rays.oy[j] = o[1], rays.oz[j] = o[2];
     rays.dx[j] = d[0], rays.dy[j] = d[1], rays.dz[j] = d[2];
     rays.t0[j] = t0, rays.t1[j] = t1;

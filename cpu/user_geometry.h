@@ -27,6 +27,10 @@ struct TraceContext {
   // Optional (kernels that canDefer): hits come back at the end of their bracket, with the
   // bracket in pending[ray.id] and no normal, for SurfaceKernel::refineEntries.
   PendingEntry* pending = nullptr;
+  // Optional: each ray's sign-grid spans (spans[id], nSpans[id], ids below stepsSize), found
+  // before the trace by SkipProxy::prefilter.
+  const float (*spans)[2 * kMaxSpans] = nullptr;
+  const int* nSpans = nullptr;
 };
 
 void initTraceContext(TraceContext& tc, SurfaceKernel& kernel, int* steps = nullptr,
