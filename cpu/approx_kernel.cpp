@@ -119,13 +119,14 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void stepPoints(
   }
 }
 
-// Index of the first f[j] >= 0 (NaN counts as outside), or c.
-__attribute__((target_clones("avx512f", "avx2", "default"))) int firstInside(const float* f,
-                                                                            int c) {
+// Index of the first f[j] >= 0 (NaN counts as outside), or c; with `exit`, of the first
+// f[j] that is not >= 0.
+__attribute__((target_clones("avx512f", "avx2", "default"))) int firstFound(const float* f,
+                                                                           int c, bool exit) {
   for (int b = 0; b < c; b += 16) {
     const int e = std::min(16, c - b);
     unsigned mask = 0;
-    for (int j = 0; j < e; ++j) mask |= static_cast<unsigned>(f[b + j] >= 0.0f) << j;
+    for (int j = 0; j < e; ++j) mask |= static_cast<unsigned>((f[b + j] >= 0.0f) != exit) << j;
     if (mask) return b + __builtin_ctz(mask);
   }
   return c;
@@ -150,7 +151,8 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
   };
   float proxySpans[kMaxLanes][2 * SkipProxy::kMaxSpans];
   int nProxySpans[kMaxLanes];
-  const bool ownSpans = proxy_ && !rays.haveSpans;
+  const float skipped = rays.seekExit ? FLT_MIN : -FLT_MIN;  // a proven, unevaluated sample
+  const bool ownSpans = proxy_ && !rays.haveSpans && !rays.seekExit;
   if (ownSpans) proxy_->spans(rays, proxySpans, nProxySpans);
   for (int i = 0; i < rays.n; ++i) {
     // last[i]: the first k >= 1 with t_k == t1, capped at maxSteps.
@@ -166,7 +168,8 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
     } else if (grid_) {
       const float o[3] = {rays.ox[i], rays.oy[i], rays.oz[i]};
       const float d[3] = {rays.dx[i], rays.dy[i], rays.dz[i]};
-      L.nRanges = hfc::searchRanges(*grid_, o, d, t0, t1, step, last[i], hfc::CellSign::Outside,
+      L.nRanges = hfc::searchRanges(*grid_, o, d, t0, t1, step, last[i],
+                                    rays.seekExit ? hfc::CellSign::Inside : hfc::CellSign::Outside,
                                     L.ranges, kMaxRanges);
     } else {
       L.nRanges = 1, L.ranges[0] = 0, L.ranges[1] = last[i];
@@ -176,7 +179,7 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
       continue;
     }
     L.k = L.ranges[0] - 1;
-    L.fPrev = -FLT_MIN;  // a skipped sample: proven outside
+    L.fPrev = skipped;  // a skipped sample has the proven sign
     active[nActive++] = i;
   }
   while (nActive > 0) {
@@ -216,7 +219,7 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
         active[still++] = i;
         continue;
       }
-      const int j = firstInside(f, c);
+      const int j = firstFound(f, c, rays.seekExit);
       if (j < c) {
         const int k = k0 + j;
         rays.steps[i] = std::max(k, 1);
@@ -239,7 +242,7 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
           continue;
         }
         L.k = L.ranges[2 * L.range] - 1;
-        L.fPrev = -FLT_MIN;
+        L.fPrev = skipped;
       }
       active[still++] = i;
     }

@@ -23,6 +23,10 @@ struct RayBatch {
   // Occlusion only (shadow rays): whether there is an entry, not where. The kernel may skip
   // the refinement; t is then only somewhere in the entry's bracket.
   bool anyHit = false;
+  // Exit search (refracted rays inside the solid): the first t where f leaves the solid
+  // (f < 0 or no value) instead of the first entry; brackets then have f(a) >= 0 > f(b).
+  // Only with deferRefine (the caller refines exits itself).
+  bool seekExit = false;
   // Deferred refinement (SurfaceKernel::canDefer): bracketed entries come back unrefined,
   // t = b with the bracket in a/fa/fb and no normal; refineEntries finishes them later, in
   // bigger batches. A hit at t0 comes back with a = b = t0.

@@ -317,21 +317,30 @@ class BlockShader {
     for (int i = 0; i < np; ++i) reflected_[i] = acc[i];
   }
 
-  // The exit searches' spans from the exit proxy, 16 refracted rays per packet (the same
-  // rays and ranges refraction() searches; lanes that leave the box get none).
-  void exitSpans(int np) {
-    exitSpans_.resize(np);
-    exitSpanCount_.assign(np, 0);
+  // The exit brackets of the refracted rays (fast approx), 16 rays per kernel call with the
+  // exit proxy's spans: exitHit_[i] says whether pixel i's ray leaves the solid in the box,
+  // exitBracket_[i] = {a, f(a), b, f(b)} where it does.
+  void exitBrackets(int np) {
+    exitHit_.assign(np, 0);
+    exitBracket_.resize(np);
     RayBatch batch;
     int owner[kMaxLanes];
+    float spans[kMaxLanes][2 * kMaxSpans];
+    int count[kMaxLanes];
     auto flush = [&] {
       if (batch.n == 0) return;
-      float spans[kMaxLanes][2 * SkipProxy::kMaxSpans];
-      int count[kMaxLanes];
-      job_.exitProxy->spans(batch, spans, count);
+      batch.deferRefine = true;
+      batch.seekExit = true;
+      batch.haveSpans = job_.exitProxy != nullptr;
+      if (batch.haveSpans) {
+        job_.exitProxy->spans(batch, spans, count);
+        for (int j = 0; j < batch.n; ++j) batch.spans[j] = spans[j], batch.nSpans[j] = count[j];
+      }
+      w_.kernel->intersect(batch);
       for (int j = 0; j < batch.n; ++j) {
-        std::copy(spans[j], spans[j] + 2 * SkipProxy::kMaxSpans, exitSpans_[owner[j]].begin());
-        exitSpanCount_[owner[j]] = count[j];
+        if (!batch.hit[j]) continue;
+        exitHit_[owner[j]] = 1;
+        exitBracket_[owner[j]] = {batch.a[j], batch.fa[j], batch.t[j], batch.fb[j]};
       }
       batch.n = 0;
     };
@@ -358,8 +367,9 @@ class BlockShader {
     std::vector<Vec3> exitO, exitD;
     std::vector<float> ea, efa, eb, efb;
     // fast approx: the exit brackets now, refined together below (batched Newton)
-    const bool batchExit = w_.search->method() == SearchMethod::Approx && !w_.search->reference();
-    if (batchExit && job_.exitProxy) exitSpans(np);
+    const bool batchExit = w_.search->method() == SearchMethod::Approx &&
+                           !w_.search->reference() && w_.kernel->canDefer();
+    if (batchExit) exitBrackets(np);
     for (int i = 0; i < np; ++i) {
       const Vec3 t1 = refractDir(d_[i], nf_[i], 1.0f / m_.ior);
       if (dot(t1, t1) == 0.0f) {  // only when ior < 1
@@ -373,18 +383,14 @@ class BlockShader {
         continue;
       }
       if (batchExit) {
-        // the bracket now, the refinement below for all exits together
-        float a, fa, b, fb;
-        int steps;
-        const bool spansKnown = job_.exitProxy != nullptr;
-        if (!w_.search->approxBracket(o, t1, ta, tb, true, a, fa, b, fb, steps,
-                                      spansKnown ? exitSpans_[i].data() : nullptr,
-                                      spansKnown ? exitSpanCount_[i] : -1)) {
+        // the bracket found above, the refinement below for all exits together
+        if (!exitHit_[i]) {
           refracted_[i] = environment(t1);
           continue;
         }
+        const auto& br = exitBracket_[i];
         exitOwner.push_back(i), exitO.push_back(o), exitD.push_back(t1);
-        ea.push_back(a), efa.push_back(fa), eb.push_back(b), efb.push_back(fb);
+        ea.push_back(br[0]), efa.push_back(br[1]), eb.push_back(br[2]), efb.push_back(br[3]);
         continue;
       }
       const SearchHit ex = w_.search->find(o, t1, ta, tb, true, false);
@@ -445,8 +451,8 @@ class BlockShader {
   std::vector<float> xs_, ys_, zs_, rs_, gs_, bs_;
   std::vector<std::array<float, 2 * kMaxSpans>> spans_;  // entry spans by ray id
   std::vector<int> nSpans_;
-  std::vector<std::array<float, 2 * SkipProxy::kMaxSpans>> exitSpans_;
-  std::vector<int> exitSpanCount_;
+  std::vector<char> exitHit_;
+  std::vector<std::array<float, 4>> exitBracket_;
   std::vector<float> eox_, eoy_, eoz_, edx_, edy_, edz_, ea_, efa_, eb_, efb_, et_, enx_, eny_,
       enz_;
 };
