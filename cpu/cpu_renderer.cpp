@@ -201,7 +201,7 @@ class CpuRenderer : public Renderer {
                      "frep cpu: sign grid %dx%dx%d%s, %.1f%% of cells proven outside, %.1f%% "
                      "inside, %ld interval evaluations, %.1f ms, %ld proxy faces\n",
                      grid_->dims()[0], grid_->dims()[1], grid_->dims()[2],
-                     st.abandoned ? " (abandoned: over its budget)" : "",
+                     st.coarse ? " (coarse: the build budget stopped its refinement)" : "",
                      st.cells ? 100.0 * st.outside / st.cells : 0.0,
                      st.cells ? 100.0 * st.inside / st.cells : 0.0, st.evaluations, st.milliseconds,
                      proxy_ ? proxy_->faces() : 0L);

@@ -1,5 +1,5 @@
 // The environment seen by reflected and refracted rays that leave the scene: a textured box
-// (cube map, six square faces loaded from image files) or, when none is given, a procedural
+// (cube map: six square faces from a folder of images or from one strip or cross image) or, when none is given, a procedural
 // default (sky gradient over a checkered ground) so a bare scene still has something to
 // reflect. The lookup is written out here (face choice, bilinear filter) and mirrored exactly
 // in gpu/shaders/environment.glsl, so both backends see the same colours.
@@ -87,8 +87,9 @@ inline Vec3 environmentColor(const EnvironmentMap& env, Vec3 d) {
 }
 
 // Loads the six faces px, nx, py, ny, pz, nz (.png or .exr, square, equal sizes) from a
-// folder. Throws std::runtime_error naming the file on failure. Implemented in frep/image
-// (OpenImageIO).
-EnvironmentMap loadEnvironmentMap(const std::string& folder);
+// folder, or from one image file holding them all: a 6:1 strip in that order, or the 4:3
+// horizontal cross (nx pz px nz across the middle, py above pz, ny below). Throws
+// std::runtime_error naming the file on failure. Implemented in frep/image (OpenImageIO).
+EnvironmentMap loadEnvironmentMap(const std::string& path);
 
 }  // namespace frep

@@ -90,13 +90,16 @@ SignGrid SignGrid::build(const Program& program, std::span<const double> params,
       opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<Block> level{Block{{0, 0, 0}, {g.dims_[0], g.dims_[1], g.dims_[2]}}}, next;
   std::vector<CellSign> signs;
+  auto elapsedMs = [&] {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
   while (!level.empty()) {
-    g.stats_.evaluations += static_cast<long>(level.size());
-    if (g.stats_.evaluations > opt.maxEvaluations) {
-      g.stats_.abandoned = true;
-      g.cells_.clear();
+    if (g.stats_.evaluations + static_cast<long>(level.size()) > opt.maxEvaluations ||
+        elapsedMs() > opt.maxMilliseconds) {
+      g.stats_.coarse = true;  // these blocks stay undecided
       break;
     }
+    g.stats_.evaluations += static_cast<long>(level.size());
     signs.assign(level.size(), CellSign::Unknown);
     std::atomic<size_t> nextIndex{0};
     auto work = [&] {

@@ -21,14 +21,17 @@ enum class CellSign : int8_t { Outside = -1, Unknown = 0, Inside = 1 };
 struct SignGridOptions {
   int resolution = 64;         // cells along the box's longest side (0: no grid)
   int threads = 0;             // build threads; 0 = all cores
-  long maxEvaluations = 1L << 20;  // build budget (interval evaluations); over it: no grid
+  // Build budget: a level that would take the build past either is not refined (its
+  // blocks stay undecided), so a costly model gets a coarser grid, never a wrong one.
+  long maxEvaluations = 400000;
+  double maxMilliseconds = 3000;
 };
 
 struct SignGridStats {
   long cells = 0, outside = 0, inside = 0;  // unknown = cells - outside - inside
   long evaluations = 0;                     // interval evaluations the build made
   double milliseconds = 0;
-  bool abandoned = false;  // the build went over maxEvaluations (grid left empty)
+  bool coarse = false;  // the budget stopped the refinement before the finest level
 };
 
 class SignGrid {

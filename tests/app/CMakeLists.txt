@@ -1,6 +1,7 @@
 # tests/app: scene files, image files, the layer comparison (unit), and the frep command end
 # to end (render: the backend tests are compiled only for the backends this build has).
-add_executable(app_tests scene_file_test.cpp image_io_test.cpp compare_test.cpp)
+add_executable(app_tests scene_file_test.cpp image_io_test.cpp compare_test.cpp
+  environment_image_test.cpp)
 target_link_libraries(app_tests PRIVATE frep_scene frep_image frep_compare GTest::gtest_main)
 target_compile_definitions(app_tests PRIVATE FREP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(app_tests PROPERTIES LABELS unit)

@@ -162,23 +162,32 @@ INSTANTIATE_TEST_SUITE_P(Benchmark, SignGridModels,
                                            ModelCase{"sphere", 0.8}, ModelCase{"torus", 0.15}),
                          [](const auto& info) { return std::string(info.param.name); });
 
-TEST(SignGrid, ResolutionZeroOrBudgetGivesNoGridAndFullSpans) {
+TEST(SignGrid, ResolutionZeroGivesNoGridAndABudgetACoarserOne) {
   auto m = hfc::compileFile(std::string(FREP_ASSETS_DIR) + "/models/sphere.hf");
   ASSERT_TRUE(m.ok);
   const double lo[3] = {-4.5, -4.5, -4.5}, hi[3] = {4.5, 4.5, 4.5};
   hfc::SignGridOptions off;
   off.resolution = 0;
   EXPECT_TRUE(hfc::SignGrid::build(m.program, {}, lo, hi, off).empty());
+  // A budget of one level: the whole box is one undecided block, and a ray searches it all.
   hfc::SignGridOptions tiny;
-  tiny.maxEvaluations = 10;
+  tiny.maxEvaluations = 1;
   hfc::SignGrid g = hfc::SignGrid::build(m.program, {}, lo, hi, tiny);
-  EXPECT_TRUE(g.empty());
-  EXPECT_TRUE(g.stats().abandoned);
+  ASSERT_FALSE(g.empty());
+  EXPECT_TRUE(g.stats().coarse);
+  EXPECT_EQ(g.stats().outside + g.stats().inside, 0);
   const float o[3] = {-10, 0, 0}, d[3] = {1, 0, 0};
   float spans[4];
   ASSERT_EQ(g.searchSpans(o, d, 5.5f, 14.5f, hfc::CellSign::Outside, spans, 2), 1);
   EXPECT_EQ(spans[0], 5.5f);
   EXPECT_EQ(spans[1], 14.5f);
+  // A little more budget: a coarser grid than asked for, still sound, some cells proven.
+  hfc::SignGridOptions some;
+  some.maxEvaluations = 600;
+  hfc::SignGrid c = hfc::SignGrid::build(m.program, {}, lo, hi, some);
+  EXPECT_TRUE(c.stats().coarse);
+  EXPECT_GT(c.stats().outside, 0);
+  EXPECT_LT(c.stats().evaluations, 600);
 }
 
 }  // namespace
