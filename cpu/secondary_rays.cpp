@@ -177,7 +177,7 @@ class BlockShader {
     bool wanted[16];
     for (int j = 0; j < 16; ++j) wanted[j] = valid[j] == -1;
     job_.entryProxy->prefilter(valid, ray, s_.boxMin, s_.boxMax, s_.method.step,
-                               std::max(s_.method.maxSteps, 1), ps, pn, missSteps);
+                               std::max(s_.method.maxSteps, 1), ps, pn, missSteps, false);
     bool any = false;
     for (int j = 0; j < 16; ++j) {
       const unsigned id = ray.id[j];

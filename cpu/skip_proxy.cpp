@@ -91,7 +91,8 @@ SkipProxy::~SkipProxy() {
   if (scene_) rtcReleaseScene(scene_);
 }
 
-void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* nSpans) const {
+void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* nSpans,
+                      bool coherent) const {
   // Trace 1 from t0: the first face. Trace 2 (rays that start in the region and left it at
   // an exit face): the next entry face.
   int valid[16];
@@ -100,7 +101,7 @@ void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* 
   auto trace = [&](const float* tnear) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     for (int i = 0; i < 16; ++i) {
       const bool on = i < rays.n && tnear[i] <= rays.t1[i];
       valid[i] = on ? -1 : 0;
@@ -162,7 +163,7 @@ void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* 
 
 void SkipProxy::prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 boxMax, float step,
                           int maxSteps, float (*spans)[2 * kMaxSpans], int* nSpans,
-                          int* missSteps) const {
+                          int* missSteps, bool coherent) const {
   RayBatch rays;
   int lane[kMaxLanes];
   rays.n = 0;
@@ -185,7 +186,7 @@ void SkipProxy::prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 box
   if (rays.n == 0) return;
   float s[kMaxLanes][2 * kMaxSpans];
   int ns[kMaxLanes];
-  this->spans(rays, s, ns);
+  this->spans(rays, s, ns, coherent);
   for (int i = 0; i < rays.n; ++i) {
     const int j = lane[i];
     std::copy(s[i], s[i] + 2 * kMaxSpans, spans[j]);

@@ -29,7 +29,9 @@ class SkipProxy {
   // For each lane of rays (origin, unit direction, [t0, t1]): up to kMaxSpans spans [ta, tb]
   // (spans[i][0..3]) that hold every sample the search may not skip; nSpans[i] = 0: the ray
   // stays in skippable space.
-  void spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* nSpans) const;
+  // coherent: the rays share an origin (primary rays), as Embree's context flag.
+  void spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* nSpans,
+             bool coherent = false) const;
   long faces() const { return static_cast<long>(outward_.size()); }
 
   // Before a 16-wide packet is traced against the model over [boxMin, boxMax]: every valid
@@ -37,7 +39,8 @@ class SkipProxy {
   // (the lane cannot hit; missSteps[lane] is then what the full search would have counted,
   // for the steps layer, with the method's step and maxSteps).
   void prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 boxMax, float step,
-                 int maxSteps, float (*spans)[2 * kMaxSpans], int* nSpans, int* missSteps) const;
+                 int maxSteps, float (*spans)[2 * kMaxSpans], int* nSpans, int* missSteps,
+                 bool coherent) const;
 
  private:
   const hfc::SignGrid& grid_;

@@ -81,7 +81,7 @@ void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
         float ps[16][2 * kMaxSpans];
         int pn[16], missSteps[16];
         job.proxy->prefilter(traced, rh.ray, s.boxMin, s.boxMax, s.method.step,
-                             std::max(s.method.maxSteps, 1), ps, pn, missSteps);
+                             std::max(s.method.maxSteps, 1), ps, pn, missSteps, true);
         any = false;
         for (int j = 0; j < 16; ++j) {
           if (!valid[j]) continue;
