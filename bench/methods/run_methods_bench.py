@@ -6,13 +6,16 @@ plus the GPU(S) mode (shadows, one reflection and one refraction bounce) per mod
   bench/methods/run_methods_bench.py [--build DIR] [--backend cpu|gpu|both] [--frames N]
                                      [--size S] [--models m1,m2] [--methods approx,...]
                                      [--error-size S] [--timeout SEC]
-                                     [--no-secondary] [--keep DIR]
+                                     [--no-secondary] [--secondary-methods approx,auto]
+                                     [--keep DIR]
 
 The reference frames (frep render --reference, CPU double) are rendered once per model and
 size; methods that do not apply (analytic on a non-polynomial model) show "n/a". The
 reference mode is slow (double, one ray at a time): --error-size renders the error columns at a
 smaller size (each method once more at that size) while the timings stay at --size. A render
-that runs past --timeout seconds shows "timeout".
+that runs past --timeout seconds shows "timeout". --methods "" prints the GPU(S) table only;
+--secondary-methods picks its methods (default approx, the scene files' method; auto picks
+analytic for the cup).
 Prints markdown tables.
 """
 import argparse
@@ -86,6 +89,7 @@ def main():
     ap.add_argument("--error-size", type=int, default=None)
     ap.add_argument("--timeout", type=int, default=300)
     ap.add_argument("--no-secondary", action="store_true")
+    ap.add_argument("--secondary-methods", default="approx")
     ap.add_argument("--keep", default=None, help="folder for the EXR frames (default: temporary)")
     a = ap.parse_args()
     global TIMEOUT
@@ -132,10 +136,12 @@ def main():
                       % (model, backend, method, used, ms, 1000.0 / ms, mask, depth, color))
 
     if not a.no_secondary:
+        smethods = [m for m in a.secondary_methods.split(",") if m]
         print("\n## GPU(S) mode: shadows, reflection_depth 1, refraction_depth 1 (reflectivity 0.25,"
-              " transparency 0.25), environment assets/env/box, method auto, %dx%d\n" % (a.size, a.size))
-        print("| model | backend | used | median ms | fps | paper GPU(S) fps |")
-        print("|---|---|---|---:|---:|---:|")
+              " transparency 0.25), environment assets/env/box, method %s, %dx%d, median of %d"
+              " frames\n" % (" / ".join(smethods), a.size, a.size, a.frames))
+        print("| model | backend | method | used | median ms | fps | paper GPU(S) fps |")
+        print("|---|---|---|---|---:|---:|---:|")
         for model in models:
             base = scene_for(model)
             scene = os.path.join(work, model + "_secondary.scene")
@@ -144,15 +150,20 @@ def main():
                     f.write(open(base).read())
                 f.write(SECONDARY)
             for backend in backends:
-                out = os.path.join(work, "%s_%s_secondary.exr" % (model, backend))
-                rc, ms, used, text = render(frep, model, backend, "auto", a.frames, a.size, out,
-                                            scene=scene)
-                if rc != 0 or ms is None:
-                    why = text.strip().splitlines()[-1] if text.strip() else "rc %d" % rc
-                    print("| %s | %s | n/a | | | %s |" % (model, backend, why[:80]))
-                    continue
-                print("| %s | %s | %s | %.1f | %.1f | %s |"
-                      % (model, backend, used, ms, 1000.0 / ms, PAPER_GPU_S.get(model, "")))
+                for method in smethods:
+                    out = os.path.join(work, "%s_%s_%s_secondary.exr" % (model, backend, method))
+                    rc, ms, used, text = render(frep, model, backend, method, a.frames, a.size,
+                                                out, scene=scene)
+                    dev = re.search(r"device=(.*)$", text, re.M)
+                    if dev:
+                        devices[backend] = dev.group(1)
+                    if rc != 0 or ms is None:
+                        why = text.strip().splitlines()[-1] if text.strip() else "rc %d" % rc
+                        print("| %s | %s | %s | n/a | | | %s |" % (model, backend, method, why[:80]))
+                        continue
+                    print("| %s | %s | %s | %s | %.1f | %.1f | %s |"
+                          % (model, backend, method, used, ms, 1000.0 / ms,
+                             PAPER_GPU_S.get(model, "")))
     print()
     for b, d in devices.items():
         print("%s: %s" % (b, d))
