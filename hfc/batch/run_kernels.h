@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <mutex>
 
 #include "hfc/batch/run_tape.h"
 #include "hfc/batch/simd_prims.h"
@@ -188,8 +189,14 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
 #define REG_BINARY(OP, EXPR) \
   tbl[K(OP, 0)] = &&L_##OP##_0; tbl[K(OP, 1)] = &&L_##OP##_1; tbl[K(OP, 2)] = &&L_##OP##_2;
   constexpr int kKeys = static_cast<int>(LOp::Count) * 4;
+  // Filled once per chunk size under a lock: two threads making their first call at the same
+  // time must not both write it (one would read entries the other was resetting, and with a
+  // reset End sentinel run past the end of the tape).
   static void* tbl[kKeys];
   static std::atomic<bool> ready{false};
+  static std::mutex fillMutex;
+  std::unique_lock<std::mutex> fillLock(fillMutex, std::defer_lock);
+  if (!ready.load(std::memory_order_acquire)) fillLock.lock();
   if (!ready.load(std::memory_order_acquire)) {
     for (int k = 0; k < kKeys; ++k) tbl[k] = &&L_skip;
     HFB_UNARY_OPS(REG_UNARY)
@@ -216,6 +223,7 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
     tbl[0] = &&L_end;  // Const never reaches a tape: its key marks the end
     ready.store(true, std::memory_order_release);
   }
+  if (fillLock.owns_lock()) fillLock.unlock();
   // Handler addresses resolved once per tape and chunk size: one load less per dispatch.
   std::vector<const void*>& hv = t.handlers[std::countr_zero(static_cast<unsigned>(CH)) & 7];
   if (hv.size() != t.code.size()) {
