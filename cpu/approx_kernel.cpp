@@ -6,7 +6,6 @@
 #include <cfloat>
 #include <cmath>
 
-#include "cpu/skip_proxy.h"
 #include "frep/scene/camera.h"
 
 namespace frep::cpu {
@@ -149,11 +148,7 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
     rays.steps[i] = std::max(last[i], 1);
     if (tAt(i, last[i]) != rays.t1[i]) ++stats_.maxStepMisses;
   };
-  float proxySpans[kMaxLanes][2 * SkipProxy::kMaxSpans];
-  int nProxySpans[kMaxLanes];
   const float skipped = rays.seekExit ? FLT_MIN : -FLT_MIN;  // a proven, unevaluated sample
-  const bool ownSpans = proxy_ && !rays.haveSpans && !rays.seekExit;
-  if (ownSpans) proxy_->spans(rays, proxySpans, nProxySpans);
   for (int i = 0; i < rays.n; ++i) {
     // last[i]: the first k >= 1 with t_k == t1, capped at maxSteps.
     const float t0 = rays.t0[i], t1 = rays.t1[i];
@@ -161,9 +156,6 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
     Lane& L = lanes[i];
     if (rays.haveSpans && rays.nSpans[i] >= 0) {
       L.nRanges = hfc::rangesFromSpans(rays.spans[i], rays.nSpans[i], t0, step, last[i],
-                                       L.ranges, kMaxRanges);
-    } else if (ownSpans) {
-      L.nRanges = hfc::rangesFromSpans(proxySpans[i], nProxySpans[i], t0, step, last[i],
                                        L.ranges, kMaxRanges);
     } else if (grid_) {
       const float o[3] = {rays.ox[i], rays.oy[i], rays.oz[i]};

@@ -22,12 +22,10 @@ class ApproxKernel : public SurfaceKernel {
               int n) override;
   bool canDefer() const override { return true; }
   void refineEntries(EntrySet& entries) override;
-  // Empty-space skipping for the sign search (nullptr: every sample is evaluated). The grid
-  // must outlive the intersect calls; the hits are the same either way.
+  // Empty-space skipping for the sign search of batches that come without spans (nullptr:
+  // every sample is evaluated): the grid's own walk. The grid must outlive the intersect
+  // calls; the hits are the same either way.
   void setSignGrid(const hfc::SignGrid* grid) { grid_ = grid; }
-  // The same grid as an Embree proxy (faster for packets); used instead of the grid's own
-  // walk when set.
-  void setSkipProxy(const class SkipProxy* proxy) { proxy_ = proxy; }
 
  private:
   struct Lane;  // per-ray search state
@@ -41,7 +39,6 @@ class ApproxKernel : public SurfaceKernel {
 
   MethodParams method_;
   const hfc::SignGrid* grid_ = nullptr;
-  const SkipProxy* proxy_ = nullptr;
   int aDim_, sDim_;
   hfc::BatchEvaluator eval_;
   std::vector<float> px_, py_, pz_, f_, gx_, gy_, gz_;

@@ -80,12 +80,10 @@ class CpuRenderer : public Renderer {
     std::vector<SurfaceKernel*> kernels;
     const bool approx = rm.method == SearchMethod::Approx;
     const hfc::SignGrid* grid = approx && !opts_.reference ? signGridFor(scene) : nullptr;
+    // FREP_NO_PROXY (a testing aid): the kernels walk the grid themselves
+    const bool useProxy = grid && !std::getenv("FREP_NO_PROXY");
     for (size_t i = 0; i < kernels_.size(); ++i) {
-      if (auto* fast = dynamic_cast<ApproxKernel*>(kernels_[i].get())) {
-        fast->setSignGrid(grid);
-        fast->setSkipProxy(grid && !std::getenv("FREP_NO_PROXY") ? proxy_.get() : nullptr);
-      }
-      searches_[i]->setSignGrid(grid);
+      if (auto* fast = dynamic_cast<ApproxKernel*>(kernels_[i].get())) fast->setSignGrid(grid);
       SurfaceKernel* k = approx ? kernels_[i].get() : methodKernels_[i].get();
       k->prepare(scene.method, scene.params);
       k->stats() = {};
@@ -99,7 +97,7 @@ class CpuRenderer : public Renderer {
     job.rtcScene = modelScene_->get();
     job.frame = &frame;
     job.modelColor = program_.sDim >= 3;
-    if (grid && !std::getenv("FREP_NO_PROXY")) job.proxy = proxy_.get();
+    if (useProxy) job.proxy = proxy_.get();
     renderAllTiles(kernels, job);
     device_->check("tracing");
     if (wantsSecondaryRays(scene)) {
@@ -110,7 +108,7 @@ class CpuRenderer : public Renderer {
       sj.frame = &frame;
       sj.modelColor = job.modelColor;
       sj.env = &env_;
-      sj.exitProxy = grid && !std::getenv("FREP_NO_PROXY") ? exitProxy_.get() : nullptr;
+      sj.exitProxy = useProxy ? exitProxy_.get() : nullptr;
       sj.entryProxy = job.proxy;
       std::vector<SecondaryWorker> workers;
       for (size_t i = 0; i < kernels.size(); ++i) workers.push_back({kernels[i], searches_[i].get()});

@@ -4,7 +4,6 @@
 #include "cpu/ray_search.h"
 
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 
 #include "frep/scene/camera.h"
@@ -150,55 +149,56 @@ SearchHit RaySearch::findApproxFloat(Vec3 o, Vec3 d, float t0, float t1, bool se
 }
 
 bool RaySearch::approxBracket(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, float& a,
-                              float& fa, float& b, float& fb, int& steps, const float* spans,
-                              int nSpans) {
-  constexpr int kMaxRanges = 16;
+                              float& fa, float& b, float& fb, int& steps) {
+  steps = 0;
   const float step = mp_.step;
-  const int last = hfc::lastSampleIndex(t0, t1, step, std::max(mp_.maxSteps, 1));
-  auto tAt = [&](int k) { return std::min(t0 + static_cast<float>(k) * step, t1); };
-  // The samples to evaluate: all of them, or those the sign grid cannot prove to have the
-  // sign the search is stepping through (outside for an entry, inside for an exit).
-  int ranges[2 * kMaxRanges];
-  int nRanges = 1;
-  ranges[0] = 0, ranges[1] = last;
-  if (nSpans >= 0)
-    nRanges = hfc::rangesFromSpans(spans, nSpans, t0, step, last, ranges, kMaxRanges);
-  else if (grid_)
-    nRanges = hfc::searchRanges(*grid_, o.data(), d.data(), t0, t1, step, last,
-                                seekExit ? hfc::CellSign::Inside : hfc::CellSign::Outside,
-                                ranges, kMaxRanges);
-  const float skippedValue = seekExit ? FLT_MIN : -FLT_MIN;  // a proven, unevaluated sample
-  float ts[kChunk];
-  for (int r = 0; r < nRanges; ++r) {
-    int k = ranges[2 * r];
-    float tPrev = k > 0 ? tAt(k - 1) : t0, fPrev = skippedValue;
-    while (k <= ranges[2 * r + 1]) {
-      const int c = std::min(kChunk, ranges[2 * r + 1] - k + 1);
-      for (int j = 0; j < c; ++j) {
-        ts[j] = tAt(k + j);
-        bx_[j] = o[0] + ts[j] * d[0];
-        by_[j] = o[1] + ts[j] * d[1];
-        bz_[j] = o[2] + ts[j] * d[2];
-      }
-      batch_.eval(bx_.data(), by_.data(), bz_.data(), bf_.data(), c);
-      noteLoopCap();
-      for (int j = 0; j < c; ++j) {
-        if (found(bf_[j], seekExit)) {
-          steps = std::max(k + j, 1);
-          if (k + j == 0)
-            a = b = t0, fa = fb = bf_[j];
-          else
-            a = tPrev, fa = fPrev, b = ts[j], fb = bf_[j];
-          return true;
-        }
-        tPrev = ts[j], fPrev = bf_[j];
-      }
-      k += c;
+  const long maxSteps = std::max(mp_.maxSteps, 1);
+  auto evalTs = [&](const float* ts, int n) {
+    for (int j = 0; j < n; ++j) {
+      bx_[j] = o[0] + ts[j] * d[0];
+      by_[j] = o[1] + ts[j] * d[1];
+      bz_[j] = o[2] + ts[j] * d[2];
     }
+    batch_.eval(bx_.data(), by_.data(), bz_.data(), bf_.data(), n);
+    noteLoopCap();
+  };
+  float ts[kChunk];
+  ts[0] = t0;
+  evalTs(ts, 1);
+  float fPrev = bf_[0], tPrev = t0;
+  if (found(fPrev, seekExit)) {
+    a = b = t0, fa = fb = fPrev, steps = 1;
+    return true;
   }
-  steps = std::max(last, 1);
-  if (tAt(last) != t1) ++stats_.maxStepMisses;
-  return false;
+  bool bracketed = false;
+  for (long k0 = 1; !bracketed;) {
+    int c = 0;
+    for (; c < kChunk; ++c) {
+      const long k = k0 + c;
+      ts[c] = std::min(t0 + static_cast<float>(k) * step, t1);
+      if (ts[c] == t1 || k >= maxSteps) {
+        ++c;
+        break;
+      }
+    }
+    evalTs(ts, c);
+    for (int j = 0; j < c; ++j) {
+      const long k = k0 + j;
+      steps = static_cast<int>(std::min<long>(k, 1L << 30));
+      if (found(bf_[j], seekExit)) {
+        a = tPrev, fa = fPrev, b = ts[j], fb = bf_[j], bracketed = true;
+        break;
+      }
+      if (ts[j] == t1) return false;
+      if (k >= maxSteps) {
+        ++stats_.maxStepMisses;
+        return false;
+      }
+      tPrev = ts[j], fPrev = bf_[j];
+    }
+    k0 += c;
+  }
+  return true;
 }
 
 SearchHit RaySearch::findApproxDouble(Vec3 o3, Vec3 d3, float t0f, float t1f, bool seekExit) {

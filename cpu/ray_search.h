@@ -14,7 +14,6 @@
 #include "hfc/eval/evaluators.h"
 #include "hfc/ir/ir.h"
 #include "hfc/methods/analytic.h"
-#include "hfc/methods/sign_grid.h"
 
 namespace frep::cpu {
 
@@ -50,11 +49,8 @@ class RaySearch {
   Vec3 normalAt(Vec3 p, Vec3 d);
   // Fast approx only: steps 1-2 of the search (no refinement). True when found, with the
   // bracket [a, b] (found at b, not at a; a == b: found at t0) and f at both ends.
-  // spans/nSpans (nSpans >= 0): where the samples must be evaluated, as SkipProxy::spans
-  // gives them; otherwise the sign grid's walk (or every sample without a grid).
   bool approxBracket(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, float& a, float& fa,
-                     float& b, float& fb, int& steps, const float* spans = nullptr,
-                     int nSpans = -1);
+                     float& b, float& fb, int& steps);
   // Fast approx only: step 3 for n brackets at once (one evaluator call per Newton iteration
   // for all of them), as docs/ray_methods.md with the sign roles swapped when seekExit; t[i]
   // the refined hits (a == b: t = a).
@@ -63,9 +59,6 @@ class RaySearch {
   // Model colour s[1..3] at n points (0 where the model sets none).
   void colors(const float* xs, const float* ys, const float* zs, float* r, float* g, float* b,
               int n);
-  // Empty-space skipping for the fast approx search in both directions (nullptr: none); the
-  // grid must outlive the searches, and the hits are the same either way.
-  void setSignGrid(const hfc::SignGrid* grid) { grid_ = grid; }
   SearchStats& stats() { return stats_; }
   SearchMethod method() const { return method_; }
   bool reference() const { return reference_; }
@@ -83,7 +76,6 @@ class RaySearch {
   MethodParams mp_;
   std::vector<double> params_;
   const hfc::AnalyticModel* model_ = nullptr;
-  const hfc::SignGrid* grid_ = nullptr;
   hfc::BatchEvaluator batch_;
   hfc::PointEvaluator point_;
   hfc::GradientEvaluator grad_;

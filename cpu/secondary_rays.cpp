@@ -170,23 +170,12 @@ class BlockShader {
 
   // With the sign-grid proxy: the packet's spans into the context's arrays (by ray id), and
   // the lanes that cannot hit taken out of the trace. False: nothing left to trace.
-  bool prefilter(int* valid, const RTCRay16& ray, TraceContext& tc) {
+  bool prefilter(int* valid, const RTCRay16& ray) {
     if (!job_.entryProxy) return true;
-    float ps[16][2 * kMaxSpans];
-    int pn[16], missSteps[16];
-    bool wanted[16];
-    for (int j = 0; j < 16; ++j) wanted[j] = valid[j] == -1;
-    job_.entryProxy->prefilter(valid, ray, s_.boxMin, s_.boxMax, s_.method.step,
-                               std::max(s_.method.maxSteps, 1), ps, pn, missSteps, false);
-    bool any = false;
-    for (int j = 0; j < 16; ++j) {
-      const unsigned id = ray.id[j];
-      if (!wanted[j] || id >= spans_.size()) continue;  // padding lanes carry id 0
-      std::copy(ps[j], ps[j] + 2 * kMaxSpans, spans_[id].begin());
-      nSpans_[id] = pn[j];
-      any = any || valid[j] == -1;
-    }
-    return any;
+    return job_.entryProxy->prefilter(
+        valid, ray, s_.boxMin, s_.boxMax, s_.method.step, std::max(s_.method.maxSteps, 1), false,
+        reinterpret_cast<float(*)[2 * kMaxSpans]>(spans_.data()), nSpans_.data(),
+        static_cast<int>(spans_.size()));
   }
 
   // Sizes the span arrays for n rays and hands them to the context.
@@ -215,7 +204,7 @@ class BlockShader {
         if (r < n) fillRay(ray, j, rs.o[r], rs.d[r], rs.tnear[r], rs.tfar[r], r);
         else fillRay(ray, j, {0, 0, 0}, {0, 0, 1}, 0, -1, 0);
       }
-      if (!prefilter(valid, ray, tc)) continue;
+      if (!prefilter(valid, ray)) continue;
       rtcOccluded16(valid, job_.rtcScene, &tc.context, &ray);
       for (int j = 0; j < 16 && base + j < n; ++j) rs.hit[base + j] = ray.tfar[j] < 0.0f;
     }
@@ -245,7 +234,7 @@ class BlockShader {
         rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
       }
-      if (prefilter(valid, rh.ray, tc)) rtcIntersect16(valid, job_.rtcScene, &tc.context, &rh);
+      if (prefilter(valid, rh.ray)) rtcIntersect16(valid, job_.rtcScene, &tc.context, &rh);
       for (int j = 0; j < 16 && base + j < n; ++j) {
         if (rh.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) continue;
         const int r = base + j;

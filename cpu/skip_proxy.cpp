@@ -161,15 +161,16 @@ void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* 
   }
 }
 
-void SkipProxy::prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 boxMax, float step,
-                          int maxSteps, float (*spans)[2 * kMaxSpans], int* nSpans,
-                          int* missSteps, bool coherent) const {
+bool SkipProxy::prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 boxMax, float step,
+                          int maxSteps, bool coherent, float (*spansById)[2 * kMaxSpans],
+                          int* nSpansById, int idCount, int* missStepsById) const {
   RayBatch rays;
   int lane[kMaxLanes];
   rays.n = 0;
   for (int j = 0; j < 16; ++j) {
-    nSpans[j] = 0, missSteps[j] = 0;
     if (valid[j] != -1) continue;
+    const unsigned id = ray.id[j];
+    if (id < static_cast<unsigned>(idCount)) nSpansById[id] = 0;
     const Vec3 o{ray.org_x[j], ray.org_y[j], ray.org_z[j]};
     const Vec3 d{ray.dir_x[j], ray.dir_y[j], ray.dir_z[j]};
     float t0, t1;  // as the model geometry clips it (user_geometry.cpp)
@@ -183,19 +184,22 @@ void SkipProxy::prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 box
     rays.dx[i] = d[0], rays.dy[i] = d[1], rays.dz[i] = d[2];
     rays.t0[i] = t0, rays.t1[i] = t1;
   }
-  if (rays.n == 0) return;
   float s[kMaxLanes][2 * kMaxSpans];
   int ns[kMaxLanes];
-  this->spans(rays, s, ns, coherent);
+  if (rays.n > 0) this->spans(rays, s, ns, coherent);
   for (int i = 0; i < rays.n; ++i) {
     const int j = lane[i];
-    std::copy(s[i], s[i] + 2 * kMaxSpans, spans[j]);
-    nSpans[j] = ns[i];
-    if (ns[i] == 0) {
-      valid[j] = 0;
-      missSteps[j] = std::max(hfc::lastSampleIndex(rays.t0[i], rays.t1[i], step, maxSteps), 1);
-    }
+    const unsigned id = ray.id[j];
+    const bool stored = id < static_cast<unsigned>(idCount);
+    if (stored) std::copy(s[i], s[i] + 2 * kMaxSpans, spansById[id]), nSpansById[id] = ns[i];
+    if (ns[i] != 0) continue;
+    valid[j] = 0;
+    if (stored && missStepsById)
+      missStepsById[id] = std::max(hfc::lastSampleIndex(rays.t0[i], rays.t1[i], step, maxSteps), 1);
   }
+  for (int j = 0; j < 16; ++j)
+    if (valid[j] == -1) return true;
+  return false;
 }
 
 }  // namespace frep::cpu

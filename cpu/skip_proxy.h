@@ -34,13 +34,14 @@ class SkipProxy {
              bool coherent = false) const;
   long faces() const { return static_cast<long>(outward_.size()); }
 
-  // Before a 16-wide packet is traced against the model over [boxMin, boxMax]: every valid
-  // lane's spans (spans[lane], nSpans[lane]), and valid[lane] cleared where there are none
-  // (the lane cannot hit; missSteps[lane] is then what the full search would have counted,
-  // for the steps layer, with the method's step and maxSteps).
-  void prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 boxMax, float step,
-                 int maxSteps, float (*spans)[2 * kMaxSpans], int* nSpans, int* missSteps,
-                 bool coherent) const;
+  // Before a 16-wide packet is traced against the model over [boxMin, boxMax]: each valid
+  // lane's spans, stored by its ray id (spansById[id], nSpansById[id], for ids below
+  // idCount), and valid[lane] cleared where there are none: that lane cannot hit, and
+  // missStepsById[id] (optional) gets what the full search would have counted for the steps
+  // layer, with the method's step and maxSteps. Returns whether any lane is left to trace.
+  bool prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 boxMax, float step,
+                 int maxSteps, bool coherent, float (*spansById)[2 * kMaxSpans],
+                 int* nSpansById, int idCount, int* missStepsById = nullptr) const;
 
  private:
   const hfc::SignGrid& grid_;

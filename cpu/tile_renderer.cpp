@@ -76,22 +76,10 @@ void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
       }
       alignas(64) int traced[16];
       std::copy(valid, valid + 16, traced);
-      bool any = true;
-      if (job.proxy) {
-        float ps[16][2 * kMaxSpans];
-        int pn[16], missSteps[16];
-        job.proxy->prefilter(traced, rh.ray, s.boxMin, s.boxMax, s.method.step,
-                             std::max(s.method.maxSteps, 1), ps, pn, missSteps, true);
-        any = false;
-        for (int j = 0; j < 16; ++j) {
-          if (!valid[j]) continue;
-          const unsigned id = rh.ray.id[j];
-          std::copy(ps[j], ps[j] + 2 * kMaxSpans, spans[id]);
-          nSpans[id] = pn[j];
-          if (traced[j]) any = true;
-          else steps[id] = missSteps[j];
-        }
-      }
+      const bool any = !job.proxy ||
+                       job.proxy->prefilter(traced, rh.ray, s.boxMin, s.boxMax, s.method.step,
+                                            std::max(s.method.maxSteps, 1), true, spans,
+                                            nSpans, kTilePixels, steps);
       if (any) rtcIntersect16(traced, job.rtcScene, &tc.context, &rh);
       for (int j = 0; j < 16; ++j) {
         if (!valid[j]) continue;

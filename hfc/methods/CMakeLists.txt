@@ -4,7 +4,4 @@
 find_package(Threads REQUIRED)
 add_library(hfc_methods polynomial.cpp analytic.cpp analytic_glsl.cpp method_choice.cpp
   sign_grid.cpp)
-target_link_libraries(hfc_methods PUBLIC hfc_ir PRIVATE Threads::Threads)
-if(TARGET hfc_eval)
-  target_link_libraries(hfc_methods PUBLIC hfc_eval)
-endif()
+target_link_libraries(hfc_methods PUBLIC hfc_ir hfc_eval PRIVATE Threads::Threads)
