@@ -8,7 +8,9 @@
 // words as "the chain continues from q with the same rule (weight multiplied by
 // m.reflectivity)", is computed as colour(q) = (1 - m.reflectivity) local(q) +
 // m.reflectivity colour(next bounce), ending in local(q) when the depth is spent or in the
-// environment on a miss.
+// environment on a miss. The refraction chain (refraction_depth >= 2) follows the same form
+// with m.transparency in place of m.reflectivity: each pass goes through the solid, and a hit
+// of the ray that left it enters again.
 #include "cpu/secondary_rays.h"
 
 #include <pmmintrin.h>
@@ -95,6 +97,9 @@ class BlockShader {
         rays_.clear();
         for (int i = 0; i < np; ++i) {
           const Vec3 toL = sub(s_.lights[l].position, p_[i]);
+          // a light behind the side the shading sees adds nothing: no ray to trace
+          const Vec3 ns = dot(n_[i], d_[i]) > 0 ? scale(n_[i], -1.0f) : n_[i];
+          if (!(dot(ns, normalize(toL)) > 0.0f)) continue;
           const float dist = std::sqrt(dot(toL, toL));
           if (!(eps_ <= dist)) continue;
           rays_.add(addv(p_[i], scale(nf_[i], eps_)), normalize(toL), eps_, dist, i);
@@ -306,12 +311,15 @@ class BlockShader {
     for (int i = 0; i < np; ++i) reflected_[i] = acc[i];
   }
 
-  // The exit brackets of the refracted rays (fast approx), 16 rays per kernel call with the
-  // exit proxy's spans: exitHit_[i] says whether pixel i's ray leaves the solid in the box,
-  // exitBracket_[i] = {a, f(a), b, f(b)} where it does.
-  void exitBrackets(int np) {
-    exitHit_.assign(np, 0);
-    exitBracket_.resize(np);
+  // The exit brackets of rays inside the solid (fast approx), 16 rays per kernel call with the
+  // exit proxy's spans: exitHit_[j] says whether ray j (origin o[j], direction d[j], clipped
+  // to [ta[j], tb[j]]) leaves the solid in the box, exitBracket_[j] = {a, f(a), b, f(b)}
+  // where it does.
+  void exitBrackets(const std::vector<Vec3>& o, const std::vector<Vec3>& d,
+                    const std::vector<float>& ta, const std::vector<float>& tb) {
+    const int n = static_cast<int>(o.size());
+    exitHit_.assign(n, 0);
+    exitBracket_.resize(n);
     RayBatch batch;
     int owner[kMaxLanes];
     float spans[kMaxLanes][2 * kMaxSpans];
@@ -333,77 +341,123 @@ class BlockShader {
       }
       batch.n = 0;
     };
-    for (int i = 0; i < np; ++i) {
-      const Vec3 t1 = refractDir(d_[i], nf_[i], 1.0f / m_.ior);
-      if (dot(t1, t1) == 0.0f) continue;
-      const Vec3 o = sub(p_[i], scale(nf_[i], eps_));
-      float ta, tb;
-      if (!clipToBox(o, t1, s_.boxMin, s_.boxMax, ta, tb)) continue;
+    for (int r = 0; r < n; ++r) {
       const int j = batch.n++;
-      owner[j] = i;
-      batch.ox[j] = o[0], batch.oy[j] = o[1], batch.oz[j] = o[2];
-      batch.dx[j] = t1[0], batch.dy[j] = t1[1], batch.dz[j] = t1[2];
-      batch.t0[j] = ta, batch.t1[j] = tb;
+      owner[j] = r;
+      batch.ox[j] = o[r][0], batch.oy[j] = o[r][1], batch.oz[j] = o[r][2];
+      batch.dx[j] = d[r][0], batch.dy[j] = d[r][1], batch.dz[j] = d[r][2];
+      batch.t0[j] = ta[r], batch.t1[j] = tb[r];
       if (batch.n == kMaxLanes) flush();
     }
     flush();
   }
 
+  // The refraction chain: each pass enters the solid at a point, finds the exit and leaves
+  // it; the ray that left either misses (environment), or hits the model at q, whose local
+  // colour ends the chain when the depth is spent and otherwise takes (1 - transparency) of
+  // the remaining weight while the chain enters again at q with the rest.
   void refraction(int np) {
-    rays_.clear();  // the rays after the exit
-    std::vector<float> px, py, pz, dx, dy, dz, nx, ny, nz;
-    std::vector<int> exitOwner;
-    std::vector<Vec3> exitO, exitD;
-    std::vector<float> ea, efa, eb, efb;
-    // fast approx: the exit brackets now, refined together below (batched Newton)
-    const bool batchExit = w_.search->method() == SearchMethod::Approx &&
-                           !w_.search->reference() && w_.kernel->canDefer();
-    if (batchExit) exitBrackets(np);
-    for (int i = 0; i < np; ++i) {
-      const Vec3 t1 = refractDir(d_[i], nf_[i], 1.0f / m_.ior);
+    std::vector<float> weight(np, 1.0f);
+    std::vector<Vec3> acc(np, Vec3{0, 0, 0});
+    std::vector<Vec3> from = p_, fromD = d_, fromNf = nf_;
+    std::vector<int> active(np);
+    for (int i = 0; i < np; ++i) active[i] = i;
+    const float tau = m_.transparency;
+    for (int level = 1; !active.empty(); ++level) {
+      passThrough(active, from, fromD, fromNf, weight, acc);
+      intersectSet(rays_);
+      std::vector<Vec3> local;
+      localAtHits(rays_, local);
+      const bool more = level < s_.refractionDepth;
+      std::vector<int> next;
+      for (int r = 0; r < rays_.size(); ++r) {
+        const int i = rays_.owner[r];
+        if (!rays_.hit[r]) {
+          acc[i] = addv(acc[i], scale(environment(rays_.d[r]), weight[i]));
+        } else if (!more) {
+          acc[i] = addv(acc[i], scale(local[r], weight[i]));
+        } else {
+          acc[i] = addv(acc[i], scale(local[r], weight[i] * (1.0f - tau)));
+          weight[i] *= tau;
+          const Vec3 nq = rays_.n[r];
+          from[i] = addv(rays_.o[r], scale(rays_.d[r], rays_.t[r]));
+          fromD[i] = rays_.d[r];
+          fromNf[i] = dot(nq, rays_.d[r]) < 0 ? nq : scale(nq, -1.0f);
+          next.push_back(i);
+        }
+      }
+      active.swap(next);
+    }
+    for (int i = 0; i < np; ++i) refracted_[i] = acc[i];
+  }
+
+  // One pass through the solid for each active path i (entering at from[i] along fromD[i],
+  // facing normal fromNf[i]): paths that end inside it (no exit in the box, total internal
+  // reflection) add their environment colour to acc; the rays that leave go to rays_.
+  void passThrough(const std::vector<int>& active, const std::vector<Vec3>& from,
+                   const std::vector<Vec3>& fromD, const std::vector<Vec3>& fromNf,
+                   const std::vector<float>& weight, std::vector<Vec3>& acc) {
+    rays_.clear();
+    auto end = [&](int i, Vec3 dir) { acc[i] = addv(acc[i], scale(environment(dir), weight[i])); };
+    // the entering rays, clipped to the box
+    std::vector<int> who;
+    std::vector<Vec3> inO, inD;
+    std::vector<float> inA, inB;
+    for (int i : active) {
+      const Vec3 t1 = refractDir(fromD[i], fromNf[i], 1.0f / m_.ior);
       if (dot(t1, t1) == 0.0f) {  // only when ior < 1
-        refracted_[i] = environment(reflectDir(d_[i], nf_[i]));
+        end(i, reflectDir(fromD[i], fromNf[i]));
         continue;
       }
-      const Vec3 o = sub(p_[i], scale(nf_[i], eps_));
+      const Vec3 o = sub(from[i], scale(fromNf[i], eps_));
       float ta, tb;
       if (!clipToBox(o, t1, s_.boxMin, s_.boxMax, ta, tb)) {
-        refracted_[i] = environment(t1);
+        end(i, t1);
         continue;
       }
-      if (batchExit) {
-        // the bracket found above, the refinement below for all exits together
-        if (!exitHit_[i]) {
-          refracted_[i] = environment(t1);
+      who.push_back(i), inO.push_back(o), inD.push_back(t1), inA.push_back(ta), inB.push_back(tb);
+    }
+    // the exits: fast approx finds the brackets 16 rays per call and refines them together
+    // (batched Newton); the other methods search each ray
+    std::vector<int> exitOwner;
+    std::vector<Vec3> exitO, exitD;
+    const bool batchExit = w_.search->method() == SearchMethod::Approx &&
+                           !w_.search->reference() && w_.kernel->canDefer();
+    if (batchExit) {
+      exitBrackets(inO, inD, inA, inB);
+      std::vector<float> ea, efa, eb, efb;
+      for (size_t r = 0; r < who.size(); ++r) {
+        if (!exitHit_[r]) {
+          end(who[r], inD[r]);
           continue;
         }
-        const auto& br = exitBracket_[i];
-        exitOwner.push_back(i), exitO.push_back(o), exitD.push_back(t1);
+        const auto& br = exitBracket_[r];
+        exitOwner.push_back(who[r]), exitO.push_back(inO[r]), exitD.push_back(inD[r]);
         ea.push_back(br[0]), efa.push_back(br[1]), eb.push_back(br[2]), efb.push_back(br[3]);
-        continue;
       }
-      const SearchHit ex = w_.search->find(o, t1, ta, tb, true, false);
-      if (!ex.hit) {
-        refracted_[i] = environment(t1);
-        continue;
-      }
-      const Vec3 q = addv(o, scale(t1, ex.t));
-      px.push_back(q[0]), py.push_back(q[1]), pz.push_back(q[2]);
-      dx.push_back(t1[0]), dy.push_back(t1[1]), dz.push_back(t1[2]);
-      exitOwner.push_back(i), exitO.push_back(q), exitD.push_back(t1);
-    }
-    const int ne = static_cast<int>(exitOwner.size());
-    nx.resize(ne), ny.resize(ne), nz.resize(ne);
-    if (batchExit && ne > 0) {
-      for (auto* v : {&px, &py, &pz, &dx, &dy, &dz}) v->resize(ne);
-      for (int e = 0; e < ne; ++e) dx[e] = exitD[e][0], dy[e] = exitD[e][1], dz[e] = exitD[e][2];
+      const int ne = static_cast<int>(exitOwner.size());
       std::vector<float> te(ne);
-      w_.search->refineMany(ne, exitO.data(), exitD.data(), ea.data(), efa.data(), eb.data(),
-                            efb.data(), true, te.data());
-      for (int e = 0; e < ne; ++e) {
-        exitO[e] = addv(exitO[e], scale(exitD[e], te[e]));
-        px[e] = exitO[e][0], py[e] = exitO[e][1], pz[e] = exitO[e][2];
+      if (ne > 0)
+        w_.search->refineMany(ne, exitO.data(), exitD.data(), ea.data(), efa.data(), eb.data(),
+                              efb.data(), true, te.data());
+      for (int e = 0; e < ne; ++e) exitO[e] = addv(exitO[e], scale(exitD[e], te[e]));
+    } else {
+      for (size_t r = 0; r < who.size(); ++r) {
+        const SearchHit ex = w_.search->find(inO[r], inD[r], inA[r], inB[r], true, false);
+        if (!ex.hit) {
+          end(who[r], inD[r]);
+          continue;
+        }
+        exitOwner.push_back(who[r]);
+        exitO.push_back(addv(inO[r], scale(inD[r], ex.t))), exitD.push_back(inD[r]);
       }
+    }
+    // the exit normals, and the rays that leave
+    const int ne = static_cast<int>(exitOwner.size());
+    std::vector<float> px(ne), py(ne), pz(ne), dx(ne), dy(ne), dz(ne), nx(ne), ny(ne), nz(ne);
+    for (int e = 0; e < ne; ++e) {
+      px[e] = exitO[e][0], py[e] = exitO[e][1], pz[e] = exitO[e][2];
+      dx[e] = exitD[e][0], dy[e] = exitD[e][1], dz[e] = exitD[e][2];
     }
     if (ne > 0)
       w_.search->normals(ne, px.data(), py.data(), pz.data(), dx.data(), dy.data(), dz.data(),
@@ -412,19 +466,13 @@ class BlockShader {
       const int i = exitOwner[e];
       const Vec3 n2{nx[e], ny[e], nz[e]};
       const Vec3 inward = scale(n2, -1.0f);
-      Vec3 t2 = refractDir(exitD[e], inward, m_.ior);
+      const Vec3 t2 = refractDir(exitD[e], inward, m_.ior);
       if (dot(t2, t2) == 0.0f) {  // total internal reflection
-        refracted_[i] = environment(reflectDir(exitD[e], inward));
+        end(i, reflectDir(exitD[e], inward));
         continue;
       }
-      t2 = normalize(t2);
-      rays_.add(addv(exitO[e], scale(n2, eps_)), t2, 0.0f, INFINITY, i);
+      rays_.add(addv(exitO[e], scale(n2, eps_)), normalize(t2), 0.0f, INFINITY, i);
     }
-    intersectSet(rays_);
-    std::vector<Vec3> local;
-    localAtHits(rays_, local);
-    for (int r = 0; r < rays_.size(); ++r)
-      refracted_[rays_.owner[r]] = rays_.hit[r] ? local[r] : environment(rays_.d[r]);
   }
 
   const SecondaryWorker& w_;

@@ -95,7 +95,7 @@ void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* 
                       bool coherent) const {
   // Trace 1 from t0: the first face. Trace 2 (rays that start in the region and left it at
   // an exit face): the next entry face.
-  int valid[16];
+  alignas(64) int valid[16];
   RTCRayHit16 rh;
   bool startsInside[kMaxLanes];
   auto trace = [&](const float* tnear) {

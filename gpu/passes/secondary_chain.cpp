@@ -65,6 +65,7 @@ void setSecondaryUniforms(PassChain& chain, const Scene& s, int envUnit, int env
     const ShaderProgram& p = chain.pass(i).program();
     p.set("u_eps", eps);
     p.set("u_reflectionDepth", s.reflectionDepth);
+    p.set("u_refractionDepth", s.refractionDepth);
     p.set("u_reflectivity", s.material.reflectivity);
     p.set("u_transparency", s.material.transparency);
     p.set("u_ior", s.material.ior);

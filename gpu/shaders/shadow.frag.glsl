@@ -1,6 +1,7 @@
 // Secondary pass: shadow rays (docs/secondary_rays.md "Shadows"). For each light, from
 // p + eps n_f towards the light over [eps, |L - p|] (clipped to the box): blocked when the
-// search finds an entry. Output (RGBA32F, 16 bytes per pixel):
+// search finds an entry. A light behind the side the shading sees is not traced (it adds no
+// light either way). Output (RGBA32F, 16 bytes per pixel):
 //   o_shadow = (bit mask of blocked lights, interval full-stack events, 0, 0)
 #include "root_search.glsl"
 #include "shading.glsl"
@@ -20,11 +21,14 @@ void main() {
   vec3 d = primaryDirection(pixelCoord());
   vec3 n = texelFetch(u_normalTex, g, 0).xyz;
   vec3 nf = dot(n, d) < 0.0 ? n : -n;
+  vec3 ns = dot(n, d) > 0.0 ? -n : n;  // the normal shadeBlinnPhong uses
   vec3 p = hit.xyz;
   vec3 o = p + u_eps * nf;
   int mask = 0, full = 0;
   for (int i = 0; i < u_lightCount; ++i) {  // one call site of the search
     vec3 toLight = u_lightPos[i] - p;
+    // a light behind the shaded side adds nothing (shadeBlinnPhong): no ray to trace
+    if (!(dot(ns, safeNormalize(toLight)) > 0.0)) continue;
     float dist = sqrt(dot(toLight, toLight));
     float t;
     bool stackFull;

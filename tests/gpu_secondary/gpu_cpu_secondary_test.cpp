@@ -1,6 +1,6 @@
 // GPU against CPU with secondary rays (issue 6) on the five benchmark models at 48x48, in the
-// GPU(S) configuration (shadows, one reflection and one refraction bounce) with a material that
-// both reflects and refracts: issue 4's thresholds on the hit mask, depth and normals, and a
+// GPU(S) configuration (shadows, one reflection and one refraction bounce, then a refraction
+// depth of 3) with a material that both reflects and refracts: issue 4's thresholds on the hit mask, depth and normals, and a
 // looser colour bound (reflected and refracted pixels follow secondary hits whose small float
 // differences can flip what they show). Skipped while the CPU renderer ignores secondary rays.
 #include <gtest/gtest.h>
@@ -43,16 +43,24 @@ TEST_P(GpuVsCpuSecondary, Agree) {
   if (c.color == plain.color) GTEST_SKIP() << "the CPU renderer does not trace secondary rays yet";
   GpuOptions go;
   go.context = "egl";
-  Frame g = makeGpuRenderer(cm.program, path, go)->render(s, info);
-  CompareThresholds t;
-  t.maxColor = 0.1;
-  t.colorFrac = 0.97;
-  CompareResult r = compareFrames(g, c, t);
-  std::printf("[%s] GPU vs CPU with secondary rays 48x48:\n%s", name.c_str(), formatReport(r, t).c_str());
-  EXPECT_TRUE(r.maskOk) << r.maskDiff << " mask disagreements";
-  EXPECT_TRUE(r.depthOk) << r.depthOver << " pixels over the depth bound";
-  EXPECT_TRUE(r.normalOk) << r.normalOver << " pixels over the normal bound";
-  EXPECT_TRUE(r.colorOk) << r.colorOver << " pixels over the colour bound (worst " << r.color.value << ")";
+  auto gpu = makeGpuRenderer(cm.program, path, go);
+  // the paper's depth, then a refraction chain of three passes
+  for (int depth : {1, 3}) {
+    s.refractionDepth = depth;
+    if (depth > 1) c = cpu->render(s, info);
+    Frame g = gpu->render(s, info);
+    CompareThresholds t;
+    t.maxColor = 0.1;
+    t.colorFrac = 0.97;
+    CompareResult r = compareFrames(g, c, t);
+    std::printf("[%s] GPU vs CPU with secondary rays 48x48, refraction depth %d:\n%s", name.c_str(),
+                depth, formatReport(r, t).c_str());
+    EXPECT_TRUE(r.maskOk) << r.maskDiff << " mask disagreements";
+    EXPECT_TRUE(r.depthOk) << r.depthOver << " pixels over the depth bound";
+    EXPECT_TRUE(r.normalOk) << r.normalOver << " pixels over the normal bound";
+    EXPECT_TRUE(r.colorOk) << r.colorOver << " pixels over the colour bound (worst "
+                           << r.color.value << ", refraction depth " << depth << ")";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, GpuVsCpuSecondary,
