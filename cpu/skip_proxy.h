@@ -29,7 +29,8 @@ class SkipProxy {
   // For each lane of rays (origin, unit direction, [t0, t1]): up to kMaxSpans spans [ta, tb]
   // (spans[i][0..3]) that hold every sample the search may not skip; nSpans[i] = 0: the ray
   // stays in skippable space.
-  // coherent: the rays share an origin (primary rays), as Embree's context flag.
+  // coherent: the rays are coherent (primary rays; secondary rays of neighbouring pixels), as
+  // Embree's context flag.
   void spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* nSpans,
              bool coherent = false) const;
   long faces() const { return static_cast<long>(outward_.size()); }
