@@ -174,13 +174,12 @@ class BlockShader {
   }
 
   // With the sign-grid proxy: the packet's spans into the context's arrays (by ray id), and
-  // the lanes that cannot hit taken out of the trace. False: nothing left to trace. A
-  // packet's rays come from neighbouring pixels and go in similar directions, so Embree is
-  // told they are coherent (measured faster than the incoherent hint).
+  // the lanes that cannot hit taken out of the trace. False: nothing left to trace.
   bool prefilter(int* valid, const RTCRay16& ray) {
     if (!job_.entryProxy) return true;
     return job_.entryProxy->prefilter(
-        valid, ray, s_.boxMin, s_.boxMax, s_.method.step, std::max(s_.method.maxSteps, 1), true,
+        valid, ray, s_.boxMin, s_.boxMax, s_.method.step, std::max(s_.method.maxSteps, 1),
+        SkipProxy::Packet::Divergent,
         reinterpret_cast<float(*)[2 * kMaxSpans]>(spans_.data()), nSpans_.data(),
         static_cast<int>(spans_.size()));
   }
@@ -332,7 +331,7 @@ class BlockShader {
       batch.seekExit = true;
       batch.haveSpans = job_.exitProxy != nullptr;
       if (batch.haveSpans) {
-        job_.exitProxy->spans(batch, spans, count, true);
+        job_.exitProxy->spans(batch, spans, count, SkipProxy::Packet::Divergent);
         for (int j = 0; j < batch.n; ++j) batch.spans[j] = spans[j], batch.nSpans[j] = count[j];
       }
       w_.kernel->intersect(batch);

@@ -1,6 +1,6 @@
 // Building the proxy (the cell faces between the search region and skippable space or the
-// grid's edge, merged into rectangles per plane, each with its outward axis recorded) and
-// tracing packets against it.
+// grid's edge, merged into rectangles per plane, each with its outward axis recorded),
+// tracing packets against it, and the walk for divergent packets.
 #include "cpu/skip_proxy.h"
 
 #include <algorithm>
@@ -20,7 +20,7 @@ bool searchable(const hfc::SignGrid& g, hfc::CellSign skip, int i, int j, int k)
 }  // namespace
 
 SkipProxy::SkipProxy(RTCDevice device, const hfc::SignGrid& grid, hfc::CellSign skip)
-    : grid_(grid), skip_(skip) {
+    : grid_(grid), skip_(skip), walker_(grid, skip) {
   const int* n = grid.dims();
   const float *lo = grid.lo(), *size = grid.cellSize();
   std::vector<float> verts;
@@ -92,7 +92,13 @@ SkipProxy::~SkipProxy() {
 }
 
 void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* nSpans,
-                      bool coherent) const {
+                      Packet packet) const {
+  if (packet == Packet::Divergent) {
+    const hfc::SpanWalker::Rays r{rays.n,  rays.ox, rays.oy, rays.oz, rays.dx,
+                                  rays.dy, rays.dz, rays.t0, rays.t1};
+    walker_.walk(r, spans, nSpans);
+    return;
+  }
   // Trace 1 from t0: the first face. Trace 2 (rays that start in the region and left it at
   // an exit face): the next entry face.
   alignas(64) int valid[16];
@@ -101,7 +107,7 @@ void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* 
   auto trace = [&](const float* tnear) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     for (int i = 0; i < 16; ++i) {
       const bool on = i < rays.n && tnear[i] <= rays.t1[i];
       valid[i] = on ? -1 : 0;
@@ -162,7 +168,7 @@ void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* 
 }
 
 bool SkipProxy::prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 boxMax, float step,
-                          int maxSteps, bool coherent, float (*spansById)[2 * kMaxSpans],
+                          int maxSteps, Packet packet, float (*spansById)[2 * kMaxSpans],
                           int* nSpansById, int idCount, int* missStepsById) const {
   RayBatch rays;
   int lane[kMaxLanes];
@@ -186,7 +192,7 @@ bool SkipProxy::prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 box
   }
   float s[kMaxLanes][2 * kMaxSpans];
   int ns[kMaxLanes];
-  if (rays.n > 0) this->spans(rays, s, ns, coherent);
+  if (rays.n > 0) this->spans(rays, s, ns, packet);
   for (int i = 0; i < rays.n; ++i) {
     const int j = lane[i];
     const unsigned id = ray.id[j];

@@ -78,7 +78,8 @@ void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
       std::copy(valid, valid + 16, traced);
       const bool any = !job.proxy ||
                        job.proxy->prefilter(traced, rh.ray, s.boxMin, s.boxMax, s.method.step,
-                                            std::max(s.method.maxSteps, 1), true, spans,
+                                            std::max(s.method.maxSteps, 1),
+                                            SkipProxy::Packet::Coherent, spans,
                                             nSpans, kTilePixels, steps);
       if (any) rtcIntersect16(traced, job.rtcScene, &tc.context, &rh);
       for (int j = 0; j < 16; ++j) {

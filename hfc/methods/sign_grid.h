@@ -44,7 +44,6 @@ class SignGrid {
   static SignGrid build(const Program& program, std::span<const double> params,
                         const double lo[3], const double hi[3], const SignGridOptions& opt);
 
-  bool empty() const { return cells_.empty(); }
   const int* dims() const { return dims_; }
   CellSign at(int i, int j, int k) const {
     return static_cast<CellSign>(cells_[(static_cast<size_t>(k) * dims_[1] + j) * dims_[0] + i]);
@@ -60,6 +59,13 @@ class SignGrid {
   }
   const float* lo() const { return lo_; }
   const float* cellSize() const { return cell_; }
+  const float* invCellSize() const { return invCell_; }
+  // The walk's distance field for searches that skip `skip` cells (Outside or Inside), one
+  // byte per cell in the order of at(i, j, k).
+  const uint8_t* distances(CellSign skip) const {
+    return skip == CellSign::Outside ? distOutside_.data() : distInside_.data();
+  }
+  bool empty() const { return cells_.empty(); }
   const SignGridStats& stats() const { return stats_; }
 
   // The parts of the ray o + t d, t in [t0, t1], that lie in cells not proven to have sign

@@ -1,11 +1,13 @@
 // The sign grid on the benchmark models (their scene boxes and parameters): every cell it
 // gives a sign really has that sign at random points (double point evaluator and float batch
 // evaluator), it proves enough cells to matter, and the DDA spans and sample ranges cover
-// every sample that lies in a cell the search may not skip.
+// every sample that lies in a cell the search may not skip; the packet walk gives the same
+// spans as the scalar walk.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 
@@ -14,6 +16,7 @@
 #include "hfc/compile.h"
 #include "hfc/eval/evaluators.h"
 #include "hfc/methods/sign_grid.h"
+#include "hfc/methods/span_walk.h"
 
 namespace {
 
@@ -154,6 +157,56 @@ TEST_P(SignGridModels, SpansAndRangesCoverEveryUnskippableSample) {
       }
     }
   }
+}
+
+// The packet walk (SpanWalker, every instruction-set variant this processor has) gives the
+// scalar walk's two spans bit for bit, for rays from outside the box and for rays that start
+// inside it (as secondary rays do), in packets of 1 to 16 lanes, with and without stopLength.
+TEST_P(SignGridModels, PacketWalkGivesTheScalarWalksSpans) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  int variants = 0;
+  for (const char* isa : {"avx512", "avx2", "generic"}) {
+    setenv("FREP_WALK_ISA", isa, 1);
+    for (hfc::CellSign skip : {hfc::CellSign::Outside, hfc::CellSign::Inside}) {
+      hfc::SpanWalker walker(grid_, skip);
+      if (std::string(walker.isa()) != isa) continue;  // not on this processor
+      ++variants;
+      for (int packet = 0; packet < 60; ++packet) {
+        const int n = 1 + packet % 16;
+        const float stopLength = packet % 3 == 0 ? 0.15f : 0.0f;
+        float ox[16], oy[16], oz[16], dx[16], dy[16], dz[16], t0[16], t1[16];
+        for (int i = 0; i < n; ++i) {
+          float o[3], d[3], len = 0;
+          for (int a = 0; a < 3; ++a) {
+            const float lo = static_cast<float>(scene_.boxMin[a]), hi = static_cast<float>(scene_.boxMax[a]);
+            o[a] = lo + (u(rng) * 1.4f - 0.2f) * (hi - lo);  // inside the box or a little outside
+            d[a] = u(rng) - 0.5f, len += d[a] * d[a];
+          }
+          if (i % 5 == 0) d[i % 3] = 0, len = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];  // axis-parallel
+          len = std::sqrt(len);
+          ox[i] = o[0], oy[i] = o[1], oz[i] = o[2];
+          dx[i] = d[0] / len, dy[i] = d[1] / len, dz[i] = d[2] / len;
+          t0[i] = u(rng) * 2.0f, t1[i] = t0[i] + u(rng) * 30.0f;
+          if (i == 7) t1[i] = t0[i] - 1.0f;  // an empty range
+        }
+        const hfc::SpanWalker::Rays rays{n, ox, oy, oz, dx, dy, dz, t0, t1};
+        float spans[16][4];
+        int nSpans[16];
+        walker.walk(rays, spans, nSpans, stopLength);
+        for (int i = 0; i < n; ++i) {
+          const float o[3] = {ox[i], oy[i], oz[i]}, d[3] = {dx[i], dy[i], dz[i]};
+          float want[4];
+          const int nw = grid_.searchSpans(o, d, t0[i], t1[i], skip, want, 2, stopLength);
+          ASSERT_EQ(nSpans[i], nw) << isa << " packet " << packet << " lane " << i;
+          for (int q = 0; q < 2 * nw; ++q)
+            ASSERT_EQ(spans[i][q], want[q]) << isa << " packet " << packet << " lane " << i;
+        }
+      }
+    }
+  }
+  unsetenv("FREP_WALK_ISA");
+  EXPECT_GE(variants, 2);  // the generic loop and at least one vector variant, both skips
 }
 
 INSTANTIATE_TEST_SUITE_P(Benchmark, SignGridModels,
