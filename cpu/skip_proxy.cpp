@@ -92,11 +92,11 @@ SkipProxy::~SkipProxy() {
 }
 
 void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* nSpans,
-                      Packet packet) const {
+                      Packet packet, float stopLength) const {
   if (packet == Packet::Divergent) {
     const hfc::SpanWalker::Rays r{rays.n,  rays.ox, rays.oy, rays.oz, rays.dx,
                                   rays.dy, rays.dz, rays.t0, rays.t1};
-    walker_.walk(r, spans, nSpans);
+    walker_.walk(r, spans, nSpans, stopLength);
     return;
   }
   // Trace 1 from t0: the first face. Trace 2 (rays that start in the region and left it at
@@ -192,7 +192,8 @@ bool SkipProxy::prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 box
   }
   float s[kMaxLanes][2 * kMaxSpans];
   int ns[kMaxLanes];
-  if (rays.n > 0) this->spans(rays, s, ns, packet);
+  // a cell proven to have the sign sought ends a walk (the search surely stops in it)
+  if (rays.n > 0) this->spans(rays, s, ns, packet, 3 * step);
   for (int i = 0; i < rays.n; ++i) {
     const int j = lane[i];
     const unsigned id = ray.id[j];

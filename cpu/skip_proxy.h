@@ -34,9 +34,9 @@ class SkipProxy {
   enum class Packet { Coherent, Divergent };
   // For each lane of rays (origin, unit direction, [t0, t1]): up to kMaxSpans spans [ta, tb]
   // (spans[i][0..3]) that hold every sample the search may not skip; nSpans[i] = 0: the ray
-  // stays in skippable space.
+  // stays in skippable space. stopLength: SignGrid::searchSpans' (the walk only).
   void spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* nSpans,
-             Packet packet) const;
+             Packet packet, float stopLength = 0) const;
   long faces() const { return static_cast<long>(outward_.size()); }
 
   // Before a 16-wide packet is traced against the model over [boxMin, boxMax]: each valid
