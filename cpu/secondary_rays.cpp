@@ -331,7 +331,8 @@ class BlockShader {
       batch.seekExit = true;
       batch.haveSpans = job_.exitProxy != nullptr;
       if (batch.haveSpans) {
-        job_.exitProxy->spans(batch, spans, count, SkipProxy::Packet::Divergent);
+        job_.exitProxy->spans(batch, spans, count, SkipProxy::Packet::Divergent,
+                              3 * s_.method.step);
         for (int j = 0; j < batch.n; ++j) batch.spans[j] = spans[j], batch.nSpans[j] = count[j];
       }
       w_.kernel->intersect(batch);
