@@ -24,8 +24,10 @@ add_library(frep_cpu
   user_geometry.cpp)
 # No FMA contraction: a sample point o + (t0 + k step) d must round the same way whether the
 # compiler puts it in a vector loop body or its scalar tail, or the result would depend on how
-# the samples were batched.
-target_compile_options(frep_cpu PRIVATE -ffp-contract=off)
+# the samples were batched. No errno from the math functions and no trapping math (we never
+# enable floating-point exceptions): a square root is then one instruction, and loops with
+# selects over rays (primary directions) vectorise. Neither changes a result.
+target_compile_options(frep_cpu PRIVATE -ffp-contract=off -fno-math-errno -fno-trapping-math)
 target_link_libraries(frep_cpu PUBLIC hfc_ir PRIVATE hfc_batch hfc_eval hfc_methods embree Threads::Threads)
 if(TARGET frep_image)  # loadEnvironmentMap (cube maps for secondary rays)
   target_link_libraries(frep_cpu PRIVATE frep_image)

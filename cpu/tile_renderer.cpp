@@ -57,14 +57,16 @@ void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
     for (int bx = x0; bx < x1; bx += kPacketSide) {
       RTCRayHit16 rh;
       alignas(64) int valid[16];
+      int pxs[16], pys[16];
+      for (int j = 0; j < 16; ++j) pxs[j] = bx + j % kPacketSide, pys[j] = by + j / kPacketSide;
+      primaryDirections(job.camera, pxs, pys, 16, w, h, rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
       for (int j = 0; j < 16; ++j) {
-        const int px = bx + j % kPacketSide, py = by + j / kPacketSide;
+        const int px = pxs[j], py = pys[j];
         valid[j] = (px < x1 && py < y1) ? -1 : 0;
-        Vec3 d = valid[j] ? primaryDirection(job.camera, px, py, w, h) : Vec3{0, 0, 1};
+        if (!valid[j]) rh.ray.dir_x[j] = 0, rh.ray.dir_y[j] = 0, rh.ray.dir_z[j] = 1;
         rh.ray.org_x[j] = job.camera.eye[0];
         rh.ray.org_y[j] = job.camera.eye[1];
         rh.ray.org_z[j] = job.camera.eye[2];
-        rh.ray.dir_x[j] = d[0], rh.ray.dir_y[j] = d[1], rh.ray.dir_z[j] = d[2];
         rh.ray.tnear[j] = 0.0f;
         rh.ray.tfar[j] = INFINITY;
         rh.ray.time[j] = 0.0f;

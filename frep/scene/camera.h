@@ -56,6 +56,26 @@ inline Vec3 primaryDirection(const CameraFrame& f, int px, int py, int width, in
   return normalize(addv(f.forward, addv(scale(f.right, u), scale(f.up, v))));
 }
 
+// primaryDirection for n pixels at once (structure of arrays): the same arithmetic lane by
+// lane, written so that the compiler vectorises it (the divisions and square roots then
+// overlap instead of waiting on each other). Bit-identical to primaryDirection wherever
+// floating-point contraction is off, as in the renderers.
+inline void primaryDirections(const CameraFrame& f, const int* px, const int* py, int n,
+                              int width, int height, float* dx, float* dy, float* dz) {
+  for (int i = 0; i < n; ++i) {
+    const float u = (2.0f * (px[i] + 0.5f) / width - 1.0f) * f.tanHalfFov * f.aspect;
+    const float v = (1.0f - 2.0f * (py[i] + 0.5f) / height) * f.tanHalfFov;
+    const float x = f.forward[0] + (f.right[0] * u + f.up[0] * v);
+    const float y = f.forward[1] + (f.right[1] * u + f.up[1] * v);
+    const float z = f.forward[2] + (f.right[2] * u + f.up[2] * v);
+    const float l = std::sqrt(x * x + y * y + z * z);
+    const float inv = 1.0f / l;
+    const bool unit = l > 0;
+    const float ux = x * inv, uy = y * inv, uz = z * inv;  // computed either way: a select
+    dx[i] = unit ? ux : x, dy[i] = unit ? uy : y, dz[i] = unit ? uz : z;
+  }
+}
+
 // Slab test: the ray's parameter range inside the box; false when it misses.
 inline bool clipToBox(Vec3 o, Vec3 d, Vec3 bmin, Vec3 bmax, float& t0, float& t1) {
   t0 = 0.0f;
