@@ -71,11 +71,18 @@ class BlockShader {
     Frame& fr = *job_.frame;
     const int w = s_.width;
     pix_.clear(), p_.clear(), n_.clear(), d_.clear(), nf_.clear();
-    for (int py = y0; py < y1; ++py)
+    // the primary directions as the first-hit pass computed them (tile_renderer.cpp)
+    rowX_.resize(w), rowY_.resize(w);
+    for (auto* v : {&rowDx_, &rowDy_, &rowDz_}) v->resize(w);
+    for (int px = 0; px < w; ++px) rowX_[px] = px;
+    for (int py = y0; py < y1; ++py) {
+      std::fill(rowY_.begin(), rowY_.end(), py);
+      primaryDirections(job_.camera, rowX_.data(), rowY_.data(), w, s_.width, s_.height,
+                        rowDx_.data(), rowDy_.data(), rowDz_.data());
       for (int px = 0; px < w; ++px) {
         const size_t i = static_cast<size_t>(py) * w + px;
         if (fr.hit[i] == 0.0f) continue;
-        const Vec3 d = primaryDirection(job_.camera, px, py, s_.width, s_.height);
+        const Vec3 d{rowDx_[px], rowDy_[px], rowDz_[px]};
         const Vec3 o = job_.camera.eye;
         const float t = fr.depth[i];
         const Vec3 n{fr.normal[3 * i], fr.normal[3 * i + 1], fr.normal[3 * i + 2]};
@@ -85,6 +92,7 @@ class BlockShader {
         n_.push_back(n);
         nf_.push_back(dot(n, d) < 0 ? n : scale(n, -1.0f));
       }
+    }
     const int np = static_cast<int>(pix_.size());
     if (np == 0) return;
 
@@ -482,6 +490,8 @@ class BlockShader {
   const Scene& s_;
   const Material& m_;
   const float eps_;
+  std::vector<int> rowX_, rowY_;
+  std::vector<float> rowDx_, rowDy_, rowDz_;
   std::vector<size_t> pix_;
   std::vector<Vec3> p_, n_, d_, nf_, base_, local_, reflected_, refracted_;
   std::vector<char> shadowed_;

@@ -6,7 +6,11 @@ endif()
 find_package(embree 3 REQUIRED)
 add_executable(cpu_tests
   packet_width_test.cpp
+  primary_directions_test.cpp
   sphere_render_test.cpp)
+# the renderer's floating-point flags (cpu/CMakeLists.txt), so the loop vectorises as there
+set_source_files_properties(primary_directions_test.cpp PROPERTIES COMPILE_OPTIONS
+  "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
 target_link_libraries(cpu_tests PRIVATE frep_cpu hfc_batch hfc_eval embree GTest::gtest_main)
 gtest_discover_tests(cpu_tests PROPERTIES LABELS "unit;render")
 
