@@ -275,10 +275,13 @@ void RaySearch::refineMany(int n, const Vec3* o, const Vec3* d, const float* a0,
                            const float* fa0, const float* b0, const float* fb0, bool seekExit,
                            float* t) {
   const float tol = mp_.tolerance, sgn = seekExit ? -1.0f : 1.0f;
-  for (int base = 0; base < n; base += kChunk) {
-    const int m = std::min(kChunk, n - base);
-    float A[kChunk], B[kChunk], HA[kChunk], HB[kChunk], T[kChunk];
-    int iters[kChunk], live[kChunk], nLive = 0;
+  // Up to 6 kChunk entries per slice (the size of the evaluator buffers): one evaluator call
+  // per Newton iteration for the whole slice, so the calls stay full as entries converge.
+  constexpr int kSlice = 6 * kChunk;
+  for (int base = 0; base < n; base += kSlice) {
+    const int m = std::min(kSlice, n - base);
+    float A[kSlice], B[kSlice], HA[kSlice], HB[kSlice], T[kSlice];
+    int iters[kSlice], live[kSlice], nLive = 0;
     for (int q = 0; q < m; ++q) {
       const int i = base + q;
       A[q] = a0[i], B[q] = b0[i], HA[q] = sgn * fa0[i], HB[q] = sgn * fb0[i], T[q] = A[q];
@@ -287,7 +290,7 @@ void RaySearch::refineMany(int n, const Vec3* o, const Vec3* d, const float* a0,
       iters[q] = r >= 1.0f ? static_cast<int>(std::min(r, 50.0f)) : 1;
       live[nLive++] = q;
     }
-    float G[kChunk], GP[kChunk];
+    float G[kSlice], GP[kSlice];
     auto evalAt = [&](const int* which, int k) {
       for (int j = 0; j < k; ++j) {
         const int q = which[j], i = base + q;
@@ -307,7 +310,7 @@ void RaySearch::refineMany(int n, const Vec3* o, const Vec3* d, const float* a0,
     if (nLive > 0) evalAt(live, nLive);
     for (int it = 0; nLive > 0; ++it) {
       int still = 0;
-      int evalList[kChunk], nEval = 0;
+      int evalList[kSlice], nEval = 0;
       for (int j = 0; j < nLive; ++j) {
         const int q = live[j];
         const float step = G[q] / GP[q];
