@@ -381,8 +381,10 @@ void RaySearch::normals(int n, const float* px, const float* py, const float* pz
     }
     return;
   }
-  for (int base = 0; base < n; base += kChunk) {
-    const int m = std::min(kChunk, n - base);
+  // central differences take 6 points per normal; the gradient one (slices of 6 kChunk)
+  const int slice = central ? kChunk : 6 * kChunk;
+  for (int base = 0; base < n; base += slice) {
+    const int m = std::min(slice, n - base);
     if (central) {
       for (int q = 0; q < m; ++q)
         for (int k = 0; k < 6; ++k) {
