@@ -127,14 +127,24 @@ void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* 
     const float d = (o == 1 || o == -1) ? rays.dx[i] : (o == 2 || o == -2) ? rays.dy[i] : rays.dz[i];
     return (o > 0 ? d : -d) < 0;
   };
+  // the cell just after t0 of every lane (SignGrid::at, its index arithmetic in one loop)
   float tnear[kMaxLanes];
-  for (int i = 0; i < rays.n; ++i) {
-    const float t = rays.t0[i] + 1e-4f * grid_.cellSize()[0];
-    const float p[3] = {rays.ox[i] + t * rays.dx[i], rays.oy[i] + t * rays.dy[i],
-                        rays.oz[i] + t * rays.dz[i]};
-    startsInside[i] = grid_.at(p) != skip_;
-    tnear[i] = rays.t0[i];
+  int cell[kMaxLanes];
+  const float *lo = grid_.lo(), *inv = grid_.invCellSize();
+  const int* dims = grid_.dims();
+  const float nudge = 1e-4f * grid_.cellSize()[0];
+  const int n = rays.n;
+  const float *ox = rays.ox, *oy = rays.oy, *oz = rays.oz, *dx = rays.dx, *dy = rays.dy,
+              *dz = rays.dz, *t0 = rays.t0;
+  for (int i = 0; i < n; ++i) {
+    const float t = t0[i] + nudge;
+    const int cx = hfc::SignGrid::cellCoord((ox[i] + t * dx[i] - lo[0]) * inv[0], dims[0]);
+    const int cy = hfc::SignGrid::cellCoord((oy[i] + t * dy[i] - lo[1]) * inv[1], dims[1]);
+    const int cz = hfc::SignGrid::cellCoord((oz[i] + t * dz[i] - lo[2]) * inv[2], dims[2]);
+    cell[i] = (cz * dims[1] + cy) * dims[0] + cx;
+    tnear[i] = t0[i];
   }
+  for (int i = 0; i < rays.n; ++i) startsInside[i] = grid_.atIndex(cell[i]) != skip_;
   trace(tnear);
   bool second = false;
   for (int i = 0; i < rays.n; ++i) {
@@ -173,21 +183,21 @@ bool SkipProxy::prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 box
   RayBatch rays;
   int lane[kMaxLanes];
   rays.n = 0;
+  // every lane clipped as the model geometry clips it (user_geometry.cpp), in one loop
+  float c0[16], c1[16];
+  clipToBoxes(16, ray.org_x, ray.org_y, ray.org_z, ray.dir_x, ray.dir_y, ray.dir_z, boxMin,
+              boxMax, c0, c1);
   for (int j = 0; j < 16; ++j) {
     if (valid[j] != -1) continue;
     const unsigned id = ray.id[j];
     if (id < static_cast<unsigned>(idCount)) nSpansById[id] = 0;
-    const Vec3 o{ray.org_x[j], ray.org_y[j], ray.org_z[j]};
-    const Vec3 d{ray.dir_x[j], ray.dir_y[j], ray.dir_z[j]};
-    float t0, t1;  // as the model geometry clips it (user_geometry.cpp)
-    const bool overlap = clipToBox(o, d, boxMin, boxMax, t0, t1);
-    t0 = std::max(t0, ray.tnear[j]);
-    t1 = std::min(t1, ray.tfar[j]);
+    const bool overlap = c0[j] <= c1[j];
+    const float t0 = std::max(c0[j], ray.tnear[j]), t1 = std::min(c1[j], ray.tfar[j]);
     if (!overlap || !(t0 <= t1)) continue;  // Embree's callback skips it the same way
     const int i = rays.n++;
     lane[i] = j;
-    rays.ox[i] = o[0], rays.oy[i] = o[1], rays.oz[i] = o[2];
-    rays.dx[i] = d[0], rays.dy[i] = d[1], rays.dz[i] = d[2];
+    rays.ox[i] = ray.org_x[j], rays.oy[i] = ray.org_y[j], rays.oz[i] = ray.org_z[j];
+    rays.dx[i] = ray.dir_x[j], rays.dy[i] = ray.dir_y[j], rays.dz[i] = ray.dir_z[j];
     rays.t0[i] = t0, rays.t1[i] = t1;
   }
   float s[kMaxLanes][2 * kMaxSpans];

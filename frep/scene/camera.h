@@ -90,4 +90,23 @@ inline bool clipToBox(Vec3 o, Vec3 d, Vec3 bmin, Vec3 bmax, float& t0, float& t1
   return t0 <= t1;
 }
 
+// clipToBox for n rays at once (structure of arrays): the same arithmetic lane by lane,
+// written so that the compiler vectorises it. A ray misses the box where t0 > t1.
+inline void clipToBoxes(int n, const float* ox, const float* oy, const float* oz,
+                        const float* dx, const float* dy, const float* dz, Vec3 bmin,
+                        Vec3 bmax, float* t0, float* t1) {
+  for (int i = 0; i < n; ++i) {
+    const float o[3] = {ox[i], oy[i], oz[i]}, d[3] = {dx[i], dy[i], dz[i]};
+    float a = 0.0f, b = INFINITY;
+    for (int k = 0; k < 3; ++k) {
+      const float inv = 1.0f / d[k];
+      const float ta = (bmin[k] - o[k]) * inv, tb = (bmax[k] - o[k]) * inv;
+      const float lo = ta > tb ? tb : ta, hi = ta > tb ? ta : tb;  // the swap
+      a = a < lo ? lo : a;  // std::max(a, lo)
+      b = hi < b ? hi : b;  // std::min(b, hi)
+    }
+    t0[i] = a, t1[i] = b;
+  }
+}
+
 }  // namespace frep

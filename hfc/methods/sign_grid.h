@@ -51,12 +51,19 @@ class SignGrid {
   // The cell's sign at a point (clamped to the grid); the cell bounds are lo + index * size.
   CellSign at(const float p[3]) const {
     int c[3];
-    for (int a = 0; a < 3; ++a) {
-      const float q = std::floor((p[a] - lo_[a]) * invCell_[a]);
-      c[a] = q < 0 ? 0 : (q >= static_cast<float>(dims_[a]) ? dims_[a] - 1 : static_cast<int>(q));
-    }
+    for (int a = 0; a < 3; ++a) c[a] = cellCoord((p[a] - lo_[a]) * invCell_[a], dims_[a]);
     return at(c[0], c[1], c[2]);
   }
+  // The cell coordinate of x = (p - lo) / size along an axis of n cells: floor(x) clamped to
+  // [0, n - 1] (0 for NaN), without branches or a floor call, so loops over points vectorise.
+  static int cellCoord(float x, int n) {
+    const float xn = static_cast<float>(n);
+    const float xc = x >= -1.0f ? (x <= xn ? x : xn) : -1.0f;  // NaN: -1
+    const int ti = static_cast<int>(xc);                              // towards zero
+    const int q = ti - (static_cast<float>(ti) > xc ? 1 : 0);         // floor
+    return q < 0 ? 0 : (q > n - 1 ? n - 1 : q);
+  }
+  CellSign atIndex(size_t cell) const { return static_cast<CellSign>(cells_[cell]); }
   const float* lo() const { return lo_; }
   const float* cellSize() const { return cell_; }
   const float* invCellSize() const { return invCell_; }
