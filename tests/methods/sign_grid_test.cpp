@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "frep/scene/scene_file.h"
 #include "hfc/batch/batch_evaluator.h"
@@ -207,6 +208,24 @@ TEST_P(SignGridModels, PacketWalkGivesTheScalarWalksSpans) {
   }
   unsetenv("FREP_WALK_ISA");
   EXPECT_GE(variants, 2);  // the generic loop and at least one vector variant, both skips
+}
+
+// The branch-free cell coordinate is floor(x) clamped to [0, n - 1] for every float, NaN
+// and infinities included (they go to an edge cell).
+TEST(SignGridCells, CellCoordIsTheClampedFloor) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-80.0f, 80.0f);
+  std::vector<float> xs = {-1e30f, -2.5f, -1.0f, -0.5f, -0.0f, 0.0f, 1e-7f, 0.999999f, 1.0f,
+                           31.0f, 31.5f, 32.0f, 33.0f, 1e30f, INFINITY, -INFINITY};
+  for (int i = 0; i < 20000; ++i) xs.push_back(u(rng));
+  for (int n : {1, 7, 32, 96}) {
+    for (float x : xs) {
+      const float q = std::floor(x);
+      const int want = q < 0 ? 0 : (q >= static_cast<float>(n) ? n - 1 : static_cast<int>(q));
+      ASSERT_EQ(hfc::SignGrid::cellCoord(x, n), want) << "x = " << x << ", n = " << n;
+    }
+    EXPECT_EQ(hfc::SignGrid::cellCoord(NAN, n), 0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Benchmark, SignGridModels,
