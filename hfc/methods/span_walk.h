@@ -1,9 +1,9 @@
 // The sign grid's walk (SignGrid::searchSpans with two spans) for a packet of up to 16 rays
 // at once, written without branches over the lanes so that the compiler turns one step of
 // all the rays into a few vector instructions. Same spans, bit for bit, as one searchSpans
-// call per ray; many times cheaper per ray than tracing the skip proxy when a packet's rays
-// go different ways (the secondary rays), where one scalar walk per ray would stall on every
-// step.
+// call per ray. For packets whose rays go different ways (the secondary rays) it measured
+// cheaper than tracing the skip proxy (cpu/skip_proxy.h) and than one scalar walk per ray,
+// which stalls on every step.
 #pragma once
 
 #include <cstdint>
