@@ -254,8 +254,8 @@ int rangesFromSpans(const float* spans, int ns, float t0, float step, int last, 
   int n = 0;
   const float maxK = static_cast<float>(last);
   for (int s = 0; s < ns; ++s) {
-    const float qa = std::clamp(std::floor((spans[2 * s] - t0) / step) - 2.0f, 0.0f, maxK);
-    const float qb = std::clamp(std::ceil((spans[2 * s + 1] - t0) / step) + 2.0f, 0.0f, maxK);
+    const float qa = std::clamp(std::floor((spans[2 * s] - t0) / step) - 1.0f, 0.0f, maxK);
+    const float qb = std::clamp(std::ceil((spans[2 * s + 1] - t0) / step) + 1.0f, 0.0f, maxK);
     const int ka = static_cast<int>(qa), kb = static_cast<int>(qb);
     if (n > 0 && ka <= ranges[2 * n - 1] + 1) {
       ranges[2 * n - 1] = std::max(ranges[2 * n - 1], kb);

@@ -108,8 +108,9 @@ inline int lastSampleIndex(float t0, float t1, float step, int maxSteps) {
 }
 
 // The sign-search sample indices k (t_k = min(t0 + k step, t1), k = 0..last) that a search
-// skipping `skip` cells must evaluate: every sample within the spans, plus two on each side
-// (the neighbours a bracket needs, and a margin for rounding). Ranges [first, last] in
+// skipping `skip` cells must evaluate: every sample within the spans, the samples just
+// outside each end (the neighbour a bracket needs), and one more on each side (a margin for
+// rounding). Ranges [first, last] in
 // increasing order, merged; returns the count (at most maxRanges, the last widened to fit).
 int searchRanges(const SignGrid& grid, const float o[3], const float d[3], float t0, float t1,
                  float step, int last, CellSign skip, int* ranges, int maxRanges);
