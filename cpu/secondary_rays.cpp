@@ -280,44 +280,57 @@ class BlockShader {
     }
   }
 
-  void reflectionChain(int np) {
-    std::vector<float> weight(np, 1.0f);
-    std::vector<Vec3> acc(np, Vec3{0, 0, 0});
-    std::vector<Vec3> from = p_, fromD = d_, fromNf = nf_;
-    std::vector<int> active(np);
-    for (int i = 0; i < np; ++i) active[i] = i;
-    for (int level = 1; !active.empty(); ++level) {
-      rays_.clear();
-      for (int i : active) {
-        const Vec3 r = normalize(reflectDir(fromD[i], fromNf[i]));
-        rays_.add(addv(from[i], scale(fromNf[i], eps_)), r, 0.0f, INFINITY, i);
-      }
-      intersectSet(rays_);
-      std::vector<Vec3> local;
-      localAtHits(rays_, local);
-      std::vector<int> next;
-      const bool more = level < s_.reflectionDepth && m_.reflectivity > 0.0f;
-      for (int r = 0; r < rays_.size(); ++r) {
-        const int i = rays_.owner[r];
-        if (!rays_.hit[r]) {
-          acc[i] = addv(acc[i], scale(environment(rays_.d[r]), weight[i]));
-          continue;
-        }
-        if (!more) {
-          acc[i] = addv(acc[i], scale(local[r], weight[i]));
-          continue;
-        }
-        acc[i] = addv(acc[i], scale(local[r], weight[i] * (1.0f - m_.reflectivity)));
-        weight[i] *= m_.reflectivity;
+  // A chain of bounces (docs/secondary_rays.md): per pixel the point, incoming direction and
+  // facing normal the next bounce starts from, the weight still to give and the colour so far.
+  struct Chain {
+    std::vector<Vec3> from, fromD, fromNf, acc;
+    std::vector<float> weight;
+    std::vector<int> active;
+  };
+  Chain startChain(int np) const {
+    Chain c{p_, d_, nf_, std::vector<Vec3>(np, Vec3{0, 0, 0}), std::vector<float>(np, 1.0f), {}};
+    for (int i = 0; i < np; ++i) c.active.push_back(i);
+    return c;
+  }
+
+  // One level of a chain, after its rays (rays_, owner = pixel) are built: a miss adds
+  // w * environment; a hit adds w * local on the last level, else w (1 - rho) local, and the
+  // chain goes on from the hit with w *= rho.
+  void chainLevel(Chain& c, float rho, bool more) {
+    intersectSet(rays_);
+    std::vector<Vec3> local;
+    localAtHits(rays_, local);
+    std::vector<int> next;
+    for (int r = 0; r < rays_.size(); ++r) {
+      const int i = rays_.owner[r];
+      if (!rays_.hit[r]) {
+        c.acc[i] = addv(c.acc[i], scale(environment(rays_.d[r]), c.weight[i]));
+      } else if (!more) {
+        c.acc[i] = addv(c.acc[i], scale(local[r], c.weight[i]));
+      } else {
+        c.acc[i] = addv(c.acc[i], scale(local[r], c.weight[i] * (1.0f - rho)));
+        c.weight[i] *= rho;
         const Vec3 nq = rays_.n[r];
-        from[i] = addv(rays_.o[r], scale(rays_.d[r], rays_.t[r]));
-        fromD[i] = rays_.d[r];
-        fromNf[i] = dot(nq, rays_.d[r]) < 0 ? nq : scale(nq, -1.0f);
+        c.from[i] = addv(rays_.o[r], scale(rays_.d[r], rays_.t[r]));
+        c.fromD[i] = rays_.d[r];
+        c.fromNf[i] = dot(nq, rays_.d[r]) < 0 ? nq : scale(nq, -1.0f);
         next.push_back(i);
       }
-      active.swap(next);
     }
-    for (int i = 0; i < np; ++i) reflected_[i] = acc[i];
+    c.active.swap(next);
+  }
+
+  void reflectionChain(int np) {
+    Chain c = startChain(np);
+    for (int level = 1; !c.active.empty(); ++level) {
+      rays_.clear();
+      for (int i : c.active) {
+        const Vec3 r = normalize(reflectDir(c.fromD[i], c.fromNf[i]));
+        rays_.add(addv(c.from[i], scale(c.fromNf[i], eps_)), r, 0.0f, INFINITY, i);
+      }
+      chainLevel(c, m_.reflectivity, level < s_.reflectionDepth && m_.reflectivity > 0.0f);
+    }
+    for (int i = 0; i < np; ++i) reflected_[i] = c.acc[i];
   }
 
   // The exit brackets of rays inside the solid (fast approx), 16 rays per kernel call with the
@@ -367,53 +380,29 @@ class BlockShader {
   // colour ends the chain when the depth is spent and otherwise takes (1 - transparency) of
   // the remaining weight while the chain enters again at q with the rest.
   void refraction(int np) {
-    std::vector<float> weight(np, 1.0f);
-    std::vector<Vec3> acc(np, Vec3{0, 0, 0});
-    std::vector<Vec3> from = p_, fromD = d_, fromNf = nf_;
-    std::vector<int> active(np);
-    for (int i = 0; i < np; ++i) active[i] = i;
-    const float tau = m_.transparency;
-    for (int level = 1; !active.empty(); ++level) {
-      passThrough(active, from, fromD, fromNf, weight, acc);
-      intersectSet(rays_);
-      std::vector<Vec3> local;
-      localAtHits(rays_, local);
-      const bool more = level < s_.refractionDepth;
-      std::vector<int> next;
-      for (int r = 0; r < rays_.size(); ++r) {
-        const int i = rays_.owner[r];
-        if (!rays_.hit[r]) {
-          acc[i] = addv(acc[i], scale(environment(rays_.d[r]), weight[i]));
-        } else if (!more) {
-          acc[i] = addv(acc[i], scale(local[r], weight[i]));
-        } else {
-          acc[i] = addv(acc[i], scale(local[r], weight[i] * (1.0f - tau)));
-          weight[i] *= tau;
-          const Vec3 nq = rays_.n[r];
-          from[i] = addv(rays_.o[r], scale(rays_.d[r], rays_.t[r]));
-          fromD[i] = rays_.d[r];
-          fromNf[i] = dot(nq, rays_.d[r]) < 0 ? nq : scale(nq, -1.0f);
-          next.push_back(i);
-        }
-      }
-      active.swap(next);
+    Chain c = startChain(np);
+    for (int level = 1; !c.active.empty(); ++level) {
+      passThrough(c);
+      chainLevel(c, m_.transparency, level < s_.refractionDepth);
     }
-    for (int i = 0; i < np; ++i) refracted_[i] = acc[i];
+    for (int i = 0; i < np; ++i) refracted_[i] = c.acc[i];
   }
 
-  // One pass through the solid for each active path i (entering at from[i] along fromD[i],
-  // facing normal fromNf[i]): paths that end inside it (no exit in the box, total internal
-  // reflection) add their environment colour to acc; the rays that leave go to rays_.
-  void passThrough(const std::vector<int>& active, const std::vector<Vec3>& from,
-                   const std::vector<Vec3>& fromD, const std::vector<Vec3>& fromNf,
-                   const std::vector<float>& weight, std::vector<Vec3>& acc) {
+  // One pass through the solid for each active path i of the chain (entering at from[i]
+  // along fromD[i], facing normal fromNf[i]): paths that end inside it (no exit in the box,
+  // total internal reflection) add their environment colour to acc; the rays that leave go
+  // to rays_.
+  void passThrough(Chain& c) {
     rays_.clear();
-    auto end = [&](int i, Vec3 dir) { acc[i] = addv(acc[i], scale(environment(dir), weight[i])); };
+    const std::vector<Vec3>&from = c.from, &fromD = c.fromD, &fromNf = c.fromNf;
+    auto end = [&](int i, Vec3 dir) {
+      c.acc[i] = addv(c.acc[i], scale(environment(dir), c.weight[i]));
+    };
     // the entering rays, clipped to the box
     std::vector<int> who;
     std::vector<Vec3> inO, inD;
     std::vector<float> inA, inB;
-    for (int i : active) {
+    for (int i : c.active) {
       const Vec3 t1 = refractDir(fromD[i], fromNf[i], 1.0f / m_.ior);
       if (dot(t1, t1) == 0.0f) {  // only when ior < 1
         end(i, reflectDir(fromD[i], fromNf[i]));

@@ -69,6 +69,19 @@ def render(frep, model, backend, method, frames, size, out, scene=None, referenc
     return rc, (float(m.group(1)) if m else None), (used.group(1) if used else None), text
 
 
+def timed(frep, model, backend, method, frames, size, out, devices, scene=None):
+    """One timed render: (median ms, method used, None), or (None, None, why) when it failed.
+    The device line it printed goes to devices[backend]."""
+    rc, ms, used, text = render(frep, model, backend, method, frames, size, out, scene=scene)
+    dev = re.search(r"device=(.*)$", text, re.M)
+    if dev:
+        devices[backend] = dev.group(1)
+    if rc != 0 or ms is None:
+        why = text.strip().splitlines()[-1] if text.strip() else "rc %d" % rc
+        return None, None, why[:80]
+    return ms, used, None
+
+
 def compare(frep, a, b):
     rc, text = run([frep, "compare", a, b])
     mask = re.search(r"mask\s+\d+ disagree \(([0-9.]+)%", text)
@@ -120,13 +133,9 @@ def main():
         for backend in backends:
             for method in methods:
                 out = os.path.join(work, "%s_%s_%s.exr" % (model, backend, method))
-                rc, ms, used, text = render(frep, model, backend, method, a.frames, a.size, out)
-                dev = re.search(r"device=(.*)$", text, re.M)
-                if dev:
-                    devices[backend] = dev.group(1)
-                if rc != 0 or ms is None:
-                    why = text.strip().splitlines()[-1] if text.strip() else "rc %d" % rc
-                    print("| %s | %s | %s | n/a | | | | | %s |" % (model, backend, method, why[:80]))
+                ms, used, why = timed(frep, model, backend, method, a.frames, a.size, out, devices)
+                if why:
+                    print("| %s | %s | %s | n/a | | | | | %s |" % (model, backend, method, why))
                     continue
                 if esize != a.size:
                     out = os.path.join(work, "%s_%s_%s_%d.exr" % (model, backend, method, esize))
@@ -152,14 +161,10 @@ def main():
             for backend in backends:
                 for method in smethods:
                     out = os.path.join(work, "%s_%s_%s_secondary.exr" % (model, backend, method))
-                    rc, ms, used, text = render(frep, model, backend, method, a.frames, a.size,
-                                                out, scene=scene)
-                    dev = re.search(r"device=(.*)$", text, re.M)
-                    if dev:
-                        devices[backend] = dev.group(1)
-                    if rc != 0 or ms is None:
-                        why = text.strip().splitlines()[-1] if text.strip() else "rc %d" % rc
-                        print("| %s | %s | %s | n/a | | | %s |" % (model, backend, method, why[:80]))
+                    ms, used, why = timed(frep, model, backend, method, a.frames, a.size, out,
+                                          devices, scene=scene)
+                    if why:
+                        print("| %s | %s | %s | n/a | | | %s |" % (model, backend, method, why))
                         continue
                     print("| %s | %s | %s | %s | %.1f | %.1f | %s |"
                           % (model, backend, method, used, ms, 1000.0 / ms,

@@ -10,6 +10,7 @@
 #include "cpu/cpu_renderer.h"
 #include "frep/scene/camera.h"
 #include "frep/scene/environment.h"
+#include "frep/scene/scene_file.h"
 #include "frep/scene/shading.h"
 #include "gpu/gpu_renderer.h"
 #include "hfc/compile.h"
@@ -134,9 +135,7 @@ TEST_P(RefractionChain, CpuMatchesTheClosedForm) {
 INSTANTIATE_TEST_SUITE_P(Methods, RefractionChain,
                          testing::Values(Method::Approx, Method::Analytic, Method::Interval),
                          [](const testing::TestParamInfo<Method>& i) {
-                           return std::string(i.param == Method::Approx     ? "approx"
-                                              : i.param == Method::Analytic ? "analytic"
-                                                                            : "interval");
+                           return std::string(methodName(i.param));
                          });
 
 }  // namespace
