@@ -7,17 +7,16 @@ void MethodKernel::intersect(RayBatch& rays) {
   float px[kMaxLanes], py[kMaxLanes], pz[kMaxLanes], dx[kMaxLanes], dy[kMaxLanes], dz[kMaxLanes];
   float nx[kMaxLanes], ny[kMaxLanes], nz[kMaxLanes];
   int idx[kMaxLanes], m = 0;
+  search_.findMany(rays.n, rays.ox, rays.oy, rays.oz, rays.dx, rays.dy, rays.dz, rays.t0,
+                   rays.t1, false, rays.hit, rays.t, rays.steps);
   for (int i = 0; i < rays.n; ++i) {
-    const Vec3 o{rays.ox[i], rays.oy[i], rays.oz[i]}, d{rays.dx[i], rays.dy[i], rays.dz[i]};
-    SearchHit h = search_.find(o, d, rays.t0[i], rays.t1[i], false, false);
-    rays.hit[i] = h.hit;
-    rays.t[i] = h.t;
-    rays.steps[i] = h.steps;
     rays.nx[i] = rays.ny[i] = rays.nz[i] = 0.0f;
-    stats_.searchSteps += h.steps;
-    if (!h.hit || rays.anyHit) continue;
-    px[m] = o[0] + h.t * d[0], py[m] = o[1] + h.t * d[1], pz[m] = o[2] + h.t * d[2];
-    dx[m] = d[0], dy[m] = d[1], dz[m] = d[2];
+    stats_.searchSteps += rays.steps[i];
+    if (!rays.hit[i] || rays.anyHit) continue;
+    const float t = rays.t[i];
+    px[m] = rays.ox[i] + t * rays.dx[i], py[m] = rays.oy[i] + t * rays.dy[i],
+    pz[m] = rays.oz[i] + t * rays.dz[i];
+    dx[m] = rays.dx[i], dy[m] = rays.dy[i], dz[m] = rays.dz[i];
     idx[m++] = i;
   }
   if (m == 0) return;

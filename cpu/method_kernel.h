@@ -1,6 +1,6 @@
-// The analytic and interval methods as an Embree surface kernel: each lane of a packet is
-// searched on its own by the thread's RaySearch (no deferral), then the hit lanes' normals
-// are computed in one call. Steps layer: candidate roots (analytic) or interval pops.
+// The analytic and interval methods as an Embree surface kernel: a packet's lanes go to the
+// thread's RaySearch::findMany (the fast analytic search takes them all at once, the others
+// one by one; no deferral), then the hit lanes' normals are computed in one call. Steps layer: candidate roots (analytic) or interval pops.
 #pragma once
 
 #include "cpu/ray_batch.h"

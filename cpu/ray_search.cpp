@@ -79,6 +79,9 @@ void RaySearch::prepare(SearchMethod method, bool reference, const MethodParams&
   reference_ = reference;
   mp_ = mp;
   model_ = model;
+  packet_.reset();
+  if (method == SearchMethod::Analytic && !reference && model)
+    packet_ = std::make_unique<hfc::AnalyticPacket>(*model);
   params_.assign(std::max(aDim_, 1), 0.0);
   for (size_t i = 0; i < params_.size() && i < params.size(); ++i) params_[i] = params[i];
   std::vector<float> pf(params_.begin(), params_.end());
@@ -125,6 +128,27 @@ SearchHit RaySearch::find(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, boo
   }
   if (h.hit && withNormal) h.n = normalAt(addv(o, scale(d, h.t)), d);
   return h;
+}
+
+void RaySearch::findMany(int n, const float* ox, const float* oy, const float* oz,
+                         const float* dx, const float* dy, const float* dz, const float* t0,
+                         const float* t1, bool seekExit, bool* hit, float* t, int* steps) {
+  if (!packet_) {
+    for (int i = 0; i < n; ++i) {
+      const SearchHit h = find({ox[i], oy[i], oz[i]}, {dx[i], dy[i], dz[i]}, t0[i], t1[i],
+                               seekExit, false);
+      hit[i] = h.hit, t[i] = h.t, steps[i] = h.steps;
+    }
+    return;
+  }
+  constexpr int kLanes = hfc::AnalyticPacket::kLanes;
+  for (int b = 0; b < n; b += kLanes) {
+    const hfc::AnalyticPacket::Rays rays{std::min(kLanes, n - b), ox + b, oy + b, oz + b,
+                                         dx + b, dy + b, dz + b, t0 + b, t1 + b};
+    packet_->intersect(rays, seekExit, hit + b, t + b, steps + b);
+    for (int j = 0; j < rays.n; ++j)
+      if (!hit[b + j]) t[b + j] = INFINITY;
+  }
 }
 
 SearchHit RaySearch::findApproxFloat(Vec3 o, Vec3 d, float t0, float t1, bool seekExit) {

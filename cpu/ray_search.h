@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "frep/scene/scene.h"
@@ -14,6 +15,7 @@
 #include "hfc/eval/evaluators.h"
 #include "hfc/ir/ir.h"
 #include "hfc/methods/analytic.h"
+#include "hfc/methods/analytic_packet.h"
 
 namespace frep::cpu {
 
@@ -42,6 +44,12 @@ class RaySearch {
   // The first t in [t0, t1] where o + t d enters the solid (seekExit false) or leaves it.
   // withNormal: also the outward normal at the hit.
   SearchHit find(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, bool withNormal = true);
+  // find() without normals for n rays in structure-of-arrays form: hit[i], t[i] (INFINITY
+  // on a miss) and steps[i]. The fast analytic search takes 16 rays per AnalyticPacket call
+  // (the same hits); the other methods search ray by ray.
+  void findMany(int n, const float* ox, const float* oy, const float* oz, const float* dx,
+                const float* dy, const float* dz, const float* t0, const float* t1,
+                bool seekExit, bool* hit, float* t, int* steps);
   // Outward unit normals at n points (gradient or central differences, per MethodParams);
   // a degenerate gradient gives -d.
   void normals(int n, const float* px, const float* py, const float* pz, const float* dx,
@@ -76,6 +84,7 @@ class RaySearch {
   MethodParams mp_;
   std::vector<double> params_;
   const hfc::AnalyticModel* model_ = nullptr;
+  std::unique_ptr<hfc::AnalyticPacket> packet_;  // fast analytic: model_'s packet routine
   hfc::BatchEvaluator batch_;
   hfc::PointEvaluator point_;
   hfc::GradientEvaluator grad_;

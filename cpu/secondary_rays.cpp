@@ -21,6 +21,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -417,7 +418,7 @@ class BlockShader {
       who.push_back(i), inO.push_back(o), inD.push_back(t1), inA.push_back(ta), inB.push_back(tb);
     }
     // the exits: fast approx finds the brackets 16 rays per call and refines them together
-    // (batched Newton); the other methods search each ray
+    // (batched Newton); the other methods go to RaySearch::findMany
     std::vector<int> exitOwner;
     std::vector<Vec3> exitO, exitD;
     const bool batchExit = w_.search->method() == SearchMethod::Approx &&
@@ -441,14 +442,23 @@ class BlockShader {
                               efb.data(), true, te.data());
       for (int e = 0; e < ne; ++e) exitO[e] = addv(exitO[e], scale(exitD[e], te[e]));
     } else {
-      for (size_t r = 0; r < who.size(); ++r) {
-        const SearchHit ex = w_.search->find(inO[r], inD[r], inA[r], inB[r], true, false);
-        if (!ex.hit) {
+      const int nw = static_cast<int>(who.size());
+      std::vector<float> ox(nw), oy(nw), oz(nw), dx(nw), dy(nw), dz(nw), te(nw);
+      std::vector<int> steps(nw);
+      std::unique_ptr<bool[]> hit(new bool[std::max(nw, 1)]);
+      for (int r = 0; r < nw; ++r) {
+        ox[r] = inO[r][0], oy[r] = inO[r][1], oz[r] = inO[r][2];
+        dx[r] = inD[r][0], dy[r] = inD[r][1], dz[r] = inD[r][2];
+      }
+      w_.search->findMany(nw, ox.data(), oy.data(), oz.data(), dx.data(), dy.data(), dz.data(),
+                          inA.data(), inB.data(), true, hit.get(), te.data(), steps.data());
+      for (int r = 0; r < nw; ++r) {
+        if (!hit[r]) {
           end(who[r], inD[r]);
           continue;
         }
         exitOwner.push_back(who[r]);
-        exitO.push_back(addv(inO[r], scale(inD[r], ex.t))), exitD.push_back(inD[r]);
+        exitO.push_back(addv(inO[r], scale(inD[r], te[r]))), exitD.push_back(inD[r]);
       }
     }
     // the exit normals, and the rays that leave

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 
+#include "hfc/methods/simd_variant.h"
 #include "hfc/methods/span_walk_step.h"
 
 namespace hfc {
@@ -17,29 +17,13 @@ void walkLanesGeneric(const WalkGrid& g, WalkLanes& lanes, int rounds) {
 }
 }  // namespace span_walk
 
-namespace {
-// The variant for this processor; FREP_WALK_ISA=avx512|avx2|generic asks for one (tests),
-// honoured where the processor has it.
-struct Variant {
-  SpanWalker::WalkFn fn;
-  const char* name;
-};
-Variant chooseVariant() {
-  const char* want = std::getenv("FREP_WALK_ISA");
-  auto asked = [&](const char* isa) { return !want || std::strcmp(want, isa) == 0; };
-  const bool has512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-                      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
-  const bool has2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  if (has512 && asked("avx512")) return {span_walk::walkLanesAvx512, "avx512"};
-  if (has2 && (asked("avx2") || (want && std::strcmp(want, "avx512") == 0)))
-    return {span_walk::walkLanesAvx2, "avx2"};
-  return {span_walk::walkLanesGeneric, "generic"};
-}
-}  // namespace
-
 SpanWalker::SpanWalker(const SignGrid& grid, CellSign skip) : grid_(grid), skip_(skip) {
-  const Variant v = chooseVariant();
-  walk_ = v.fn, isa_ = v.name;
+  // FREP_WALK_ISA=avx512|avx2|generic asks for a variant (tests)
+  const SimdLevel level = chooseSimdLevel("FREP_WALK_ISA");
+  walk_ = level == SimdLevel::Avx512 ? span_walk::walkLanesAvx512
+          : level == SimdLevel::Avx2 ? span_walk::walkLanesAvx2
+                                     : span_walk::walkLanesGeneric;
+  isa_ = simdLevelName(level);
   if (grid.empty() || skip == CellSign::Unknown) return;
   const int* n = grid.dims();
   const size_t cells = static_cast<size_t>(n[0]) * n[1] * n[2];

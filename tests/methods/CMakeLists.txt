@@ -5,7 +5,7 @@ target_link_libraries(methods_tests PRIVATE hfc_methods GTest::gtest_main)
 gtest_discover_tests(methods_tests PROPERTIES LABELS unit)
 
 if(TARGET hfc_lower AND TARGET hfc_eval)
-  add_executable(methods_model_tests analytic_models_test.cpp)
+  add_executable(methods_model_tests analytic_models_test.cpp analytic_packet_test.cpp)
   target_link_libraries(methods_model_tests PRIVATE hfc_methods hfc_lower hfc_eval GTest::gtest_main)
   target_compile_definitions(methods_model_tests PRIVATE FREP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
   gtest_discover_tests(methods_model_tests PROPERTIES LABELS unit)

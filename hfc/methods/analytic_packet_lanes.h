@@ -1,0 +1,255 @@
+// AnalyticPacket's inner loops (analytic_packet.h): analyticIntersect<float> for 16 rays at
+// once, each loop running over the lanes so that the compiler turns it into vector
+// instructions, each expression the one the scalar routine (analytic.cpp, solvers.h)
+// evaluates, in the same order. Included by one file per instruction set
+// (analytic_packet_avx512.cpp, ...), each built without floating-point contraction, so every
+// variant gives the scalar routine's hits bit for bit. No standard-library templates here:
+// a template instantiated under different instruction-set flags would break the one
+// definition rule.
+#pragma once
+
+#include <cmath>
+
+namespace hfc::analytic_packet {
+
+constexpr int kLanes = 16;
+constexpr int kMaxLeaves = 64;  // kAnalyticStackLeaves: larger trees take the scalar routine
+constexpr int kMaxStack = 64;   // the CSG stack depth recogniseAnalytic allows
+
+// One non-zero monomial c x^ex y^ey z^ez of a leaf (c rounded to float, as the scalar does).
+struct Term {
+  float c;
+  int ex, ey, ez;
+};
+
+// The AnalyticModel flattened into plain arrays.
+struct Model {
+  int leaves = 0, maxDegree = 0, postfixLen = 0;
+  const int* degree;     // per leaf
+  const int* termBegin;  // leaf i's terms: terms[termBegin[i] .. termBegin[i + 1])
+  const Term* terms;
+  const int* op;      // postfix, CsgOp values
+  const int* leafOf;  // postfix: the leaf of a Leaf node
+  // Leaves of degree 3 and 4 are solved lane by lane by solve::solvePolynomial<float>, built
+  // in the generic file (analytic_packet.cpp).
+  int (*solveScalar)(const float* q, int deg, float* roots);
+};
+
+struct Lanes {
+  float ox[kLanes], oy[kLanes], oz[kLanes], dx[kLanes], dy[kLanes], dz[kLanes];
+  float t0[kLanes], t1[kLanes];
+  int hit[kLanes], roots[kLanes];
+  float t[kLanes];
+};
+
+static inline float maxf(float a, float b) { return a < b ? b : a; }  // std::max
+static inline float minf(float a, float b) { return b < a ? b : a; }  // std::min
+
+// The restricted leaves q[i][k] (coefficient of s^k, s = t - t0) of every lane.
+struct Restricted {
+  float q[kMaxLeaves][5][kLanes];
+};
+
+// restrictSparse for every leaf, from the powers of (o0 + s d) per axis.
+static inline void restrictLeaves(const Model& m, const Lanes& L, Restricted& R) {
+  float o0[3][kLanes], d[3][kLanes];
+  for (int j = 0; j < kLanes; ++j) {
+    o0[0][j] = L.ox[j] + L.t0[j] * L.dx[j];
+    o0[1][j] = L.oy[j] + L.t0[j] * L.dy[j];
+    o0[2][j] = L.oz[j] + L.t0[j] * L.dz[j];
+    d[0][j] = L.dx[j], d[1][j] = L.dy[j], d[2][j] = L.dz[j];
+  }
+  float pw[3][5][5][kLanes];
+  for (int ax = 0; ax < 3; ++ax)
+    for (int e = 0; e < 5; ++e)
+      for (int k = 0; k < 5; ++k)
+        for (int j = 0; j < kLanes; ++j) pw[ax][e][k][j] = 0.0f;
+  for (int ax = 0; ax < 3; ++ax) {
+    for (int j = 0; j < kLanes; ++j) pw[ax][0][0][j] = 1.0f;
+    for (int e = 1; e <= m.maxDegree; ++e)
+      for (int k = 0; k <= e; ++k)
+        for (int j = 0; j < kLanes; ++j)
+          pw[ax][e][k][j] = o0[ax][j] * pw[ax][e - 1][k][j] +
+                            (k > 0 ? d[ax][j] * pw[ax][e - 1][k - 1][j] : 0.0f);
+  }
+  for (int i = 0; i < m.leaves; ++i) {
+    float(*q)[kLanes] = R.q[i];
+    for (int k = 0; k < 5; ++k)
+      for (int j = 0; j < kLanes; ++j) q[k][j] = 0.0f;
+    for (int ti = m.termBegin[i]; ti < m.termBegin[i + 1]; ++ti) {
+      const Term term = m.terms[ti];
+      float xy[5][kLanes];
+      for (int ab = 0; ab < 5; ++ab)
+        for (int j = 0; j < kLanes; ++j) xy[ab][j] = 0.0f;
+      for (int a = 0; a <= term.ex; ++a)
+        for (int b = 0; b <= term.ey; ++b)
+          for (int j = 0; j < kLanes; ++j) xy[a + b][j] += pw[0][term.ex][a][j] * pw[1][term.ey][b][j];
+      for (int ab = 0; ab <= term.ex + term.ey; ++ab)
+        for (int cz = 0; cz <= term.ez; ++cz)
+          for (int j = 0; j < kLanes; ++j) q[ab + cz][j] += term.c * xy[ab][j] * pw[2][term.ez][cz][j];
+    }
+  }
+}
+
+// solvePolynomial<float> for a leaf of degree <= 2 (its degree lowered per lane where the
+// leading coefficients are negligible): the roots in (0, span) into r0/r1 (INFINITY where
+// there is none), their number added to count. Each loop body is straight-line code over
+// the lanes, so that each becomes vector instructions.
+static inline void solveLowDegree(const float (*q)[kLanes], int deg, const float* span, float* r0,
+                                  float* r1, int* count) {
+  float a0[kLanes], a1[kLanes], a2[kLanes], x[2][kLanes];
+  int n[kLanes], linear[kLanes];
+  for (int j = 0; j < kLanes; ++j) {
+    a0[j] = q[0][j], a1[j] = deg >= 1 ? q[1][j] : 0.0f, a2[j] = deg >= 2 ? q[2][j] : 0.0f;
+    float scaleMax = 0.0f;
+    scaleMax = maxf(scaleMax, std::fabs(a0[j]));
+    if (deg >= 1) scaleMax = maxf(scaleMax, std::fabs(a1[j]));
+    if (deg >= 2) scaleMax = maxf(scaleMax, std::fabs(a2[j]));
+    int e = deg;
+    e = e == 2 && std::fabs(a2[j]) <= 1e-6f * scaleMax ? 1 : e;
+    e = e == 1 && std::fabs(a1[j]) <= 1e-6f * scaleMax ? 0 : e;
+    e = scaleMax == 0.0f ? 0 : e;
+    // quadratic (a2 != 0 where e == 2), as solve::quadratic
+    const float disc = a1[j] * a1[j] - 4.0f * a2[j] * a0[j];
+    const float sq = std::sqrt(disc < 0.0f ? 0.0f : disc);
+    const float qq = -0.5f * (a1[j] + (a1[j] >= 0.0f ? sq : -sq));
+    const int nq = disc < 0.0f ? 0 : (qq == 0.0f ? 1 : 2);
+    x[0][j] = qq == 0.0f ? 0.0f : qq / a2[j];
+    x[1][j] = a0[j] / qq;
+    n[j] = e == 1 ? 1 : (e == 2 ? nq : 0);
+    linear[j] = e == 1 ? 1 : 0;
+  }
+  // solve::polish, two steps, on each root of the quadratic
+  for (int r = 0; r < 2; ++r) {
+    int live[kLanes];
+    for (int j = 0; j < kLanes; ++j) live[j] = 1;
+    for (int s = 0; s < 2; ++s)
+      for (int j = 0; j < kLanes; ++j) {
+        const float t = x[r][j];
+        float v = a2[j], dv = 0.0f;
+        dv = dv * t + v;
+        v = v * t + a1[j];
+        dv = dv * t + v;
+        v = v * t + a0[j];
+        const float nt = t - v / dv;
+        const float hn = (a2[j] * nt + a1[j]) * nt + a0[j];
+        const int step = live[j] & (dv != 0.0f ? 1 : 0) & (std::fabs(nt) < INFINITY ? 1 : 0) &
+                         (std::fabs(hn) <= std::fabs(v) ? 1 : 0);
+        x[r][j] = step ? nt : t;
+        live[j] = step;
+      }
+  }
+  for (int j = 0; j < kLanes; ++j) {
+    // linear: one root, not polished
+    const float first = linear[j] ? -a0[j] / a1[j] : x[0][j];
+    const int keep0 = (n[j] >= 1 ? 1 : 0) & (first > 0.0f ? 1 : 0) & (first < span[j] ? 1 : 0);
+    const int keep1 = (n[j] >= 2 ? 1 : 0) & (x[1][j] > 0.0f ? 1 : 0) & (x[1][j] < span[j] ? 1 : 0);
+    r0[j] = keep0 ? first : INFINITY;
+    r1[j] = keep1 ? x[1][j] : INFINITY;
+    count[j] += keep0 + keep1;
+  }
+}
+
+// The whole CSG function at s[j] for every lane, >= 0 inside: inside[j] = 1.
+static inline void insideAt(const Model& m, const Restricted& R, const float* s, int* inside) {
+  float stack[kMaxStack][kLanes];
+  int sp = 0;
+  for (int p = 0; p < m.postfixLen; ++p) {
+    switch (m.op[p]) {
+      case 0: {  // Leaf: Horner at its declared degree
+        const int i = m.leafOf[p], deg = m.degree[i];
+        const float(*q)[kLanes] = R.q[i];
+        float v[kLanes];
+        for (int j = 0; j < kLanes; ++j) v[j] = q[deg][j];
+        for (int k = deg - 1; k >= 0; --k)
+          for (int j = 0; j < kLanes; ++j) v[j] = v[j] * s[j] + q[k][j];
+        for (int j = 0; j < kLanes; ++j) stack[sp][j] = v[j];
+        ++sp;
+        break;
+      }
+      case 4:  // Neg
+        for (int j = 0; j < kLanes; ++j) stack[sp - 1][j] = -stack[sp - 1][j];
+        break;
+      case 1:  // Or: std::max
+        --sp;
+        for (int j = 0; j < kLanes; ++j) stack[sp - 1][j] = maxf(stack[sp - 1][j], stack[sp][j]);
+        break;
+      case 2:  // And: std::min
+        --sp;
+        for (int j = 0; j < kLanes; ++j) stack[sp - 1][j] = minf(stack[sp - 1][j], stack[sp][j]);
+        break;
+      case 3:  // Sub: std::min(a, -b)
+        --sp;
+        for (int j = 0; j < kLanes; ++j) stack[sp - 1][j] = minf(stack[sp - 1][j], -stack[sp][j]);
+        break;
+    }
+  }
+  for (int j = 0; j < kLanes; ++j) inside[j] = stack[0][j] >= 0.0f ? 1 : 0;
+}
+
+// analyticIntersect<float> for every lane: the leaves' roots in (0, span), then the segments
+// between consecutive distinct roots in order, the first whose midpoint has the sought side
+// giving the hit at its start.
+static inline void intersectLanes(const Model& m, Lanes& io, bool seekExit) {
+  Lanes L = io;
+  Restricted R;
+  restrictLeaves(m, L, R);
+  float span[kLanes];
+  for (int j = 0; j < kLanes; ++j) span[j] = L.t1[j] - L.t0[j], L.roots[j] = 0;
+  float roots[4 * kMaxLeaves][kLanes];
+  int slots = 0;
+  for (int i = 0; i < m.leaves; ++i) {
+    const int deg = m.degree[i];
+    if (deg <= 0) continue;
+    if (deg <= 2) {
+      solveLowDegree(R.q[i], deg, span, roots[slots], roots[slots + 1], L.roots);
+      slots += 2;
+      continue;
+    }
+    for (int j = 0; j < kLanes; ++j) {
+      float qj[5] = {0, 0, 0, 0, 0}, r[4];
+      for (int k = 0; k <= deg; ++k) qj[k] = R.q[i][k][j];
+      const int n = m.solveScalar(qj, deg, r);
+      for (int k = 0; k < deg; ++k) {
+        const bool keep = k < n && r[k] > 0.0f && r[k] < span[j];
+        roots[slots + k][j] = keep ? r[k] : INFINITY;
+        L.roots[j] += keep ? 1 : 0;
+      }
+    }
+    slots += deg;
+  }
+  float segStart[kLanes], segEnd[kLanes], mid[kLanes];
+  int done[kLanes], inside[kLanes];
+  for (int j = 0; j < kLanes; ++j) segStart[j] = 0.0f, done[j] = 0, L.hit[j] = 0, L.t[j] = 0.0f;
+  const int want = seekExit ? 0 : 1;
+  for (int round = 0; round <= slots; ++round) {
+    for (int j = 0; j < kLanes; ++j) segEnd[j] = span[j];
+    for (int r = 0; r < slots; ++r)
+      for (int j = 0; j < kLanes; ++j) {
+        const float v = roots[r][j];
+        const int take = (v > segStart[j] ? 1 : 0) & (v < segEnd[j] ? 1 : 0);
+        segEnd[j] = take ? v : segEnd[j];
+      }
+    for (int j = 0; j < kLanes; ++j) mid[j] = 0.5f * (segStart[j] + segEnd[j]);
+    insideAt(m, R, mid, inside);
+    int open = 0;
+    for (int j = 0; j < kLanes; ++j) {
+      const int found = (done[j] ^ 1) & (inside[j] == want ? 1 : 0);
+      L.hit[j] |= found;
+      L.t[j] = found ? L.t0[j] + segStart[j] : L.t[j];
+      const int last = segEnd[j] == span[j] ? 1 : 0;
+      done[j] |= found | last;
+      segStart[j] = segEnd[j];
+      open += done[j] ^ 1;
+    }
+    if (open == 0) break;
+  }
+  io = L;
+}
+
+// The variants (analytic_packet_avx512.cpp, analytic_packet_avx2.cpp, analytic_packet.cpp).
+void intersectAvx512(const Model& m, Lanes& lanes, bool seekExit);
+void intersectAvx2(const Model& m, Lanes& lanes, bool seekExit);
+void intersectGeneric(const Model& m, Lanes& lanes, bool seekExit);
+
+}  // namespace hfc::analytic_packet
