@@ -13,6 +13,11 @@
 namespace hfc::analytic_packet {
 
 constexpr int kLanes = 16;
+
+// A loop over the 16 lanes, kept a loop (not unrolled into 16 scalar copies before the
+// vectoriser sees it: GCC fully unrolls short loops nested in others first, and the copies
+// of a select then stay scalar).
+#define FREP_FOR_LANES(j) _Pragma("GCC unroll 1") for (int j = 0; j < kLanes; ++j)
 constexpr int kMaxLeaves = 64;  // kAnalyticStackLeaves: larger trees take the scalar routine
 constexpr int kMaxStack = 64;   // the CSG stack depth recogniseAnalytic allows
 
@@ -53,7 +58,7 @@ struct Restricted {
 // restrictSparse for every leaf, from the powers of (o0 + s d) per axis.
 static inline void restrictLeaves(const Model& m, const Lanes& L, Restricted& R) {
   float o0[3][kLanes], d[3][kLanes];
-  for (int j = 0; j < kLanes; ++j) {
+  FREP_FOR_LANES(j) {
     o0[0][j] = L.ox[j] + L.t0[j] * L.dx[j];
     o0[1][j] = L.oy[j] + L.t0[j] * L.dy[j];
     o0[2][j] = L.oz[j] + L.t0[j] * L.dz[j];
@@ -63,30 +68,30 @@ static inline void restrictLeaves(const Model& m, const Lanes& L, Restricted& R)
   for (int ax = 0; ax < 3; ++ax)
     for (int e = 0; e < 5; ++e)
       for (int k = 0; k < 5; ++k)
-        for (int j = 0; j < kLanes; ++j) pw[ax][e][k][j] = 0.0f;
+        FREP_FOR_LANES(j) pw[ax][e][k][j] = 0.0f;
   for (int ax = 0; ax < 3; ++ax) {
-    for (int j = 0; j < kLanes; ++j) pw[ax][0][0][j] = 1.0f;
+    FREP_FOR_LANES(j) pw[ax][0][0][j] = 1.0f;
     for (int e = 1; e <= m.maxDegree; ++e)
       for (int k = 0; k <= e; ++k)
-        for (int j = 0; j < kLanes; ++j)
+        FREP_FOR_LANES(j)
           pw[ax][e][k][j] = o0[ax][j] * pw[ax][e - 1][k][j] +
                             (k > 0 ? d[ax][j] * pw[ax][e - 1][k - 1][j] : 0.0f);
   }
   for (int i = 0; i < m.leaves; ++i) {
     float(*q)[kLanes] = R.q[i];
     for (int k = 0; k < 5; ++k)
-      for (int j = 0; j < kLanes; ++j) q[k][j] = 0.0f;
+      FREP_FOR_LANES(j) q[k][j] = 0.0f;
     for (int ti = m.termBegin[i]; ti < m.termBegin[i + 1]; ++ti) {
       const Term term = m.terms[ti];
       float xy[5][kLanes];
       for (int ab = 0; ab < 5; ++ab)
-        for (int j = 0; j < kLanes; ++j) xy[ab][j] = 0.0f;
+        FREP_FOR_LANES(j) xy[ab][j] = 0.0f;
       for (int a = 0; a <= term.ex; ++a)
         for (int b = 0; b <= term.ey; ++b)
-          for (int j = 0; j < kLanes; ++j) xy[a + b][j] += pw[0][term.ex][a][j] * pw[1][term.ey][b][j];
+          FREP_FOR_LANES(j) xy[a + b][j] += pw[0][term.ex][a][j] * pw[1][term.ey][b][j];
       for (int ab = 0; ab <= term.ex + term.ey; ++ab)
         for (int cz = 0; cz <= term.ez; ++cz)
-          for (int j = 0; j < kLanes; ++j) q[ab + cz][j] += term.c * xy[ab][j] * pw[2][term.ez][cz][j];
+          FREP_FOR_LANES(j) q[ab + cz][j] += term.c * xy[ab][j] * pw[2][term.ez][cz][j];
     }
   }
 }
@@ -95,11 +100,12 @@ static inline void restrictLeaves(const Model& m, const Lanes& L, Restricted& R)
 // leading coefficients are negligible): the roots in (0, span) into r0/r1 (INFINITY where
 // there is none), their number added to count. Each loop body is straight-line code over
 // the lanes, so that each becomes vector instructions.
-static inline void solveLowDegree(const float (*q)[kLanes], int deg, const float* span, float* r0,
-                                  float* r1, int* count) {
+static inline void solveLowDegree(const float (*__restrict q)[kLanes], int deg,
+                                  const float* __restrict span, float* __restrict r0,
+                                  float* __restrict r1, int* __restrict count) {
   float a0[kLanes], a1[kLanes], a2[kLanes], x[2][kLanes];
   int n[kLanes], linear[kLanes];
-  for (int j = 0; j < kLanes; ++j) {
+  FREP_FOR_LANES(j) {
     a0[j] = q[0][j], a1[j] = deg >= 1 ? q[1][j] : 0.0f, a2[j] = deg >= 2 ? q[2][j] : 0.0f;
     float scaleMax = 0.0f;
     scaleMax = maxf(scaleMax, std::fabs(a0[j]));
@@ -122,9 +128,9 @@ static inline void solveLowDegree(const float (*q)[kLanes], int deg, const float
   // solve::polish, two steps, on each root of the quadratic
   for (int r = 0; r < 2; ++r) {
     int live[kLanes];
-    for (int j = 0; j < kLanes; ++j) live[j] = 1;
+    FREP_FOR_LANES(j) live[j] = 1;
     for (int s = 0; s < 2; ++s)
-      for (int j = 0; j < kLanes; ++j) {
+      FREP_FOR_LANES(j) {
         const float t = x[r][j];
         float v = a2[j], dv = 0.0f;
         dv = dv * t + v;
@@ -139,7 +145,7 @@ static inline void solveLowDegree(const float (*q)[kLanes], int deg, const float
         live[j] = step;
       }
   }
-  for (int j = 0; j < kLanes; ++j) {
+  FREP_FOR_LANES(j) {
     // linear: one root, not polished
     const float first = linear[j] ? -a0[j] / a1[j] : x[0][j];
     const int keep0 = (n[j] >= 1 ? 1 : 0) & (first > 0.0f ? 1 : 0) & (first < span[j] ? 1 : 0);
@@ -150,8 +156,27 @@ static inline void solveLowDegree(const float (*q)[kLanes], int deg, const float
   }
 }
 
+// One CSG operation on the top of the stack, lanes copied in and out of local arrays (which
+// the compiler knows do not overlap, so the lane loop becomes vector instructions).
+template <int Op>
+static inline void combineTop(float (*stack)[kLanes], int& sp) {
+  float a[kLanes], b[kLanes], r[kLanes];
+  if (Op != 4) --sp;
+  FREP_FOR_LANES(j) a[j] = stack[sp - 1][j];
+  if (Op != 4)
+    FREP_FOR_LANES(j) b[j] = stack[sp][j];
+  FREP_FOR_LANES(j) {
+    if (Op == 1) r[j] = maxf(a[j], b[j]);   // Or: std::max
+    if (Op == 2) r[j] = minf(a[j], b[j]);   // And: std::min
+    if (Op == 3) r[j] = minf(a[j], -b[j]);  // Sub: std::min(a, -b)
+    if (Op == 4) r[j] = -a[j];              // Neg
+  }
+  FREP_FOR_LANES(j) stack[sp - 1][j] = r[j];
+}
+
 // The whole CSG function at s[j] for every lane, >= 0 inside: inside[j] = 1.
-static inline void insideAt(const Model& m, const Restricted& R, const float* s, int* inside) {
+static inline void insideAt(const Model& m, const Restricted& R, const float* __restrict s,
+                            int* __restrict inside) {
   float stack[kMaxStack][kLanes];
   int sp = 0;
   for (int p = 0; p < m.postfixLen; ++p) {
@@ -160,31 +185,20 @@ static inline void insideAt(const Model& m, const Restricted& R, const float* s,
         const int i = m.leafOf[p], deg = m.degree[i];
         const float(*q)[kLanes] = R.q[i];
         float v[kLanes];
-        for (int j = 0; j < kLanes; ++j) v[j] = q[deg][j];
+        FREP_FOR_LANES(j) v[j] = q[deg][j];
         for (int k = deg - 1; k >= 0; --k)
-          for (int j = 0; j < kLanes; ++j) v[j] = v[j] * s[j] + q[k][j];
-        for (int j = 0; j < kLanes; ++j) stack[sp][j] = v[j];
+          FREP_FOR_LANES(j) v[j] = v[j] * s[j] + q[k][j];
+        FREP_FOR_LANES(j) stack[sp][j] = v[j];
         ++sp;
         break;
       }
-      case 4:  // Neg
-        for (int j = 0; j < kLanes; ++j) stack[sp - 1][j] = -stack[sp - 1][j];
-        break;
-      case 1:  // Or: std::max
-        --sp;
-        for (int j = 0; j < kLanes; ++j) stack[sp - 1][j] = maxf(stack[sp - 1][j], stack[sp][j]);
-        break;
-      case 2:  // And: std::min
-        --sp;
-        for (int j = 0; j < kLanes; ++j) stack[sp - 1][j] = minf(stack[sp - 1][j], stack[sp][j]);
-        break;
-      case 3:  // Sub: std::min(a, -b)
-        --sp;
-        for (int j = 0; j < kLanes; ++j) stack[sp - 1][j] = minf(stack[sp - 1][j], -stack[sp][j]);
-        break;
+      case 1: combineTop<1>(stack, sp); break;
+      case 2: combineTop<2>(stack, sp); break;
+      case 3: combineTop<3>(stack, sp); break;
+      case 4: combineTop<4>(stack, sp); break;
     }
   }
-  for (int j = 0; j < kLanes; ++j) inside[j] = stack[0][j] >= 0.0f ? 1 : 0;
+  FREP_FOR_LANES(j) inside[j] = stack[0][j] >= 0.0f ? 1 : 0;
 }
 
 // analyticIntersect<float> for every lane: the leaves' roots in (0, span), then the segments
@@ -195,7 +209,7 @@ static inline void intersectLanes(const Model& m, Lanes& io, bool seekExit) {
   Restricted R;
   restrictLeaves(m, L, R);
   float span[kLanes];
-  for (int j = 0; j < kLanes; ++j) span[j] = L.t1[j] - L.t0[j], L.roots[j] = 0;
+  FREP_FOR_LANES(j) span[j] = L.t1[j] - L.t0[j], L.roots[j] = 0;
   float roots[4 * kMaxLeaves][kLanes];
   int slots = 0;
   for (int i = 0; i < m.leaves; ++i) {
@@ -206,7 +220,7 @@ static inline void intersectLanes(const Model& m, Lanes& io, bool seekExit) {
       slots += 2;
       continue;
     }
-    for (int j = 0; j < kLanes; ++j) {
+    FREP_FOR_LANES(j) {
       float qj[5] = {0, 0, 0, 0, 0}, r[4];
       for (int k = 0; k <= deg; ++k) qj[k] = R.q[i][k][j];
       const int n = m.solveScalar(qj, deg, r);
@@ -220,20 +234,20 @@ static inline void intersectLanes(const Model& m, Lanes& io, bool seekExit) {
   }
   float segStart[kLanes], segEnd[kLanes], mid[kLanes];
   int done[kLanes], inside[kLanes];
-  for (int j = 0; j < kLanes; ++j) segStart[j] = 0.0f, done[j] = 0, L.hit[j] = 0, L.t[j] = 0.0f;
+  FREP_FOR_LANES(j) segStart[j] = 0.0f, done[j] = 0, L.hit[j] = 0, L.t[j] = 0.0f;
   const int want = seekExit ? 0 : 1;
   for (int round = 0; round <= slots; ++round) {
-    for (int j = 0; j < kLanes; ++j) segEnd[j] = span[j];
+    FREP_FOR_LANES(j) segEnd[j] = span[j];
     for (int r = 0; r < slots; ++r)
-      for (int j = 0; j < kLanes; ++j) {
+      FREP_FOR_LANES(j) {
         const float v = roots[r][j];
         const int take = (v > segStart[j] ? 1 : 0) & (v < segEnd[j] ? 1 : 0);
         segEnd[j] = take ? v : segEnd[j];
       }
-    for (int j = 0; j < kLanes; ++j) mid[j] = 0.5f * (segStart[j] + segEnd[j]);
+    FREP_FOR_LANES(j) mid[j] = 0.5f * (segStart[j] + segEnd[j]);
     insideAt(m, R, mid, inside);
     int open = 0;
-    for (int j = 0; j < kLanes; ++j) {
+    FREP_FOR_LANES(j) {
       const int found = (done[j] ^ 1) & (inside[j] == want ? 1 : 0);
       L.hit[j] |= found;
       L.t[j] = found ? L.t0[j] + segStart[j] : L.t[j];
