@@ -98,9 +98,11 @@ class CpuRenderer : public Renderer {
     job.frame = &frame;
     job.modelColor = program_.sDim >= 3;
     if (useProxy) job.proxy = proxy_.get();
+    const bool secondary = wantsSecondaryRays(scene);
+    job.shadeHits = !secondary;  // the secondary pass shades every hit again
     renderAllTiles(kernels, job);
     device_->check("tracing");
-    if (wantsSecondaryRays(scene)) {
+    if (secondary) {
       SecondaryJob sj;
       sj.scene = &scene;
       sj.camera = job.camera;

@@ -129,6 +129,10 @@ void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
     hits.y[q] = hits.oy[q] + t * hits.dy[q];
     hits.z[q] = hits.oz[q] + t * hits.dz[q];
   }
+  if (!job.shadeHits) {
+    for (int q = 0; q < hits.n; ++q) fr.color[4 * static_cast<size_t>(hits.pixel[q]) + 3] = 1.0f;
+    return;
+  }
   if (job.modelColor) kernel.colors(hits.x, hits.y, hits.z, hits.r, hits.g, hits.bl, hits.n);
   for (int q = 0; q < hits.n; ++q) {
     Vec3 base = s.material.color;

@@ -24,6 +24,9 @@ struct FrameJob {
   Frame* frame = nullptr;      // already sized to scene->width x scene->height
   bool modelColor = false;     // program sDim >= 3: colour from s[1..3]
   const class SkipProxy* proxy = nullptr;  // sign-grid proxy: packets are prefiltered with it
+  // Whether hits get their local colour here; false when the secondary pass shades them
+  // (it sets colour channels 0-2 of every hit pixel; the hit pixels' alpha is set here).
+  bool shadeHits = true;
 };
 
 // Renders tile (tx, ty) of the job's frame with one kernel.

@@ -6,7 +6,7 @@ plus the GPU(S) mode (shadows, one reflection and one refraction bounce) per mod
   bench/methods/run_methods_bench.py [--build DIR] [--backend cpu|gpu|both] [--frames N]
                                      [--size S] [--models m1,m2] [--methods approx,...]
                                      [--error-size S] [--timeout SEC]
-                                     [--no-secondary] [--secondary-methods approx,auto]
+                                     [--no-secondary] [--secondary-methods approx,paper]
                                      [--keep DIR]
 
 The reference frames (frep render --reference, CPU double) are rendered once per model and
@@ -15,7 +15,8 @@ reference mode is slow (double, one ray at a time): --error-size renders the err
 smaller size (each method once more at that size) while the timings stay at --size. A render
 that runs past --timeout seconds shows "timeout". --methods "" prints the GPU(S) table only;
 --secondary-methods picks its methods (default approx, the scene files' method; auto picks
-analytic for the cup).
+analytic for the cup; paper is each model's method in the paper's Table 1: analytic for the
+cup, interval for noise_csg, approx for the others).
 Prints markdown tables.
 """
 import argparse
@@ -30,6 +31,14 @@ MODELS = ["cup", "metamorphosis", "fractal", "noise_csg", "shikki"]
 METHODS = ["approx", "analytic", "interval"]
 # Table 1 of the paper (shared/reference/benchmark-models.md), GPU(S) column (fps)
 PAPER_GPU_S = {"cup": 60, "metamorphosis": 20, "fractal": 8, "noise_csg": 30, "shikki": 3}
+# The method the paper rendered each model with (section 5: "The Cup model was rendered using
+# the analytical ray-surface intersection method; the Noise model ... interval analysis").
+PAPER_METHOD = {"cup": "analytic", "noise_csg": "interval"}
+
+
+def method_for(model, method):
+    """The method to run: `paper` names the paper's method for the model."""
+    return PAPER_METHOD.get(model, "approx") if method == "paper" else method
 # GPU(S) (shared/reference/benchmark-models.md): primary rays, shadow rays, one reflection and
 # one refraction bounce, and an environment map (the textured box of assets/env/box).
 SECONDARY = ("\n# GPU(S) mode (bench/methods)\nshadows\nreflection_depth = 1\nrefraction_depth = 1\n"
@@ -159,15 +168,20 @@ def main():
                     f.write(open(base).read())
                 f.write(SECONDARY)
             for backend in backends:
-                for method in smethods:
+                for asked in smethods:
+                    method = method_for(model, asked)
+                    if asked == "paper":
+                        method_label = "paper: " + method
+                    else:
+                        method_label = method
                     out = os.path.join(work, "%s_%s_%s_secondary.exr" % (model, backend, method))
                     ms, used, why = timed(frep, model, backend, method, a.frames, a.size, out,
                                           devices, scene=scene)
                     if why:
-                        print("| %s | %s | %s | n/a | | | %s |" % (model, backend, method, why))
+                        print("| %s | %s | %s | n/a | | | %s |" % (model, backend, method_label, why))
                         continue
                     print("| %s | %s | %s | %s | %.1f | %.1f | %s |"
-                          % (model, backend, method, used, ms, 1000.0 / ms,
+                          % (model, backend, method_label, used, ms, 1000.0 / ms,
                              PAPER_GPU_S.get(model, "")))
     print()
     for b, d in devices.items():

@@ -64,10 +64,11 @@ static inline void restrictLeaves(const Model& m, const Lanes& L, Restricted& R)
     o0[2][j] = L.oz[j] + L.t0[j] * L.dz[j];
     d[0][j] = L.dx[j], d[1][j] = L.dy[j], d[2][j] = L.dz[j];
   }
+  // pw[ax][e][k]: coefficient of s^k in (o0 + s d)^e; entries e, k <= maxDegree are read
   float pw[3][5][5][kLanes];
   for (int ax = 0; ax < 3; ++ax)
-    for (int e = 0; e < 5; ++e)
-      for (int k = 0; k < 5; ++k)
+    for (int e = 0; e <= m.maxDegree; ++e)
+      for (int k = 0; k <= m.maxDegree; ++k)
         FREP_FOR_LANES(j) pw[ax][e][k][j] = 0.0f;
   for (int ax = 0; ax < 3; ++ax) {
     FREP_FOR_LANES(j) pw[ax][0][0][j] = 1.0f;
@@ -84,7 +85,7 @@ static inline void restrictLeaves(const Model& m, const Lanes& L, Restricted& R)
     for (int ti = m.termBegin[i]; ti < m.termBegin[i + 1]; ++ti) {
       const Term term = m.terms[ti];
       float xy[5][kLanes];
-      for (int ab = 0; ab < 5; ++ab)
+      for (int ab = 0; ab <= term.ex + term.ey; ++ab)
         FREP_FOR_LANES(j) xy[ab][j] = 0.0f;
       for (int a = 0; a <= term.ex; ++a)
         for (int b = 0; b <= term.ey; ++b)
