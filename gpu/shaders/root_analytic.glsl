@@ -5,7 +5,9 @@
 // form, Ferrari), each root polished by Newton. The hit is the start of the first segment
 // between sorted roots that the CSG function (hf_csg, generated per model) classifies inside.
 // Needs from the model code (hfc::emitAnalyticGlsl, unrolled per model): HF_LEAVES,
-// HF_MAX_ROOTS, hf_poly, hf_restrict, hf_leaf_roots, hf_csg_at.
+// HF_MAX_ROOTS (root slots: one per unit of each leaf's degree), hf_poly,
+// hf_restrict, hf_leaf_roots (degree <= 2 leaves through leafRoots2, others solvePoly),
+// hf_csg_at, and HF_NO_ROOT (the value of an empty root slot).
 
 float polyEval(float q[5], int deg, float t) {
   float v = q[deg];
@@ -129,33 +131,78 @@ int solvePoly(float qin[5], int deg, out float roots[4]) {
   return n;
 }
 
+// solvePoly's two Newton steps on a quadratic, without arrays or branches: a step is kept
+// while each one lowers the residual (as polyPolish, whose loop stops at the first that
+// does not).
+float polish2(float a0, float a1, float a2, float t) {
+  bool live = true;
+  for (int s = 0; s < 2; ++s) {
+    float v = a2, dv = 0.0;
+    dv = dv * t + v;
+    v = v * t + a1;
+    dv = dv * t + v;
+    v = v * t + a0;
+    float nt = t - v / dv;
+    live = live && dv != 0.0 && !isnan(nt) && !isinf(nt) &&
+           !(abs((a2 * nt + a1) * nt + a0) > abs(v));
+    t = live ? nt : t;
+  }
+  return t;
+}
+
+// solvePoly for a leaf of degree <= 2, a0 + a1 s + a2 s^2 (the degree lowered where the
+// leading coefficients are negligible), without arrays or branches (a chain of branchy
+// solvers made llvmpipe's shader compile take minutes): its roots in (0, span) in r0 and r1
+// (HF_NO_ROOT where there is none), their number added to count.
+void leafRoots2(float a0, float a1, float a2, int deg, float span, out float r0, out float r1,
+                inout int count) {
+  float scaleMax = max(abs(a0), max(deg >= 1 ? abs(a1) : 0.0, deg >= 2 ? abs(a2) : 0.0));
+  int e = deg;
+  e = e == 2 && abs(a2) <= 1e-6 * scaleMax ? 1 : e;
+  e = e == 1 && abs(a1) <= 1e-6 * scaleMax ? 0 : e;
+  e = scaleMax == 0.0 ? 0 : e;
+  float disc = a1 * a1 - 4.0 * a2 * a0;
+  float sq = sqrt(max(disc, 0.0));
+  float qq = -0.5 * (a1 + (a1 >= 0.0 ? sq : -sq));
+  int nq = disc < 0.0 ? 0 : (qq == 0.0 ? 1 : 2);
+  float x0 = polish2(a0, a1, a2, qq == 0.0 ? 0.0 : qq / a2);
+  float x1 = polish2(a0, a1, a2, a0 / qq);
+  int n = e == 1 ? 1 : (e == 2 ? nq : 0);
+  float first = e == 1 ? -a0 / a1 : x0;  // the linear root is not polished, as solvePoly
+  bool keep0 = n >= 1 && first > 0.0 && first < span;
+  bool keep1 = n >= 2 && x1 > 0.0 && x1 < span;
+  r0 = keep0 ? first : HF_NO_ROOT;
+  r1 = keep1 ? x1 : HF_NO_ROOT;
+  count += (keep0 ? 1 : 0) + (keep1 ? 1 : 0);
+}
+
 // Nearest sign change of the CSG function along o + t d in [t0, t1] (entering; or leaving
 // when seekExit). The origin is moved to the range start first: smaller coefficients, better
-// float roots.
+// float roots. The segments are taken in order by finding, each round, the nearest root slot
+// beyond the last one: the same segments as sorting the roots, with every array index a
+// constant once the loops are unrolled (no scratch memory on llvmpipe, no local memory on a
+// GPU).
 bool analyticHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t, out int nroots) {
   vec3 o0 = o + t0 * d;
   float span = t1 - t0;
   float q[HF_LEAVES * 5];
   hf_restrict(o0, d, q);
   float roots[HF_MAX_ROOTS];
-  int n = hf_leaf_roots(q, span, roots);
-  // insertion sort
-  for (int i = 1; i < n; ++i) {
-    float v = roots[i];
-    int j = i - 1;
-    while (j >= 0 && roots[j] > v) { roots[j + 1] = roots[j]; --j; }
-    roots[j + 1] = v;
-  }
-  nroots = n;
+  nroots = hf_leaf_roots(q, span, roots);
   float segStart = 0.0;
-  for (int k = 0; k <= n; ++k) {
-    float segEnd = k < n ? roots[k] : span;
-    if (k < n && segEnd <= segStart) continue;
+  // (a loop without a trip count the compiler could unroll: unrolled, every round repeats
+  // the CSG function and the scan, and llvmpipe's shader compile took minutes; it ends,
+  // since each round either stops or moves segStart to a larger root)
+  for (;;) {
+    float segEnd = span;
+    for (int r = 0; r < HF_MAX_ROOTS; ++r)
+      if (roots[r] > segStart && roots[r] < segEnd) segEnd = roots[r];
     bool inside = hf_csg_at(q, 0.5 * (segStart + segEnd)) >= 0.0;
     if (inside != seekExit) {
       t = t0 + segStart;
       return true;
     }
+    if (segEnd == span) break;
     segStart = segEnd;
   }
   t = -1.0;

@@ -5,6 +5,7 @@
 // its degree, the leaf values at a point of the ray, and the CSG combination.
 #include "hfc/methods/analytic_glsl.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace hfc {
@@ -77,15 +78,38 @@ void emitRestrict(std::ostringstream& os, const AnalyticModel& m) {
   os << "}\n";
 }
 
+// Root slots of a leaf in hf_leaf_roots' array: its degree (none for a constant).
+int rootSlots(const Poly3& p) { return std::max(p.degree, 0); }
+
 void emitLeafRoots(std::ostringstream& os, const AnalyticModel& m) {
-  os << "// Roots of every leaf in (0, span), appended to roots[] (returns the count).\n";
-  os << "int hf_leaf_roots(float q[HF_LEAVES * 5], float span, inout float roots[HF_MAX_ROOTS]) {\n";
+  os << "// Every leaf's roots in (0, span) in its slots of roots[] (HF_NO_ROOT where there is\n"
+        "// none); returns how many there are.\n";
+  os << "int hf_leaf_roots(float q[HF_LEAVES * 5], float span, out float roots[HF_MAX_ROOTS]) {\n";
   os << "  int n = 0;\n  float r[4];\n  float qi[5];\n  int c;\n";
+  int slots = 0;
+  for (const Poly3& p : m.leaves) slots += rootSlots(p);
+  if (slots == 0) os << "  roots[0] = HF_NO_ROOT;\n";  // HF_MAX_ROOTS is at least 1
+  int slot = 0;
   for (size_t i = 0; i < m.leaves.size(); ++i) {
-    os << "  qi = float[5](q[" << 5 * i << "], q[" << 5 * i + 1 << "], q[" << 5 * i + 2 << "], q["
-       << 5 * i + 3 << "], q[" << 5 * i + 4 << "]);\n";
-    os << "  c = solvePoly(qi, " << m.leaves[i].degree << ", r);\n";
-    os << "  for (int k = 0; k < c; ++k) if (r[k] > 0.0 && r[k] < span) roots[n++] = r[k];\n";
+    const int deg = m.leaves[i].degree;
+    const size_t b = 5 * i;
+    if (deg <= 0) continue;
+    if (deg <= 2) {  // a plane's second root goes to the scratch r[0]
+      os << "  leafRoots2(q[" << b << "], q[" << b + 1 << "], " << (deg == 2 ? "q[" + std::to_string(b + 2) + "]" : "0.0")
+         << ", " << deg << ", span, roots[" << slot << "], " << (deg == 2 ? "roots[" + std::to_string(slot + 1) + "]" : "r[0]")
+         << ", n);\n";
+      slot += deg;
+      continue;
+    }
+    os << "  qi = float[5](q[" << b << "], q[" << b + 1 << "], q[" << b + 2 << "], q[" << b + 3
+       << "], q[" << b + 4 << "]);\n";
+    os << "  c = solvePoly(qi, " << deg << ", r);\n";
+    for (int k = 0; k < deg; ++k) {
+      os << "  roots[" << slot + k << "] = " << k << " < c && r[" << k << "] > 0.0 && r[" << k
+         << "] < span ? r[" << k << "] : HF_NO_ROOT;\n";
+      os << "  if (roots[" << slot + k << "] != HF_NO_ROOT) ++n;\n";
+    }
+    slot += deg;
   }
   os << "  return n;\n}\n";
 }
@@ -110,11 +134,16 @@ std::string emitAnalyticGlsl(const AnalyticModel& m) {
   std::ostringstream os;
   const size_t n = m.leaves.size();
   int maxRoots = 0;
-  for (const Poly3& p : m.leaves) maxRoots += std::max(p.degree, 1);
+  for (const Poly3& p : m.leaves) maxRoots += rootSlots(p);
+  maxRoots = std::max(maxRoots, 1);
   os << "#define HF_LEAVES " << n << "\n";
   os << "#define HF_MAX_ROOTS " << maxRoots << "\n";
   os << "uniform float hf_poly[" << 35 * n << "];\n";
-  os << "int solvePoly(float q[5], int deg, out float roots[4]);  // gpu/shaders/root_analytic.glsl\n";
+  os << "#define HF_NO_ROOT 3.0e38  // a root slot without a root (above any span)\n";
+  os << "// gpu/shaders/root_analytic.glsl\n";
+  os << "int solvePoly(float q[5], int deg, out float roots[4]);\n";
+  os << "void leafRoots2(float a0, float a1, float a2, int deg, float span, out float r0,\n"
+        "                out float r1, inout int count);\n";
   os << "float hf_csg(float v[HF_LEAVES]) {\n";
   // postfix -> straight-line code on numbered temporaries
   std::vector<int> stack;
