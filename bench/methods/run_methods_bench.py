@@ -6,7 +6,7 @@ plus the GPU(S) mode (shadows, one reflection and one refraction bounce) per mod
   bench/methods/run_methods_bench.py [--build DIR] [--backend cpu|gpu|both] [--frames N]
                                      [--size S] [--models m1,m2] [--methods approx,...]
                                      [--error-size S] [--timeout SEC]
-                                     [--no-secondary] [--secondary-methods approx,paper]
+                                     [--no-secondary] [--secondary-methods scene,approx,paper]
                                      [--keep DIR]
 
 The reference frames (frep render --reference, CPU double) are rendered once per model and
@@ -14,9 +14,10 @@ size; methods that do not apply (analytic on a non-polynomial model) show "n/a".
 reference mode is slow (double, one ray at a time): --error-size renders the error columns at a
 smaller size (each method once more at that size) while the timings stay at --size. A render
 that runs past --timeout seconds shows "timeout". --methods "" prints the GPU(S) table only;
---secondary-methods picks its methods (default approx, the scene files' method; auto picks
-analytic for the cup; paper is each model's method in the paper's Table 1: analytic for the
-cup, interval for noise_csg, approx for the others).
+--secondary-methods picks its methods (default scene: each scene file's method, analytic for
+the cup and approx for the others; auto picks analytic for the cup; paper is each model's
+method in the paper's Table 1: analytic for the cup, interval for noise_csg, approx for the
+others).
 Prints markdown tables.
 """
 import argparse
@@ -69,7 +70,9 @@ def render(frep, model, backend, method, frames, size, out, scene=None, referenc
     if reference:
         cmd += ["--reference"]
     else:
-        cmd += ["--backend", backend, "--method", method, "--frames", str(frames)]
+        cmd += ["--backend", backend, "--frames", str(frames)]
+        if method != "scene":  # scene: the scene file's method
+            cmd += ["--method", method]
     if scene:
         cmd += ["--scene", scene]
     rc, text = run(cmd)
@@ -111,7 +114,7 @@ def main():
     ap.add_argument("--error-size", type=int, default=None)
     ap.add_argument("--timeout", type=int, default=300)
     ap.add_argument("--no-secondary", action="store_true")
-    ap.add_argument("--secondary-methods", default="approx")
+    ap.add_argument("--secondary-methods", default="scene")
     ap.add_argument("--keep", default=None, help="folder for the EXR frames (default: temporary)")
     a = ap.parse_args()
     global TIMEOUT
