@@ -126,8 +126,10 @@ static inline void solveLowDegree(const float (*__restrict q)[kLanes], int deg,
     n[j] = e == 1 ? 1 : (e == 2 ? nq : 0);
     linear[j] = e == 1 ? 1 : 0;
   }
-  // solve::polish, two steps, on each root of the quadratic
-  for (int r = 0; r < 2; ++r) {
+  // solve::polish, two steps, on each root of the quadratic (when some lane has one)
+  int anyQuadratic = 0;
+  FREP_FOR_LANES(j) anyQuadratic |= n[j] > 0 && !linear[j] ? 1 : 0;
+  for (int r = 0; r < 2 * anyQuadratic; ++r) {
     int live[kLanes];
     FREP_FOR_LANES(j) live[j] = 1;
     for (int s = 0; s < 2; ++s)
@@ -154,6 +156,23 @@ static inline void solveLowDegree(const float (*__restrict q)[kLanes], int deg,
     r0[j] = keep0 ? first : INFINITY;
     r1[j] = keep1 ? x[1][j] : INFINITY;
     count[j] += keep0 + keep1;
+  }
+}
+
+// solvePolynomial<float> for a leaf of degree 1, a0 + a1 s: its root in (0, span) into r0
+// (INFINITY where there is none), counted into count.
+static inline void solveLinear(const float (*__restrict q)[kLanes], const float* __restrict span,
+                               float* __restrict r0, int* __restrict count) {
+  FREP_FOR_LANES(j) {
+    const float a0 = q[0][j], a1 = q[1][j];
+    float scaleMax = 0.0f;
+    scaleMax = maxf(scaleMax, std::fabs(a0));
+    scaleMax = maxf(scaleMax, std::fabs(a1));
+    const int root = (scaleMax == 0.0f ? 0 : 1) & (std::fabs(a1) <= 1e-6f * scaleMax ? 0 : 1);
+    const float x = -a0 / a1;
+    const int keep = root & (x > 0.0f ? 1 : 0) & (x < span[j] ? 1 : 0);
+    r0[j] = keep ? x : INFINITY;
+    count[j] += keep;
   }
 }
 
@@ -216,7 +235,12 @@ static inline void intersectLanes(const Model& m, Lanes& io, bool seekExit) {
   for (int i = 0; i < m.leaves; ++i) {
     const int deg = m.degree[i];
     if (deg <= 0) continue;
-    if (deg <= 2) {
+    if (deg == 1) {
+      solveLinear(R.q[i], span, roots[slots], L.roots);
+      slots += 1;
+      continue;
+    }
+    if (deg == 2) {
       solveLowDegree(R.q[i], deg, span, roots[slots], roots[slots + 1], L.roots);
       slots += 2;
       continue;
