@@ -84,6 +84,15 @@ static inline void restrictLeaves(const Model& m, const Lanes& L, Restricted& R)
       FREP_FOR_LANES(j) q[k][j] = 0.0f;
     for (int ti = m.termBegin[i]; ti < m.termBegin[i + 1]; ++ti) {
       const Term term = m.terms[ti];
+      if ((term.ex > 0) + (term.ey > 0) + (term.ez > 0) <= 1) {
+        // a power of one axis (or the constant): the general loops below multiply by
+        // pw[..][0][0] = 1 and add to zeros, which changes at most the sign of a zero
+        // coefficient, and no outcome depends on that (the packet test checks it)
+        const int ax = term.ex > 0 ? 0 : (term.ey > 0 ? 1 : 2);
+        const int e = term.ex + term.ey + term.ez;
+        for (int k = 0; k <= e; ++k) FREP_FOR_LANES(j) q[k][j] += term.c * pw[ax][e][k][j];
+        continue;
+      }
       float xy[5][kLanes];
       for (int ab = 0; ab <= term.ex + term.ey; ++ab)
         FREP_FOR_LANES(j) xy[ab][j] = 0.0f;
