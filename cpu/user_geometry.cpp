@@ -24,30 +24,35 @@ int gatherLanes(const int* valid, RTCRayN* ray, unsigned N, const ModelScene::Bo
                 RayBatch& rays, int* lane, TraceContext* tc) {
   rays.n = 0;
   rays.haveSpans = tc->spans != nullptr;
-  for (unsigned i = 0; i < N; ++i) {
+  // every lane clipped at once (the packet is in structure-of-arrays form)
+  const int n = static_cast<int>(std::min<unsigned>(N, kMaxLanes));
+  float t0[kMaxLanes], t1[kMaxLanes];
+  clipToBoxes(n, &RTCRayN_org_x(ray, N, 0), &RTCRayN_org_y(ray, N, 0), &RTCRayN_org_z(ray, N, 0),
+              &RTCRayN_dir_x(ray, N, 0), &RTCRayN_dir_y(ray, N, 0), &RTCRayN_dir_z(ray, N, 0),
+              box.lo, box.hi, t0, t1);
+  for (int i = 0; i < n; ++i) {
     if (valid[i] != -1) continue;
-    Vec3 o{RTCRayN_org_x(ray, N, i), RTCRayN_org_y(ray, N, i), RTCRayN_org_z(ray, N, i)};
-    Vec3 d{RTCRayN_dir_x(ray, N, i), RTCRayN_dir_y(ray, N, i), RTCRayN_dir_z(ray, N, i)};
-    float t0, t1;
-    bool overlap = clipToBox(o, d, box.lo, box.hi, t0, t1);
-    t0 = std::max(t0, RTCRayN_tnear(ray, N, i));
-    t1 = std::min(t1, RTCRayN_tfar(ray, N, i));
-    if (!overlap || !(t0 <= t1)) {
+    const bool overlap = t0[i] <= t1[i];
+    const float a = std::max(t0[i], RTCRayN_tnear(ray, N, i));
+    const float b = std::min(t1[i], RTCRayN_tfar(ray, N, i));
+    if (!overlap || !(a <= b)) {
       const unsigned id = RTCRayN_id(ray, N, i);
       if (tc->steps && id < static_cast<unsigned>(tc->stepsSize)) tc->steps[id] = 0;
       continue;
     }
     const int j = rays.n++;
-    lane[j] = static_cast<int>(i);
+    lane[j] = i;
     if (tc->spans) {
       const unsigned id = RTCRayN_id(ray, N, i);
       const bool known = id < static_cast<unsigned>(tc->stepsSize);
       rays.spans[j] = known ? tc->spans[id] : nullptr;
       rays.nSpans[j] = known ? tc->nSpans[id] : -1;  // -1: the kernel finds them
     }
-    rays.ox[j] = o[0], rays.oy[j] = o[1], rays.oz[j] = o[2];
-    rays.dx[j] = d[0], rays.dy[j] = d[1], rays.dz[j] = d[2];
-    rays.t0[j] = t0, rays.t1[j] = t1;
+    rays.ox[j] = RTCRayN_org_x(ray, N, i), rays.oy[j] = RTCRayN_org_y(ray, N, i);
+    rays.oz[j] = RTCRayN_org_z(ray, N, i);
+    rays.dx[j] = RTCRayN_dir_x(ray, N, i), rays.dy[j] = RTCRayN_dir_y(ray, N, i);
+    rays.dz[j] = RTCRayN_dir_z(ray, N, i);
+    rays.t0[j] = a, rays.t1[j] = b;
   }
   return rays.n;
 }
