@@ -1,6 +1,7 @@
 // The analytic and interval methods as an Embree surface kernel: a packet's lanes go to the
 // thread's RaySearch::findMany (the fast analytic search takes them all at once, the others
-// one by one; no deferral), then the hit lanes' normals are computed in one call. Steps layer: candidate roots (analytic) or interval pops.
+// one by one; no deferral), then the hit lanes' normals are computed in one call. Steps
+// layer: candidate roots (analytic) or interval pops.
 #pragma once
 
 #include "cpu/ray_batch.h"

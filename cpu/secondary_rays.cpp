@@ -445,7 +445,7 @@ class BlockShader {
       const int nw = static_cast<int>(who.size());
       std::vector<float> ox(nw), oy(nw), oz(nw), dx(nw), dy(nw), dz(nw), te(nw);
       std::vector<int> steps(nw);
-      std::unique_ptr<bool[]> hit(new bool[std::max(nw, 1)]);
+      auto hit = std::make_unique<bool[]>(std::max(nw, 1));
       for (int r = 0; r < nw; ++r) {
         ox[r] = inO[r][0], oy[r] = inO[r][1], oz[r] = inO[r][2];
         dx[r] = inD[r][0], dy[r] = inD[r][1], dz[r] = inD[r][2];

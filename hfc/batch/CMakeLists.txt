@@ -6,6 +6,7 @@ add_library(hfc_batch
   lir_lower.cpp
   tape_build.cpp
   dispatch.cpp
+  simd_variant.cpp
   run_avx512.cpp
   run_avx2.cpp
   run_generic.cpp

@@ -1,10 +1,10 @@
-// Run-time choice of the interpreter variant: cpuid via GCC's __builtin_cpu_supports, with
+// Run-time choice of the interpreter variant (chooseSimdLevel), with
 // FREP_BATCH_ISA=avx512|avx2|generic to force one (for tests and benchmarks).
 #include <atomic>
 #include <cstdlib>
-#include <cstring>
 
 #include "hfc/batch/run_tape.h"
+#include "hfc/batch/simd_variant.h"
 
 namespace hfc::batch {
 
@@ -15,15 +15,11 @@ struct Choice {
 };
 
 Choice choose() {
-  __builtin_cpu_init();
-  const bool has512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-                      __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
-  const bool has2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  const char* want = std::getenv("FREP_BATCH_ISA");
-  if (want && std::strcmp(want, "generic") == 0) return {generic::runTape, "generic"};
-  if (want && std::strcmp(want, "avx2") == 0 && has2) return {avx2::runTape, "avx2"};
-  if (has512 && !(want && std::strcmp(want, "avx2") == 0)) return {avx512::runTape, "avx512"};
-  if (has2) return {avx2::runTape, "avx2"};
+  switch (chooseSimdLevel("FREP_BATCH_ISA")) {
+    case SimdLevel::Avx512: return {avx512::runTape, "avx512"};
+    case SimdLevel::Avx2: return {avx2::runTape, "avx2"};
+    case SimdLevel::Generic: break;
+  }
   return {generic::runTape, "generic"};
 }
 

@@ -3,7 +3,7 @@
 # no Embree.
 find_package(Threads REQUIRED)
 add_library(hfc_methods polynomial.cpp analytic.cpp analytic_glsl.cpp method_choice.cpp
-  sign_grid.cpp simd_variant.cpp span_walk.cpp span_walk_avx512.cpp span_walk_avx2.cpp
+  sign_grid.cpp span_walk.cpp span_walk_avx512.cpp span_walk_avx2.cpp
   analytic_packet.cpp analytic_packet_avx512.cpp analytic_packet_avx2.cpp)
 # The packet kernels (span_walk_step.h, analytic_packet_lanes.h) once per instruction set,
 # chosen at run time. Each must round as its scalar twin does (no contraction to FMA);
@@ -18,4 +18,4 @@ foreach(kernel span_walk analytic_packet)
   set_source_files_properties(${kernel}_avx2.cpp PROPERTIES COMPILE_OPTIONS
     "${packet_flags};-mavx2;-mfma")
 endforeach()
-target_link_libraries(hfc_methods PUBLIC hfc_ir hfc_eval PRIVATE Threads::Threads)
+target_link_libraries(hfc_methods PUBLIC hfc_ir hfc_eval PRIVATE hfc_batch Threads::Threads)

@@ -4,7 +4,7 @@
 #include "hfc/methods/analytic_packet.h"
 
 #include "hfc/methods/analytic_packet_lanes.h"
-#include "hfc/methods/simd_variant.h"
+#include "hfc/batch/simd_variant.h"
 #include "hfc/methods/solvers.h"
 
 namespace hfc {

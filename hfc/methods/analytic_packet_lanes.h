@@ -106,23 +106,23 @@ static inline void restrictLeaves(const Model& m, const Lanes& L, Restricted& R)
   }
 }
 
-// solvePolynomial<float> for a leaf of degree <= 2 (its degree lowered per lane where the
+// solvePolynomial<float> for a leaf of degree 2 (its degree lowered per lane where the
 // leading coefficients are negligible): the roots in (0, span) into r0/r1 (INFINITY where
 // there is none), their number added to count. Each loop body is straight-line code over
 // the lanes, so that each becomes vector instructions.
-static inline void solveLowDegree(const float (*__restrict q)[kLanes], int deg,
+static inline void solveQuadratic(const float (*__restrict q)[kLanes],
                                   const float* __restrict span, float* __restrict r0,
                                   float* __restrict r1, int* __restrict count) {
   float a0[kLanes], a1[kLanes], a2[kLanes], x[2][kLanes];
   int n[kLanes], linear[kLanes];
   FREP_FOR_LANES(j) {
-    a0[j] = q[0][j], a1[j] = deg >= 1 ? q[1][j] : 0.0f, a2[j] = deg >= 2 ? q[2][j] : 0.0f;
+    a0[j] = q[0][j], a1[j] = q[1][j], a2[j] = q[2][j];
     float scaleMax = 0.0f;
     scaleMax = maxf(scaleMax, std::fabs(a0[j]));
-    if (deg >= 1) scaleMax = maxf(scaleMax, std::fabs(a1[j]));
-    if (deg >= 2) scaleMax = maxf(scaleMax, std::fabs(a2[j]));
-    int e = deg;
-    e = e == 2 && std::fabs(a2[j]) <= 1e-6f * scaleMax ? 1 : e;
+    scaleMax = maxf(scaleMax, std::fabs(a1[j]));
+    scaleMax = maxf(scaleMax, std::fabs(a2[j]));
+    int e = 2;
+    e = std::fabs(a2[j]) <= 1e-6f * scaleMax ? 1 : e;
     e = e == 1 && std::fabs(a1[j]) <= 1e-6f * scaleMax ? 0 : e;
     e = scaleMax == 0.0f ? 0 : e;
     // quadratic (a2 != 0 where e == 2), as solve::quadratic
@@ -250,7 +250,7 @@ static inline void intersectLanes(const Model& m, Lanes& io, bool seekExit) {
       continue;
     }
     if (deg == 2) {
-      solveLowDegree(R.q[i], deg, span, roots[slots], roots[slots + 1], L.roots);
+      solveQuadratic(R.q[i], span, roots[slots], roots[slots + 1], L.roots);
       slots += 2;
       continue;
     }

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "hfc/methods/simd_variant.h"
+#include "hfc/batch/simd_variant.h"
 #include "hfc/methods/span_walk_step.h"
 
 namespace hfc {

@@ -1,5 +1,5 @@
 // chooseSimdLevel: cpuid through GCC's __builtin_cpu_supports, and the override variable.
-#include "hfc/methods/simd_variant.h"
+#include "hfc/batch/simd_variant.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -7,7 +7,11 @@
 namespace hfc {
 
 SimdLevel chooseSimdLevel(const char* envVar) {
+  __builtin_cpu_init();
   const char* want = std::getenv(envVar);
+  if (want && std::strcmp(want, "avx512") != 0 && std::strcmp(want, "avx2") != 0 &&
+      std::strcmp(want, "generic") != 0)
+    want = nullptr;
   auto asked = [&](const char* isa) { return !want || std::strcmp(want, isa) == 0; };
   const bool has512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
                       __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
