@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The methods benchmark of issues 5 and 6: `frep render --frames N` for each model x method x
+"""The methods benchmark (speed against accuracy): `frep render --frames N` for each model x method x
 backend at 256x256, median ms and the error against the CPU reference mode (frep compare),
 plus the GPU(S) mode (shadows, one reflection and one refraction bounce) per model.
 

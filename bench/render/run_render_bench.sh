@@ -1,5 +1,5 @@
 #!/bin/sh
-# The render benchmark of issue 4: `frep render --frames N` on the five Table 1 models at
+# The render-speed benchmark (primary rays): `frep render --frames N` on the five Table 1 models at
 # 256x256 on both backends, as a table beside the paper's figures (fps).
 #   bench/render/run_render_bench.sh [BUILD_DIR] [FRAMES] [SIZE]
 # BUILD_DIR defaults to build; the frep command is BUILD_DIR/bin/frep. The CPU backend's peak

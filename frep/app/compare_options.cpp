@@ -1,4 +1,4 @@
-// Threshold options: defaults from issue 4 (compare.h), each settable on the command line.
+// Threshold options: the validation defaults (compare.h), each settable on the command line.
 #include "frep/app/compare_options.h"
 
 #include <iostream>

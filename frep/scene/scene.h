@@ -59,7 +59,7 @@ struct Scene {
   Vec3 background{0.08f, 0.09f, 0.12f};
   Vec3 backgroundTop{0.35f, 0.45f, 0.6f};  // vertical gradient from background to this
   int width = 256, height = 256;
-  // Secondary rays (issue 6): off for primary-only renders.
+  // Secondary rays: off for primary-only renders.
   bool shadows = false;
   int reflectionDepth = 0;
   int refractionDepth = 0;

@@ -1,5 +1,5 @@
-// A GLFW window with a GL 4.5 core context: for the viewer (a later issue) and the windowed
-// smoke test (under xvfb-run here: GLFW 3.3 has no headless mode).
+// A GLFW window with a GL 4.5 core context: for an interactive viewer and the windowed
+// smoke test (run under xvfb-run where there is no display: GLFW 3.3 has no headless mode).
 #pragma once
 
 #include <memory>

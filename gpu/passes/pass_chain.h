@@ -1,5 +1,5 @@
 // The chain of full-screen passes a frame runs (paper Figure 2), wired by texture names: the
-// first pass finds the hit, the last writes "color", and secondary-ray passes (issue 6: shadow,
+// first pass finds the hit, the last writes "color", and secondary-ray passes (shadow,
 // reflection, refraction) are inserted between them by naming what they read and write.
 #pragma once
 

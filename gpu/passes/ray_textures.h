@@ -1,7 +1,7 @@
 // The per-pixel data the passes hand each other (paper Figure 2: "data is transferred between
 // shaders through the texture memory"): named RGBA32F textures of the frame size, made on
 // first use. Primary rays use "hit" and "normal" (32 bytes/pixel) and "color" (16 bytes/pixel);
-// secondary-ray passes (issue 6) add their own names between first_hit and shade.
+// secondary-ray passes add their own names between first_hit and shade.
 #pragma once
 
 #include <map>

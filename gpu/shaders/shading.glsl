@@ -12,7 +12,7 @@ vec3 backgroundColor(vec3 d) {
   return u_background * (1.0 - t) + u_backgroundTop * t;
 }
 
-// shadowed: bit i set = light i blocked (shadow pass, issue 6).
+// shadowed: bit i set = light i blocked (shadow pass).
 vec3 shadeBlinnPhong(vec3 p, vec3 n, vec3 d, vec3 base, int shadowed) {
   if (dot(n, d) > 0.0) n = -n;  // seen from inside (box-clipped solid)
   vec3 c = base * u_ambient;

@@ -161,7 +161,7 @@ TEST(CpuSphere, DeviceLineAndMethod) {
   EXPECT_GE(info.milliseconds, 0.0);
 }
 
-// Issue 5: the interval method exists on the CPU now (tests/cpu_methods covers it fully).
+// The interval method is available on the CPU (tests/cpu_methods covers it fully).
 TEST(CpuSphere, IntervalMethodIsSupported) {
   Scene s = axisScene(9);
   s.method.method = Method::Interval;

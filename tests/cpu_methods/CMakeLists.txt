@@ -1,4 +1,4 @@
-# The analytic and interval methods on the CPU renderer (issue 5): closed-form depths,
+# The analytic and interval methods on the CPU renderer: closed-form depths,
 # the thin shell, agreement with the reference mode on the benchmark models.
 if(NOT TARGET frep_cpu OR NOT TARGET hfc_lower OR NOT TARGET frep_scene)
   return()

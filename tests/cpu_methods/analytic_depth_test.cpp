@@ -1,4 +1,4 @@
-// Analytic depths against closed forms (issue 5): sphere, ellipsoid, torus and cup, CPU
+// Analytic depths against closed forms: sphere, ellipsoid, torus and cup, CPU
 // double (reference mode, 1e-6 relative) and float (fast mode, 1e-4 relative).
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The thin shell (assets/models/tests/thin_shell.hf, 0.01 thick) with a coarse step 0.5:
 // the approximate method misses most of it, the interval method finds every pixel the outer
-// sphere covers, at the closed-form depth (issue 5: the test proves both halves).
+// sphere covers, at the closed-form depth (the test proves both halves).
 #include <gtest/gtest.h>
 
 #include <cmath>

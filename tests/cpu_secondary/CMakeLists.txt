@@ -1,4 +1,4 @@
-# Secondary rays on the CPU renderer (issue 6): known-answer shadow, mirror and glass scenes.
+# Secondary rays on the CPU renderer: known-answer shadow, mirror and glass scenes.
 if(NOT TARGET frep_cpu OR NOT TARGET hfc_lower OR NOT TARGET frep_scene)
   return()
 endif()

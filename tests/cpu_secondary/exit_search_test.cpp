@@ -1,4 +1,4 @@
-// Every method finds the exit of a refracted ray (issue 6): a glass sphere (transparency 1,
+// Every method finds the exit of a refracted ray: a glass sphere (transparency 1,
 // ior 1.5, the mirror-sphere model) rendered with approx, analytic and interval in fast mode
 // agrees with the reference mode pixel by pixel, and differs from the opaque sphere.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// A glass slab displaces a pattern by Snell's lateral shift (issue 6): the slab 2 <= z <= 4
+// A glass slab displaces a pattern by Snell's lateral shift: the slab 2 <= z <= 4
 // (ior 1.5) lies over a plane that is red for x < 0 and blue for x > 0. Along the centre row
 // each pixel's colour must be the side where the refracted ray lands, x_straight shifted by
 // d t sin(theta - theta') / cos(theta') (measured across the ray; / cos(theta) along the

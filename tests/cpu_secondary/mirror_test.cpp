@@ -1,4 +1,4 @@
-// A mirror sphere shows the environment (issue 6): with reflectivity 1 every pixel's colour is
+// A mirror sphere shows the environment: with reflectivity 1 every pixel's colour is
 // environmentColor of the reflected direction, computed here from the closed-form sphere hit,
 // for the cube map of assets/env/box (loaded through OpenImageIO) and the procedural default.
 #include <gtest/gtest.h>

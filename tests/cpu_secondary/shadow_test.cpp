@@ -1,4 +1,4 @@
-// A sphere's shadow on a plane in the right place (issue 6): the light at (3, 10, 0) projects
+// A sphere's shadow on a plane in the right place: the light at (3, 10, 0) projects
 // the sphere centre (0, 1.5, 0) onto y = 0 at P = (-0.529, 0, 0); the plane is in shadow
 // (ambient only) around P and lit well away from it, and lit everywhere without `shadows`.
 #include <gtest/gtest.h>

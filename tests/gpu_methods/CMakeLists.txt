@@ -1,4 +1,4 @@
-# The GPU root-search methods (issue 5) against known answers: analytic depth vs the closed form
+# The GPU root-search methods against known answers: analytic depth vs the closed form
 # (CPU, double) on sphere, ellipsoid, torus and cup, grazing views included; the thin shell that
 # a coarse sign search misses and the interval method finds; GPU vs CPU per method.
 if(TARGET frep_gpu AND TARGET hfc_lower AND TARGET frep_scene)

@@ -1,4 +1,4 @@
-// GPU against CPU per root-search method (issue 5) with issue 4's thresholds
+// GPU against CPU per root-search method with frep validate's thresholds
 // (frep/app/compare.h defaults): the analytic method on the cup, sphere and torus, the interval
 // method on noise_csg and the cup, at 64x64.
 #include <gtest/gtest.h>

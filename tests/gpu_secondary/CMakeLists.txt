@@ -1,4 +1,4 @@
-# Secondary rays on the GPU (issue 6): known-answer scenes (a sphere's shadow on a plane, a
+# Secondary rays on the GPU: known-answer scenes (a sphere's shadow on a plane, a
 # mirror sphere showing the environment, a glass slab displacing what lies behind it by Snell's
 # law), each checked pixel by pixel against the closed-form geometry and frep/scene's shading.
 if(TARGET frep_gpu AND TARGET hfc_lower AND TARGET frep_scene)

@@ -1,6 +1,6 @@
-// GPU against CPU with secondary rays (issue 6) on the five benchmark models at 48x48, in the
+// GPU against CPU with secondary rays on the five benchmark models at 48x48, in the
 // GPU(S) configuration (shadows, one reflection and one refraction bounce, then a refraction
-// depth of 3) with a material that both reflects and refracts: issue 4's thresholds on the hit mask, depth and normals, and a
+// depth of 3) with a material that both reflects and refracts: frep validate's thresholds on the hit mask, depth and normals, and a
 // looser colour bound (reflected and refracted pixels follow secondary hits whose small float
 // differences can flip what they show). Skipped while the CPU renderer ignores secondary rays.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-# Validation: GPU against CPU on the benchmark models (issue 4's thresholds), and both against
+# Validation: GPU against CPU on the benchmark models (frep validate's thresholds), and both against
 # the CPU reference mode (reported). Built once both renderers, the compiler and the layer
 # comparison exist.
 if(NOT (TARGET frep_gpu AND TARGET frep_cpu AND TARGET frep_compare AND TARGET hfc_lower

@@ -1,5 +1,5 @@
 // GPU (here llvmpipe) against CPU (Embree) on the five benchmark models at 128x128, through
-// the layers of frep::Frame (frep/app/compare.h), with issue 4's thresholds: hit-mask
+// the layers of frep::Frame (frep/app/compare.h), with frep validate's thresholds: hit-mask
 // disagreements at most 0.1% of pixels and only on silhouettes; depth relative error at most
 // 1e-4 on 99.9% of the pixels both hit; normals within 1 degree on 99%. Each backend's error
 // against the CPU reference mode is reported (not gated) on a small image.
@@ -71,7 +71,7 @@ TEST_P(GpuVsCpu, LayersAgree) {
   std::string why;
   if (!renderGpu(m, gpu, why)) GTEST_SKIP() << "no GPU renderer here: " << why;
   Frame cpu = renderCpu(m, false);
-  CompareThresholds t;  // the defaults are issue 4's thresholds
+  CompareThresholds t;  // the defaults are frep validate's thresholds
   CompareResult r = compareFrames(gpu, cpu, t);
   std::printf("[%s] GPU vs CPU 128x128:\n%s", GetParam(), formatReport(r, t).c_str());
   EXPECT_TRUE(r.maskOk) << "hit masks: " << r.maskDiff << " disagreements, "
