@@ -1,5 +1,5 @@
 // Blinn-Phong shading and the background, the reference definition both backends follow
-// (gpu/shaders/shade.glsl mirrors this line by line).
+// (gpu/shaders/shading.glsl mirrors this line by line).
 #pragma once
 
 #include <algorithm>

@@ -26,7 +26,7 @@ struct LibArg {
 
 // What a builder may report back to the lowering (deviation warnings, etc.).
 struct LibContext {
-  std::vector<std::string> warnings;  // announced deviations from the original (see docs/hflib.md)
+  std::vector<std::string> warnings;  // announced deviations from the original (hfc/lib/README.md)
   std::vector<std::string> errors;    // compile-time errors (e.g. an array too short for the call)
 };
 

@@ -1,7 +1,7 @@
 // The interval method along one ray (paper section 4.1.3): bisection of the t-range with an
 // explicit stack, nearest half first, keeping the nearest sub-range whose enclosure may contain
 // the surface, until it is narrower than the tolerance; the root is then refined on point
-// values. No recursion, so the same algorithm runs in GLSL (hfc/methods/interval_ray.glsl).
+// values. No recursion, so the same algorithm runs in GLSL (gpu/shaders/root_interval.glsl).
 //
 // A full stack is never a silent miss: the sub-range that could not be split further is
 // searched with a uniform sign search instead, and the event is counted.

@@ -3,7 +3,7 @@
 // three real roots; quartic by Ferrari (depressed quartic + resolvent cubic). Every root is
 // polished by Newton steps on the input polynomial; a negligible leading coefficient lowers
 // the degree. Templates so the CPU can run them in double and in float (the GPU's precision);
-// hfc/methods/analytic.glsl is the GLSL transcription of the float path.
+// gpu/shaders/root_analytic.glsl is the GLSL transcription of the float path.
 #pragma once
 
 #include <algorithm>
