@@ -1,4 +1,4 @@
-// The thin-shell scene (assets/models/tests/thin_shell.hf, wall 0.01, sign-search step 0.1):
+// The thin-shell scene (assets/models/tests/thin_shell.hf, wall 0.01, sign-search step 0.5):
 // the approximate method misses the wall on most rays that cross it, the interval method hits
 // every one of them, at the outer sphere's closed-form depth.
 #include <gtest/gtest.h>
