@@ -76,9 +76,23 @@ inline vf vpowReal(vf a, float b) {
   return vabs(a) < 1e-6f ? small : r;
 }
 
-inline vf rOr(vf a, vf b) { return a + b + vsqrt(a * a + b * b); }
-inline vf rAnd(vf a, vf b) { return a + b - vsqrt(a * a + b * b); }
-inline vf rSub(vf a, vf b) { return a - b - vsqrt(a * a + b * b); }
+// R-functions without cancellation. Where a + b and the root nearly cancel (a union with
+// a + b < 0, an intersection with a + b > 0), the naive sum keeps only the rounding error of
+// the larger operand: a union of a surface with a far-away piece whose value is -8000 has
+// its zero set quantised to 2^-10 in f. There the same value is -2ab / (root - (a + b)) for
+// the union and 2ab / (root + (a + b)) for the intersection, exact but for rounding.
+inline vf rOr(vf a, vf b) {
+  const vf s = a + b, r = vsqrt(a * a + b * b);
+  return s >= 0.f ? s + r : (-2.f * a * b) / (r - s);
+}
+inline vf rAnd(vf a, vf b) {
+  const vf s = a + b, r = vsqrt(a * a + b * b);
+  return s <= 0.f ? s - r : (2.f * a * b) / (r + s);
+}
+inline vf rSub(vf a, vf b) {
+  const vf s = a - b, r = vsqrt(a * a + b * b);
+  return s <= 0.f ? s - r : (-2.f * a * b) / (r + s);
+}
 
 #define HFB_UNARY_OPS(X) \
   X(Copy, a) \

@@ -204,4 +204,36 @@ TEST(GlslGl, DriverErrorIsMappedToTheHfLine) {
   EXPECT_NE(mapped.find("control.hf:9:"), std::string::npos) << "log:\n" << log << "\nmapped:\n" << mapped;
 }
 
+// R-functions of one large and one small operand keep the small one's digits in the value and
+// gradient forms (the naive a + b + sqrt(a^2 + b^2) quantises f near a surface that is united
+// with a far-away piece to the larger operand's rounding error, 2^-10 at 8000).
+TEST(GlslGl, RFunctionsKeepTheSmallOperandsDigits) {
+  REQUIRE_GL();
+  const std::vector<Pt> pts = {{-8000.f, 1e-3f, 0.f},  {-8000.f, -1e-3f, 0.f}, {8000.f, 3.7e-4f, 0.f},
+                               {8000.f, -2.2e-5f, 0.f}, {1e-3f, -3.0e5f, 0.f},  {-1e-3f, 3.0e5f, 0.f},
+                               {-1.5f, 0.25f, 0.f},     {2.5f, -0.75f, 0.f}};
+  for (hfc::Op op : {hfc::Op::ROr, hfc::Op::RAnd, hfc::Op::RSub}) {
+    hfc::Program p;
+    hfc::Builder b(p);
+    p.xDim = 3;
+    const int xs = b.newArray("x", 3, hfc::SlotRole::X);
+    for (int i = 0; i < 3; ++i) b.store(xs + i, b.input(i));
+    p.result = b.binary(op, b.load(xs), b.load(xs + 1));
+    std::vector<GlHarness::PointOut> out;
+    std::string log;
+    hfc::GlslModel m = hfc::emitGlsl(p);
+    ASSERT_TRUE(gl().evaluate(m, pts, {}, 0.01f, &out, &log)) << log;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const long double a = pts[i][0], c = pts[i][1], r = std::sqrt(a * a + c * c);
+      const long double want = op == hfc::Op::ROr ? a + c + r : op == hfc::Op::RAnd ? a + c - r : a - c - r;
+      // a few roundings of the result itself (GLSL allows sqrt and division some ulps)
+      const double allowed = 16 * std::ldexp(1.0, -23) * std::fabs(static_cast<double>(want));
+      EXPECT_LE(std::fabs(out[i].value - want), allowed)
+          << hfc::opInfo(op).name << "(" << a << ", " << c << "): value " << out[i].value;
+      EXPECT_LE(std::fabs(out[i].gradient[3] - want), allowed)
+          << hfc::opInfo(op).name << "(" << a << ", " << c << "): gradient's value " << out[i].gradient[3];
+    }
+  }
+}
+
 }  // namespace

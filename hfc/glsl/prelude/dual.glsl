@@ -51,15 +51,15 @@ vec4 hf_dpow(vec4 a, vec4 b) {
 vec4 hf_dror(vec4 a, vec4 b) {
   float r = sqrt(a.w * a.w + b.w * b.w);
   vec3 dr = r > 0.0 ? (a.w * a.xyz + b.w * b.xyz) / r : vec3(0.0);
-  return vec4(a.xyz + b.xyz + dr, a.w + b.w + r);
+  return vec4(a.xyz + b.xyz + dr, hf_ror(a.w, b.w));
 }
 vec4 hf_drand(vec4 a, vec4 b) {
   float r = sqrt(a.w * a.w + b.w * b.w);
   vec3 dr = r > 0.0 ? (a.w * a.xyz + b.w * b.xyz) / r : vec3(0.0);
-  return vec4(a.xyz + b.xyz - dr, a.w + b.w - r);
+  return vec4(a.xyz + b.xyz - dr, hf_rand(a.w, b.w));
 }
 vec4 hf_drsub(vec4 a, vec4 b) {
   float r = sqrt(a.w * a.w + b.w * b.w);
   vec3 dr = r > 0.0 ? (a.w * a.xyz + b.w * b.xyz) / r : vec3(0.0);
-  return vec4(a.xyz - b.xyz - dr, a.w - b.w - r);
+  return vec4(a.xyz - b.xyz - dr, hf_rsub(a.w, b.w));
 }

@@ -20,9 +20,19 @@ float hf_pow(float a, float b) {
   r = (integral && b < 0.0) ? 1.0 / r : r;
   return (abs(a) < HF_EPS && b > HF_EPS) ? 0.0 : r;
 }
-float hf_ror(float a, float b) { return a + b + sqrt(a * a + b * b); }
-float hf_rand(float a, float b) { return a + b - sqrt(a * a + b * b); }
-float hf_rsub(float a, float b) { return a - b - sqrt(a * a + b * b); }
+// R-functions without cancellation (hfc/batch/run_kernels.h explains the two forms).
+float hf_ror(float a, float b) {
+  float s = a + b, r = sqrt(a * a + b * b);
+  return s >= 0.0 ? s + r : (-2.0 * a * b) / (r - s);
+}
+float hf_rand(float a, float b) {
+  float s = a + b, r = sqrt(a * a + b * b);
+  return s <= 0.0 ? s - r : (2.0 * a * b) / (r + s);
+}
+float hf_rsub(float a, float b) {
+  float s = a - b, r = sqrt(a * a + b * b);
+  return s <= 0.0 ? s - r : (-2.0 * a * b) / (r + s);
+}
 float hf_fmod(float a, float b) { return a - b * trunc(a / b); }
 float hf_frac(float a) { return a - trunc(a); }
 float hf_round(float a) { return floor(a + 0.5); }
