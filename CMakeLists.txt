@@ -2,7 +2,7 @@
 # Modules (one folder = one CMake target family): hfc (compiler, no GL/Embree), gpu (OpenGL
 # renderer), cpu (Embree renderer), frep (scene, images, the frep command), tests, bench.
 cmake_minimum_required(VERSION 3.25)
-project(frep LANGUAGES C CXX)
+project(frep VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

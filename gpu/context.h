@@ -1,5 +1,5 @@
 // The one small interface every OpenGL context path sits behind (EGL surfaceless, EGL device,
-// OSMesa through a dlopen'd module, GLFW window), chosen at run time by name. The passes only
+// OSMesa through a dlopen'd module, GLFW window), chosen at run time by kind. The passes only
 // need a current GL 4.5 core context with the glad loader pointed at it.
 #pragma once
 
@@ -9,6 +9,10 @@
 #include <vector>
 
 namespace frep::gpu {
+
+// The context paths: Auto tries the headless ones (egl-device with a non-software device, else
+// egl, else osmesa); Glfw is a hidden 64x64 window.
+enum class ContextKind { Auto, Egl, EglDevice, Osmesa, Glfw };
 
 // No context could be made (the message lists what each path said).
 struct ContextError : std::runtime_error {
@@ -43,12 +47,16 @@ class Context {
   ProcAddress loader_;
 };
 
-// name: "auto" (headless: egl-device with a non-software device, else egl, else osmesa),
-// "egl", "egl-device", "osmesa" or "glfw" (a hidden 64x64 window). Throws ContextError.
-std::unique_ptr<Context> createContext(const std::string& name);
+// Throws ContextError naming what each tried path said.
+std::unique_ptr<Context> createContext(ContextKind kind);
 
-// The names createContext accepts.
-std::vector<std::string> contextNames();
+// "auto", "egl", "egl-device", "osmesa", "glfw": the names of the kinds (Context::kind()).
+const char* contextKindName(ContextKind kind);
+// The inverse; throws ContextError listing the names on an unknown one.
+ContextKind parseContextKind(const std::string& name);
+
+// Every kind, in the order of the enum.
+std::vector<ContextKind> contextKinds();
 
 namespace detail {
 std::unique_ptr<Context> createEglSurfaceless();

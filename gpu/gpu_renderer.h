@@ -7,18 +7,15 @@
 #include <string>
 
 #include "frep/scene/renderer.h"
+#include "gpu/context.h"
 #include "hfc/glsl/glsl_emitter.h"
 #include "hfc/ir/ir.h"
-
-namespace frep::gpu {
-class Context;
-}
 
 namespace frep {
 
 struct GpuOptions {
-  std::string context = "auto";  // "auto" | "egl" | "egl-device" | "osmesa" | "glfw"
-  int tileSize = 128;            // tile edge in pixels; <= 0: one draw per pass
+  gpu::ContextKind context = gpu::ContextKind::Auto;
+  int tileSize = 128;  // tile edge in pixels; <= 0: one draw per pass
   // Render with this (current-able) context instead of making one, e.g. the viewer's window.
   gpu::Context* externalContext = nullptr;
   // Test hook: edits the emitted GLSL before it is compiled (e.g. to inject a failure).

@@ -1,6 +1,7 @@
 # frep/app: the `frep` command (build/bin/frep) and frep_compare, the layer comparison that
-# tests call directly. The backends and the compiler are linked only when their targets
-# exist, so frep builds (and says what is missing) before they land.
+# tests call directly.
+find_package(CLI11 CONFIG REQUIRED)
+
 add_library(frep_compare compare.cpp)
 
 add_executable(frep
@@ -12,16 +13,16 @@ add_executable(frep
   compare_options.cpp
   compare_command.cpp
   validate_command.cpp)
-target_link_libraries(frep PRIVATE frep_compare frep_scene frep_image)
-if(TARGET hfc_lower)
-  target_link_libraries(frep PRIVATE hfc_lower hfc_methods)
-  target_compile_definitions(frep PRIVATE FREP_HAVE_HFC)
+target_link_libraries(frep PRIVATE frep_compare frep_scene frep_image hfc_lower hfc_methods
+  frep_gpu frep_cpu CLI11::CLI11)
+
+# `frep --version`: the project version and the commit this build was configured at.
+execute_process(COMMAND git rev-parse --short HEAD
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE frep_git_commit OUTPUT_STRIP_TRAILING_WHITESPACE
+  RESULT_VARIABLE frep_git_result ERROR_QUIET)
+if(NOT frep_git_result EQUAL 0 OR frep_git_commit STREQUAL "")
+  set(frep_git_commit unknown)
 endif()
-if(TARGET frep_gpu)
-  target_link_libraries(frep PRIVATE frep_gpu)
-  target_compile_definitions(frep PRIVATE FREP_HAVE_GPU)
-endif()
-if(TARGET frep_cpu)
-  target_link_libraries(frep PRIVATE frep_cpu)
-  target_compile_definitions(frep PRIVATE FREP_HAVE_CPU)
-endif()
+set_source_files_properties(main.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FREP_VERSION=\"${PROJECT_VERSION}\";FREP_GIT_COMMIT=\"${frep_git_commit}\"")

@@ -1,83 +1,77 @@
-// Backend factories behind FREP_HAVE_GPU / FREP_HAVE_CPU, and the GPU-to-CPU fallback.
+// The backend options, the two factories and the GPU-to-CPU fallback.
 #include "frep/app/backend.h"
 
 #include <algorithm>
 #include <iostream>
+#include <string>
 #include <vector>
 
-#include "frep/app/commands.h"
-
-#ifdef FREP_HAVE_HFC
-#include "hfc/methods/method_choice.h"
-#endif
-#ifdef FREP_HAVE_GPU
-#include "gpu/gpu_renderer.h"
-#endif
-#ifdef FREP_HAVE_CPU
 #include "cpu/cpu_renderer.h"
-#endif
+#include "frep/app/app_error.h"
+#include "frep/app/options.h"
+#include "gpu/gpu_renderer.h"
+#include "hfc/methods/method_choice.h"
 
 namespace frep {
 
-void addBackendOptions(OptionSpec& spec) {
-  spec.withValue.insert({"--backend", "--context"});
-  spec.flags.insert("--reference");
+const char* backendName(Backend b) {
+  switch (b) {
+    case Backend::Auto: return "auto";
+    case Backend::Gpu: return "gpu";
+    case Backend::Cpu: return "cpu";
+  }
+  return "?";
 }
 
-BackendChoice backendChoice(const Args& args) {
-  BackendChoice c;
-  c.backend = args.get("--backend", "auto");
-  c.context = args.get("--context", "auto");
-  c.reference = args.has("--reference");
-  if (c.backend != "auto" && c.backend != "gpu" && c.backend != "cpu")
-    throw UsageError("--backend: expected gpu or cpu, got '" + c.backend + "'");
-  if (c.context != "auto" && c.context != "egl" && c.context != "egl-device" && c.context != "osmesa")
-    throw UsageError("--context: expected auto|egl|egl-device|osmesa, got '" + c.context + "'");
-  if (c.reference && c.backend == "gpu")
+void addContextOption(CLI::App& cmd, gpu::ContextKind& context) {
+  using gpu::ContextKind;
+  std::vector<std::pair<std::string, ContextKind>> kinds;
+  for (ContextKind k : {ContextKind::Auto, ContextKind::Egl, ContextKind::EglDevice, ContextKind::Osmesa})
+    kinds.emplace_back(gpu::contextKindName(k), k);
+  addChoice(cmd, "--context", context, kinds, "auto|egl|egl-device|osmesa",
+            "OpenGL context of the GPU backend: egl (surfaceless), egl-device, osmesa; "
+            "default: auto (egl-device on a hardware device, else egl, else osmesa)")
+      ->type_name("KIND");
+}
+
+void addBackendOptions(CLI::App& cmd, BackendChoice& c) {
+  addChoice(cmd, "--backend", c.backend,
+            {{"auto", Backend::Auto}, {"gpu", Backend::Gpu}, {"cpu", Backend::Cpu}}, "gpu or cpu",
+            "renderer: gpu (OpenGL) or cpu (Embree), a failure then being an error; default: "
+            "auto (the GPU, falling back to the CPU with a warning)")
+      ->type_name("gpu|cpu");
+  addContextOption(cmd, c.context);
+  cmd.add_flag("--reference", c.reference,
+               "the CPU backend's reference mode (double precision, fine step); implies "
+               "--backend cpu; default: off");
+}
+
+BackendChoice resolveBackendChoice(BackendChoice c) {
+  if (c.reference && c.backend == Backend::Gpu)
     throw UsageError("--reference is a CPU mode; it cannot be used with --backend gpu");
-  if (c.reference) c.backend = "cpu";
+  if (c.reference) c.backend = Backend::Cpu;
   return c;
-}
-
-bool backendBuilt(const std::string& name) {
-#ifdef FREP_HAVE_GPU
-  if (name == "gpu") return true;
-#endif
-#ifdef FREP_HAVE_CPU
-  if (name == "cpu") return true;
-#endif
-  return false;
 }
 
 namespace {
 
-std::unique_ptr<Renderer> makeRenderer(const std::string& name, const RenderJob& job,
+// backend: Gpu or Cpu (Auto is resolved by startRenderer).
+std::unique_ptr<Renderer> makeRenderer(Backend backend, const RenderJob& job,
                                        const BackendChoice& choice) {
-  if (!backendBuilt(name))
-    throw AppError("the " + name + " backend is not built into this frep (target frep_" + name + ")");
-#ifdef FREP_HAVE_GPU
-  if (name == "gpu") {
+  if (backend == Backend::Gpu) {
     GpuOptions o;
     o.context = choice.context;
     return makeGpuRenderer(job.program, job.modelPath, o);
   }
-#endif
-#ifdef FREP_HAVE_CPU
-  if (name == "cpu") {
-    cpu::CpuOptions o;
-    o.reference = choice.reference;
-    return cpu::makeCpuRenderer(job.program, o);
-  }
-#endif
-  (void)job;
-  (void)choice;
-  return nullptr;
+  cpu::CpuOptions o;
+  o.reference = choice.reference;
+  return cpu::makeCpuRenderer(job.program, o);
 }
 
-ActiveRenderer start(const std::string& name, const RenderJob& job, const BackendChoice& choice) {
+ActiveRenderer start(Backend backend, const RenderJob& job, const BackendChoice& choice) {
   ActiveRenderer a;
-  a.backend = name;
-  a.renderer = makeRenderer(name, job, choice);
+  a.backend = backend;
+  a.renderer = makeRenderer(backend, job, choice);
   a.first = a.renderer->render(job.scene, a.info);
   return a;
 }
@@ -85,7 +79,6 @@ ActiveRenderer start(const std::string& name, const RenderJob& job, const Backen
 }  // namespace
 
 ActiveRenderer startRenderer(const RenderJob& job, const BackendChoice& choice) {
-#ifdef FREP_HAVE_HFC
   // A model the analytic method cannot take is refused here, once: it is not a GPU failure,
   // so falling back to the CPU backend would only repeat the refusal.
   if (job.scene.method.method == Method::Analytic) {
@@ -94,22 +87,17 @@ ActiveRenderer startRenderer(const RenderJob& job, const BackendChoice& choice) 
     hfc::MethodChoice c = hfc::chooseMethod(job.program, a, hfc::RayMethod::Analytic);
     if (!c.ok) throw AppError("--method analytic: " + c.reason);
   }
-#endif
-  std::string first = choice.backend == "auto" ? "gpu" : choice.backend;
+  Backend first = choice.backend == Backend::Auto ? Backend::Gpu : choice.backend;
   try {
     return start(first, job, choice);
-  } catch (const AppError& e) {
-    if (choice.backend != "auto") throw;
-    std::cerr << "frep: warning: " << e.what() << "; using the CPU backend\n";
   } catch (const std::exception& e) {
-    if (choice.backend != "auto") throw AppError(first + " backend: " + e.what());
+    if (choice.backend != Backend::Auto)
+      throw AppError(std::string(backendName(first)) + " backend: " + e.what());
     std::cerr << "frep: warning: GPU backend failed: " << e.what()
               << "\nfrep: warning: falling back to the CPU backend\n";
   }
   try {
-    return start("cpu", job, choice);
-  } catch (const AppError&) {
-    throw;
+    return start(Backend::Cpu, job, choice);
   } catch (const std::exception& e) {
     throw AppError(std::string("cpu backend: ") + e.what());
   }

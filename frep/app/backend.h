@@ -1,39 +1,45 @@
-// Choosing and making a renderer: GPU (frep_gpu) or CPU (frep_cpu), each compiled in only when
-// its target exists. The default tries the GPU and falls back to the CPU with a warning.
+// Choosing and making a renderer: the GPU backend (frep_gpu) or the CPU backend (frep_cpu).
+// The default tries the GPU and falls back to the CPU with a warning.
 #pragma once
 
-#include <memory>
-#include <string>
+#include <CLI/CLI.hpp>
 
-#include "frep/app/options.h"
+#include <memory>
+
 #include "frep/app/render_job.h"
 #include "frep/scene/renderer.h"
+#include "gpu/context.h"
 
 namespace frep {
 
+enum class Backend { Auto, Gpu, Cpu };  // Auto: the GPU, falling back to the CPU
+
+const char* backendName(Backend b);  // "auto", "gpu", "cpu"
+
 struct BackendChoice {
-  std::string backend = "auto";  // auto (GPU, falling back to CPU) | gpu | cpu
-  std::string context = "auto";  // GPU context path: auto | egl | egl-device | osmesa
-  bool reference = false;        // CPU reference mode (double precision, fine step)
+  Backend backend = Backend::Auto;
+  gpu::ContextKind context = gpu::ContextKind::Auto;  // the GPU backend's GL context path
+  bool reference = false;  // CPU reference mode (double precision, fine step)
 };
 
-// Adds --backend --context --reference; reads them back (UsageError on bad values).
-void addBackendOptions(OptionSpec& spec);
-BackendChoice backendChoice(const Args& args);
-
-bool backendBuilt(const std::string& name);  // "gpu" or "cpu"
+// Adds --context (the headless kinds only: auto, egl, egl-device, osmesa).
+void addContextOption(CLI::App& cmd, gpu::ContextKind& context);
+// Adds --backend, --context and --reference.
+void addBackendOptions(CLI::App& cmd, BackendChoice& c);
+// What --backend and --reference say together: --reference selects the CPU backend; with
+// --backend gpu it is a UsageError.
+BackendChoice resolveBackendChoice(BackendChoice c);
 
 // A renderer that has rendered its first frame (so shader or context failures are behind it).
 struct ActiveRenderer {
   std::unique_ptr<Renderer> renderer;
-  std::string backend;  // "gpu" or "cpu"
+  Backend backend = Backend::Gpu;  // Gpu or Cpu: the one that rendered
   Frame first;
   RenderInfo info;
 };
 
-// Makes the chosen backend (name: gpu or cpu) and renders the first frame. With
-// choice.backend == "auto" a GPU failure prints a warning and the CPU backend is used.
-// Throws AppError with the complete message.
+// Makes the chosen backend and renders the first frame. With Backend::Auto a GPU failure
+// prints a warning and the CPU backend is used. Throws AppError with the complete message.
 ActiveRenderer startRenderer(const RenderJob& job, const BackendChoice& choice);
 
 }  // namespace frep

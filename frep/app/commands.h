@@ -1,23 +1,46 @@
-// The frep sub-commands. Each returns the process exit code: 0 success; 1 failure (a render
-// error, or a comparison over its thresholds); 2 a usage mistake or an unreadable input file
-// for compare/validate (see docs/frep_command.md).
+// The frep sub-commands (docs/frep_command.md). Each is declared on the frep CLI11 app by its
+// add* function, whose options fill the command's options struct, and run by its run*
+// function, which returns the exit code: 0 success; 1 failure (a render error, or a
+// comparison over its thresholds); 2 an unreadable or incomparable input of compare/validate.
+// Usage mistakes are UsageError (options.h), failures AppError (app_error.h).
 #pragma once
 
-#include <stdexcept>
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+#include "frep/app/app_error.h"
+#include "frep/app/backend.h"
+#include "frep/app/compare_options.h"
+#include "frep/app/render_job.h"
+#include "gpu/context.h"
 
 namespace frep {
 
-// A failure the user must see; what() is the complete message (printed as "frep: error: ...").
-struct AppError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct RenderOptions {
+  JobOptions job;
+  BackendChoice backend;
+  std::string outPath;  // "" for MODEL.png, or nothing written with --frames
+  int frames = 0;       // 0: one frame and no timing line
 };
+CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o);
+int runRender(const RenderOptions& o);
 
-int runRender(int argc, char** argv);    // argv[0] = "frep", argv[1] = "render"
-int runCompare(int argc, char** argv);
-int runValidate(int argc, char** argv);
+struct CompareCommandOptions {
+  std::string pathA, pathB;
+  CompareOptions compare;
+};
+CLI::App* addCompareCommand(CLI::App& app, CompareCommandOptions& o);
+int runCompare(const CompareCommandOptions& o);
 
-extern const char* const kRenderUsage;
-extern const char* const kCompareUsage;
-extern const char* const kValidateUsage;
+struct ValidateOptions {
+  JobOptions job;
+  gpu::ContextKind context = gpu::ContextKind::Auto;
+  bool reference = false;  // the CPU side in its reference mode
+  std::string savePrefix;  // "" for no EXR files
+  CompareOptions compare;
+};
+CLI::App* addValidateCommand(CLI::App& app, ValidateOptions& o);
+int runValidate(const ValidateOptions& o);
 
 }  // namespace frep

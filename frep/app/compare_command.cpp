@@ -2,31 +2,31 @@
 #include <iostream>
 
 #include "frep/app/commands.h"
-#include "frep/app/compare_options.h"
 #include "frep/image/image_io.h"
 
 namespace frep {
 
-const char* const kCompareUsage =
-    "usage: frep compare A.exr B.exr [--diff out.png] [--max-mask FRAC] [--max-depth-rel X]\n"
-    "                    [--depth-frac F] [--max-normal-deg D] [--normal-frac F]\n"
-    "                    [--max-color C] [--color-frac F]\n";
+CLI::App* addCompareCommand(CLI::App& app, CompareCommandOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "compare two EXR renders layer by layer (hit mask, depth, normal, colour)");
+  cmd->add_option("A", o.pathA, "the first EXR image (the reference of the diff image)")
+      ->required()
+      ->type_name("A.exr");
+  cmd->add_option("B", o.pathB, "the second EXR image, of the same size")->required()->type_name("B.exr");
+  addCompareOptions(*cmd, o.compare);
+  return cmd;
+}
 
-int runCompare(int argc, char** argv) {
-  OptionSpec spec;
-  addCompareOptions(spec);
-  Args args(argc, argv, 2, spec);
-  if (args.positional().size() != 2) throw UsageError("expected two EXR files");
-  CompareThresholds t = compareThresholds(args);
+int runCompare(const CompareCommandOptions& o) {
   Frame a, b;
   try {
-    a = readExr(args.positional()[0]);
-    b = readExr(args.positional()[1]);
+    a = readExr(o.pathA);
+    b = readExr(o.pathB);
   } catch (const ImageError& e) {
     std::cerr << "frep: error: " << e.what() << "\n";
     return 2;
   }
-  return reportComparison(a, b, t, args.get("--diff"));
+  return reportComparison(a, b, o.compare);
 }
 
 }  // namespace frep

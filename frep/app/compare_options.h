@@ -2,18 +2,23 @@
 // print the report, write the diff image, return the exit code.
 #pragma once
 
+#include <CLI/CLI.hpp>
+
 #include <string>
 
 #include "frep/app/compare.h"
-#include "frep/app/options.h"
 
 namespace frep {
 
-void addCompareOptions(OptionSpec& spec);  // --diff and the thresholds
-CompareThresholds compareThresholds(const Args& args);
+struct CompareOptions {
+  std::string diffPath;  // "" for no diff image
+  CompareThresholds thresholds;
+};
+
+// Adds --diff and the thresholds (defaults: CompareThresholds).
+void addCompareOptions(CLI::App& cmd, CompareOptions& o);
 
 // Prints the report; writes the diff PNG when diffPath is set. 0 pass, 1 over, 2 error.
-int reportComparison(const Frame& a, const Frame& b, const CompareThresholds& t,
-                     const std::string& diffPath);
+int reportComparison(const Frame& a, const Frame& b, const CompareOptions& o);
 
 }  // namespace frep

@@ -4,21 +4,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <string>
 #include <vector>
 
-#include "frep/app/backend.h"
 #include "frep/app/commands.h"
-#include "frep/app/render_job.h"
+#include "frep/app/options.h"
 #include "frep/image/image_io.h"
 #include "frep/scene/scene_file.h"
 
 namespace frep {
-
-const char* const kRenderUsage =
-    "usage: frep render MODEL.hf [--scene FILE] [-o out.png|out.exr] [--size WxH]\n"
-    "                   [--backend gpu|cpu] [--method approx|analytic|interval|auto]\n"
-    "                   [--param a1,a2,...] [--frames N] [--object NAME]\n"
-    "                   [--context auto|egl|egl-device|osmesa] [--reference]\n";
 
 namespace {
 
@@ -34,21 +28,34 @@ double milliseconds(std::chrono::steady_clock::time_point a, std::chrono::steady
 
 }  // namespace
 
-int runRender(int argc, char** argv) {
-  OptionSpec spec;
-  addJobOptions(spec);
-  addBackendOptions(spec);
-  spec.withValue.insert({"-o", "--frames"});
-  Args args(argc, argv, 2, spec);
-  BackendChoice choice = backendChoice(args);
-  int frames = args.getInt("--frames", 0, 1, 100000);
-  std::string out = args.get("-o");
-  if (out.empty() && !args.has("--frames") && !args.positional().empty())
-    out = std::filesystem::path(args.positional()[0]).stem().string() + ".png";
-  if (!out.empty() && !isSupportedOutput(out))
-    throw UsageError("-o " + out + ": the output must end in .png or .exr");
+CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
+  CLI::App* cmd = app.add_subcommand("render", "compile MODEL.hf and render it to a PNG or EXR image");
+  addJobOptions(*cmd, o.job);
+  cmd->add_option("-o", o.outPath,
+                  "output image, .png or .exr (docs/image_format.md); default: MODEL.png in "
+                  "the current folder, nothing with --frames")
+      ->type_name("out.png|out.exr")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return isSupportedOutput(v) ? std::string()
+                                        : "the output must end in .png or .exr, got '" + v + "'";
+          },
+          ""));
+  addInteger(*cmd, "--frames", o.frames, 1, 100000,
+             "render N frames of the scene and end with one line frames=N median_ms=M fps=F "
+             "device=D; default: one frame, no timing line");
+  addBackendOptions(*cmd, o.backend);
+  return cmd;
+}
 
-  RenderJob job = prepareJob(args);
+int runRender(const RenderOptions& o) {
+  BackendChoice choice = resolveBackendChoice(o.backend);
+  int frames = o.frames;
+  std::string out = o.outPath;
+  if (out.empty() && frames == 0)
+    out = std::filesystem::path(o.job.modelPath).stem().string() + ".png";
+
+  RenderJob job = prepareJob(o.job);
   std::cout << "scene: " << (job.scenePath.empty() ? "defaults (no scene file)" : job.scenePath)
             << ", " << job.scene.width << "x" << job.scene.height << "\n";
 
@@ -63,13 +70,13 @@ int runRender(int argc, char** argv) {
     try {
       frame = active.renderer->render(job.scene, info);
     } catch (const std::exception& e) {
-      throw AppError(active.backend + " backend, frame " + std::to_string(i + 1) + ": " + e.what());
+      throw AppError(std::string(backendName(active.backend)) + " backend, frame " + std::to_string(i + 1) + ": " + e.what());
     }
     auto b = std::chrono::steady_clock::now();
     times.push_back(info.milliseconds > 0 ? info.milliseconds : milliseconds(a, b));
   }
 
-  std::cout << "backend: " << active.backend << " (" << info.device << ")\n";
+  std::cout << "backend: " << backendName(active.backend) << " (" << info.device << ")\n";
   std::cout << "method: " << info.methodUsed;
   if (!info.methodReason.empty()) std::cout << " (" << info.methodReason << ")";
   std::cout << "\n";

@@ -2,13 +2,30 @@
 // (scene file, then command-line overrides), ready for a backend.
 #pragma once
 
-#include <string>
+#include <CLI/CLI.hpp>
 
-#include "frep/app/options.h"
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "frep/scene/scene.h"
 #include "hfc/ir/ir.h"
 
 namespace frep {
+
+// The job's command line: the model and the overrides of the scene, already typed.
+struct JobOptions {
+  std::string modelPath;
+  std::string scenePath;  // "" to look for MODEL.scene (scene_file.h findSceneFor)
+  std::string object;     // "" for the compiler's default object
+  std::optional<std::pair<int, int>> size;
+  std::optional<Method> method;
+  std::optional<std::vector<double>> params;
+};
+
+// Adds MODEL and --scene --size --method --param --object to a command.
+void addJobOptions(CLI::App& cmd, JobOptions& o);
 
 struct RenderJob {
   std::string modelPath;
@@ -17,11 +34,8 @@ struct RenderJob {
   hfc::Program program;
 };
 
-// Adds --scene --size --method --param --object to a command's options.
-void addJobOptions(OptionSpec& spec);
-
 // Reads the scene, applies the overrides and compiles the model (diagnostics go to stderr).
-// Throws UsageError or AppError with a complete message.
-RenderJob prepareJob(const Args& args);
+// Throws AppError with a complete message.
+RenderJob prepareJob(const JobOptions& o);
 
 }  // namespace frep

@@ -2,56 +2,56 @@
 // memory), compared layer by layer as `frep compare` does.
 #include <iostream>
 
-#include "frep/app/backend.h"
 #include "frep/app/commands.h"
-#include "frep/app/compare_options.h"
-#include "frep/app/render_job.h"
 #include "frep/image/image_io.h"
 
 namespace frep {
 
-const char* const kValidateUsage =
-    "usage: frep validate MODEL.hf [--scene FILE] [--size WxH] [--method NAME] [--param a1,...]\n"
-    "                     [--context auto|egl|egl-device|osmesa] [--reference] [--save PREFIX]\n"
-    "                     [--diff out.png] [threshold options of frep compare]\n"
-    "  GPU against CPU; with --reference, GPU against the CPU reference mode.\n";
+CLI::App* addValidateCommand(CLI::App& app, ValidateOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "validate", "render MODEL.hf on the GPU and on the CPU backend and compare the two");
+  addJobOptions(*cmd, o.job);
+  addContextOption(*cmd, o.context);
+  cmd->add_flag("--reference", o.reference,
+                "compare the GPU against the CPU backend's reference mode (double precision, "
+                "fine step); default: against the ordinary CPU backend");
+  cmd->add_option("--save", o.savePrefix,
+                  "also write the two renders as PREFIX.gpu.exr and PREFIX.cpu.exr; default: "
+                  "none")
+      ->type_name("PREFIX");
+  addCompareOptions(*cmd, o.compare);
+  return cmd;
+}
 
 namespace {
 
-Frame renderOn(const std::string& backend, const RenderJob& job, BackendChoice choice) {
+Frame renderOn(Backend backend, const RenderJob& job, BackendChoice choice) {
   choice.backend = backend;
   ActiveRenderer a = startRenderer(job, choice);
-  std::cout << backend << (choice.reference ? " (reference)" : "") << ": " << a.info.device
-            << ", method " << a.info.methodUsed << "\n";
+  std::cout << backendName(backend) << (choice.reference ? " (reference)" : "") << ": "
+            << a.info.device << ", method " << a.info.methodUsed << "\n";
   return std::move(a.first);
 }
 
 }  // namespace
 
-int runValidate(int argc, char** argv) {
-  OptionSpec spec;
-  addJobOptions(spec);
-  addCompareOptions(spec);
-  spec.withValue.insert({"--context", "--save"});
-  spec.flags.insert("--reference");
-  Args args(argc, argv, 2, spec);
-  CompareThresholds t = compareThresholds(args);
+int runValidate(const ValidateOptions& o) {
   BackendChoice choice;
-  choice.context = args.get("--context", "auto");
-  RenderJob job = prepareJob(args);
+  choice.context = o.context;
+  RenderJob job = prepareJob(o.job);
 
-  Frame gpu = renderOn("gpu", job, choice);
-  choice.reference = args.has("--reference");
-  Frame cpu = renderOn("cpu", job, choice);
-  if (args.has("--save")) {
+  Frame gpu = renderOn(Backend::Gpu, job, choice);
+  choice.reference = o.reference;
+  Frame cpu = renderOn(Backend::Cpu, job, choice);
+  if (!o.savePrefix.empty()) {
     try {
-      writeExr(gpu, args.get("--save") + ".gpu.exr");
-      writeExr(cpu, args.get("--save") + ".cpu.exr");
+      writeExr(gpu, o.savePrefix + ".gpu.exr");
+      writeExr(cpu, o.savePrefix + ".cpu.exr");
     } catch (const ImageError& e) {
       throw AppError(e.what());
     }
   }
-  return reportComparison(gpu, cpu, t, args.get("--diff"));
+  return reportComparison(gpu, cpu, o.compare);
 }
 
 }  // namespace frep

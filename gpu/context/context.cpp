@@ -37,20 +37,35 @@ void Context::initGl() {
     throw ContextError(kind_ + ": GL 4.5 core needed, got " + version_ + " (" + renderer_ + ")");
 }
 
-std::vector<std::string> contextNames() { return {"auto", "egl", "egl-device", "osmesa", "glfw"}; }
+std::vector<ContextKind> contextKinds() {
+  return {ContextKind::Auto, ContextKind::Egl, ContextKind::EglDevice, ContextKind::Osmesa,
+          ContextKind::Glfw};
+}
+
+const char* contextKindName(ContextKind kind) {
+  switch (kind) {
+    case ContextKind::Auto: return "auto";
+    case ContextKind::Egl: return "egl";
+    case ContextKind::EglDevice: return "egl-device";
+    case ContextKind::Osmesa: return "osmesa";
+    case ContextKind::Glfw: return "glfw";
+  }
+  return "?";
+}
+
+ContextKind parseContextKind(const std::string& name) {
+  std::string all;
+  for (ContextKind k : contextKinds()) {
+    if (name == contextKindName(k)) return k;
+    all += (all.empty() ? "" : ", ") + std::string(contextKindName(k));
+  }
+  throw ContextError("unknown GL context '" + name + "' (one of: " + all + ")");
+}
 
 std::unique_ptr<Context> createGlfwContextHidden();  // glfw_context.cpp
 
-std::unique_ptr<Context> createContext(const std::string& name) {
-  if (name == "egl") return detail::createEglSurfaceless();
-  if (name == "egl-device") return detail::createEglDevice(false);
-  if (name == "osmesa") return detail::createOsmesa();
-  if (name == "glfw") return createGlfwContextHidden();
-  if (name != "auto") {
-    std::string all;
-    for (const auto& n : contextNames()) all += (all.empty() ? "" : ", ") + n;
-    throw ContextError("unknown GL context '" + name + "' (one of: " + all + ")");
-  }
+namespace {
+std::unique_ptr<Context> createHeadless() {
   std::string why;
   try {
     if (detail::eglHardwareDeviceExists()) return detail::createEglDevice(true);
@@ -69,6 +84,18 @@ std::unique_ptr<Context> createContext(const std::string& name) {
     why += e.what();
   }
   throw ContextError("no OpenGL 4.5 context could be created: " + why);
+}
+}  // namespace
+
+std::unique_ptr<Context> createContext(ContextKind kind) {
+  switch (kind) {
+    case ContextKind::Auto: return createHeadless();
+    case ContextKind::Egl: return detail::createEglSurfaceless();
+    case ContextKind::EglDevice: return detail::createEglDevice(false);
+    case ContextKind::Osmesa: return detail::createOsmesa();
+    case ContextKind::Glfw: return createGlfwContextHidden();
+  }
+  throw ContextError("unknown GL context kind " + std::to_string(static_cast<int>(kind)));
 }
 
 }  // namespace frep::gpu

@@ -8,9 +8,7 @@
 #include "hfc/front/lexer.h"
 #include "hfc/lower/front_end.h"
 #include "hfc/lower/lower.h"
-#ifdef HFC_HAVE_PASSES
 #include "hfc/passes/passes.h"
-#endif
 
 namespace hfc {
 
@@ -76,13 +74,11 @@ CompiledModel compileSource(const std::string& source, const std::string& fileNa
       if (lowerObject(fe.module, sel, out.program, diags, lo)) {
         std::string bad = verifyProgram(out.program);
         if (!bad.empty()) diags.error({}, "internal compiler error (lowering): " + bad);
-#ifdef HFC_HAVE_PASSES
         if (bad.empty() && opts.optimize) {
           optimize(out.program);
           bad = verifyProgram(out.program);
           if (!bad.empty()) diags.error({}, "internal compiler error (optimisation): " + bad);
         }
-#endif
       }
     }
   }

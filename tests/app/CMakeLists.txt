@@ -8,9 +8,10 @@ gtest_discover_tests(app_tests PROPERTIES LABELS unit)
 
 add_executable(app_cli_tests cli_test.cpp)
 target_link_libraries(app_cli_tests PRIVATE frep_image GTest::gtest_main)
-add_dependencies(app_cli_tests frep)
+add_dependencies(app_cli_tests frep hfc)
 target_compile_definitions(app_cli_tests PRIVATE
-  FREP_BIN="$<TARGET_FILE:frep>" FREP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  FREP_BIN="$<TARGET_FILE:frep>" HFC_BIN="$<TARGET_FILE:hfc>"
+  FREP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 foreach(pair "hfc_lower;HFC" "frep_gpu;GPU" "frep_cpu;CPU")
   list(GET pair 0 target)
   list(GET pair 1 name)

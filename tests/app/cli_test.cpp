@@ -1,5 +1,6 @@
-// End-to-end tests of build/bin/frep: exit codes, messages and output files. The render
-// tests run only for the backends this build has (FREP_TEST_GPU / FREP_TEST_CPU).
+// End-to-end tests of build/bin/frep (and of hfc's command line): exit codes, messages, help,
+// versions and output files. The render tests run only for the backends this build has
+// (FREP_TEST_GPU / FREP_TEST_CPU).
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -10,6 +11,8 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "frep/image/image_io.h"
 #include "frep/scene/camera.h"
@@ -24,9 +27,9 @@ struct CmdResult {
   std::string out;  // stdout and stderr together
 };
 
-// Runs `envPrefix FREP_BIN args` through the shell.
-CmdResult frep(const std::string& args, const std::string& envPrefix = "") {
-  std::string cmd = envPrefix + FREP_BIN + " " + args + " 2>&1";
+// Runs `envPrefix BIN args` through the shell.
+CmdResult run(const std::string& bin, const std::string& args, const std::string& envPrefix) {
+  std::string cmd = envPrefix + bin + " " + args + " 2>&1";
   CmdResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -37,6 +40,13 @@ CmdResult frep(const std::string& args, const std::string& envPrefix = "") {
   r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+CmdResult frep(const std::string& args, const std::string& envPrefix = "") {
+  return run(FREP_BIN, args, envPrefix);
+}
+CmdResult hfc(const std::string& args) { return run(HFC_BIN, args, ""); }
+
+bool has(const CmdResult& r, const std::string& text) { return r.out.find(text) != std::string::npos; }
 
 fs::path tempDir(const std::string& name) {
   fs::path d = fs::path(testing::TempDir()) / ("frep_cli_" + name);
@@ -69,6 +79,89 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_NE(r.out.find("unknown option --colour"), std::string::npos) << r.out;
   EXPECT_EQ(frep("render " + q(kSphere) + " --backend gpu --reference").rc, 2);
   EXPECT_EQ(frep("compare only_one.exr").rc, 2);
+}
+
+// Each command's help lists its own options with their defaults, on stdout, exit 0.
+TEST(Cli, HelpOfEveryCommand) {
+  struct Case {
+    std::string args;
+    std::vector<std::string> mentions;
+  };
+  const Case cases[] = {
+      {"--help", {"render", "compare", "validate", "--version"}},
+      {"render --help", {"MODEL", "-o", "--size", "--method", "--frames", "--backend", "--context",
+                         "--reference", "default: auto"}},
+      {"compare --help", {"A.exr", "--diff", "--max-mask", "--max-depth-rel", "default: 0.0001",
+                          "--color-frac", "default: 0.99"}},
+      {"validate --help", {"MODEL", "--save", "--reference", "--context", "--max-normal-deg"}},
+  };
+  for (const Case& c : cases) {
+    CmdResult r = frep(c.args + " 2>/dev/null");  // stdout only
+    EXPECT_EQ(r.rc, 0) << c.args << "\n" << r.out;
+    EXPECT_TRUE(has(r, "Usage:")) << c.args << "\n" << r.out;
+    for (const std::string& m : c.mentions) EXPECT_TRUE(has(r, m)) << c.args << ": no " << m << "\n" << r.out;
+  }
+  CmdResult r = frep("render -h");
+  EXPECT_EQ(r.rc, 0);
+  EXPECT_TRUE(has(r, "--frames")) << r.out;
+  r = hfc("--help 2>/dev/null");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  for (const char* m : {"Usage:", "MODEL", "--dump", "--eval", "--loop-cap", "default: 100000", "conform"})
+    EXPECT_TRUE(has(r, m)) << "no " << m << "\n" << r.out;
+}
+
+TEST(Cli, VersionNamesReleaseAndCommit) {
+  std::regex version(R"(\d+\.\d+\.\d+, |\d+\.\d+\.\d+ \()");
+  std::regex commit(R"(git ([0-9a-f]{4,}|unknown)\))");
+  CmdResult r = frep("--version");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(r.out.rfind("frep ", 0), 0u) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, version)) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, commit)) << r.out;
+  r = hfc("--version");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(r.out.rfind("hfc ", 0), 0u) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, version)) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, commit)) << r.out;
+}
+
+// A value of the wrong type is a usage error (frep 2, hfc 64) naming the option and the value.
+TEST(Cli, BadValuesNameTheOption) {
+  struct Case {
+    std::string args, mention;
+  };
+  const Case cases[] = {
+      {"render " + q(kSphere) + " --frames lots", "--frames: 'lots' is not an integer"},
+      {"render " + q(kSphere) + " --frames 0", "--frames: 0 is out of range [1, 100000]"},
+      {"render " + q(kSphere) + " --size 64by64", "--size: expected a size WxH"},
+      {"render " + q(kSphere) + " --size 64xbig", "--size: 'big' is not an integer"},
+      {"render " + q(kSphere) + " --method sideways", "--method: unknown method 'sideways'"},
+      {"render " + q(kSphere) + " --param 1,two", "--param: 'two' is not a finite number"},
+      {"render " + q(kSphere) + " --context vulkan", "--context: expected auto|egl|egl-device|osmesa"},
+      {"render", "MODEL is required"},
+      {"compare a.exr b.exr --max-color much", "--max-color: 'much' is not a number"},
+      {"compare a.exr b.exr --depth-frac 2", "--depth-frac: expected a value in [0, 1], got 2"},
+      {"validate " + q(kSphere) + " --max-normal-deg -1", "--max-normal-deg: expected a value >= 0"},
+      {"validate " + q(kSphere) + " --backend gpu", "unknown option --backend"},
+  };
+  for (const Case& c : cases) {
+    CmdResult r = frep(c.args);
+    EXPECT_EQ(r.rc, 2) << c.args << "\n" << r.out;
+    EXPECT_TRUE(has(r, c.mention)) << c.args << ": no '" << c.mention << "'\n" << r.out;
+  }
+  const Case hfcCases[] = {
+      {q(kSphere) + " --loop-cap many", "--loop-cap: expects an integer >= 1, got 'many'"},
+      {q(kSphere) + " --eval 1,x", "--eval: expects 1 to 4 numbers"},
+      {q(kSphere) + " --dump bytes", "--dump: expects tokens, ast, ir or glsl"},
+      {q(kSphere) + " --colour red", "unknown option --colour"},
+      {"conform", "DIR is required"},
+  };
+  for (const Case& c : hfcCases) {
+    CmdResult r = hfc(c.args);
+    EXPECT_EQ(r.rc, 64) << c.args << "\n" << r.out;
+    EXPECT_TRUE(has(r, c.mention)) << c.args << ": no '" << c.mention << "'\n" << r.out;
+  }
+  EXPECT_EQ(hfc("").rc, 64);
 }
 
 TEST(Cli, UnreadableModelFailsWithoutOutput) {

@@ -9,7 +9,7 @@ namespace frep::gpu {
 namespace {
 
 void expectWorking(const std::string& name) {
-  std::unique_ptr<Context> c = createContext(name);
+  std::unique_ptr<Context> c = createContext(parseContextKind(name));
   ASSERT_TRUE(c);
   EXPECT_FALSE(c->glRenderer().empty());
   EXPECT_NE(c->glRenderer(), "(null)");
@@ -27,13 +27,13 @@ TEST(GpuContext, EglSurfaceless) { expectWorking("egl"); }
 TEST(GpuContext, EglDevice) { expectWorking("egl-device"); }
 TEST(GpuContext, OsmesaModule) { expectWorking("osmesa"); }
 TEST(GpuContext, AutoPicksAHeadlessPath) {
-  std::unique_ptr<Context> c = createContext("auto");
+  std::unique_ptr<Context> c = createContext(ContextKind::Auto);
   EXPECT_TRUE(c->kind() == "egl" || c->kind() == "egl-device" || c->kind() == "osmesa") << c->kind();
 }
 
 TEST(GpuContext, SwitchingBetweenContextsRebindsTheLoader) {
-  auto a = createContext("egl");
-  auto b = createContext("osmesa");
+  auto a = createContext(ContextKind::Egl);
+  auto b = createContext(ContextKind::Osmesa);
   for (Context* c : {a.get(), b.get(), a.get()}) {
     c->makeCurrent();
     const GLubyte* r = glGetString(GL_RENDERER);
@@ -43,7 +43,7 @@ TEST(GpuContext, SwitchingBetweenContextsRebindsTheLoader) {
 
 TEST(GpuContext, UnknownNameIsAClearError) {
   try {
-    createContext("vulkan");
+    parseContextKind("vulkan");
     FAIL() << "no error";
   } catch (const ContextError& e) {
     std::string m = e.what();

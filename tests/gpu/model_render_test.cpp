@@ -32,7 +32,7 @@ TEST_P(GpuModel, RendersPlausibly) {
   hfc::CompiledModel cm = hfc::compileFile(path);
   ASSERT_TRUE(cm.ok) << (cm.diagnostics.empty() ? "" : hfc::formatDiagnostic(cm.diagnostics[0]));
   GpuOptions o;
-  o.context = "egl";
+  o.context = gpu::ContextKind::Egl;
   auto r = makeGpuRenderer(cm.program, path, o);
   Scene s = sceneFor(path);
   RenderInfo info;
@@ -74,7 +74,7 @@ TEST(GpuModelError, GlslFailureReportsHfLine) {
   hfc::CompiledModel cm = hfc::compileFile(path);
   ASSERT_TRUE(cm.ok);
   GpuOptions o;
-  o.context = "egl";
+  o.context = gpu::ContextKind::Egl;
   int hfLine = 0;
   // Break the first generated line that maps to a .hf line.
   o.glslHook = [&](hfc::GlslModel& m) {
@@ -116,7 +116,7 @@ void expectMethodsAgree(const std::string& name, Method method, const std::strin
   hfc::CompiledModel cm = hfc::compileFile(path);
   ASSERT_TRUE(cm.ok);
   GpuOptions o;
-  o.context = "egl";
+  o.context = gpu::ContextKind::Egl;
   auto r = makeGpuRenderer(cm.program, path, o);
   Scene s = sceneFor(path);
   s.width = s.height = 48;
@@ -151,7 +151,7 @@ TEST(GpuMethods, AnalyticRefusedForNoise) {
   hfc::CompiledModel cm = hfc::compileFile(path);
   ASSERT_TRUE(cm.ok);
   GpuOptions o;
-  o.context = "egl";
+  o.context = gpu::ContextKind::Egl;
   auto r = makeGpuRenderer(cm.program, path, o);
   Scene s = sceneFor(path);
   s.width = s.height = 8;
@@ -182,7 +182,7 @@ TEST(GpuContexts, EglAndOsmesaGiveTheSameImageOfAModel) {
   const char* names[2] = {"egl", "osmesa"};
   for (int k = 0; k < 2; ++k) {
     GpuOptions o;
-    o.context = names[k];
+    o.context = parseContextKind(names[k]);
     RenderInfo info;
     f[k] = makeGpuRenderer(cm.program, path, o)->render(s, info);
     EXPECT_NE(info.device.find(names[k]), std::string::npos) << info.device;

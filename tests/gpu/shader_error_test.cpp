@@ -18,7 +18,7 @@ TEST(GpuShaderError, ReportsTheHfLine) {
   m.lineMap.assign(m.lineMap.size(), 0);
   m.lineMap[line] = 17;
   GpuOptions o;
-  o.context = "egl";
+  o.context = gpu::ContextKind::Egl;
   try {
     makeGpuRendererFromGlsl(m, o);
     FAIL() << "compiled";
@@ -32,7 +32,7 @@ TEST(GpuShaderError, ReportsTheHfLine) {
 
 TEST(GpuShaderError, HookInjectsAFailure) {
   GpuOptions o;
-  o.context = "egl";
+  o.context = gpu::ContextKind::Egl;
   o.glslHook = [](hfc::GlslModel& m) { m.code += "this is not glsl;\n"; m.lineMap.push_back(3); };
   try {
     makeGpuRendererFromGlsl(test::sphereGlsl(), o);
@@ -44,7 +44,7 @@ TEST(GpuShaderError, HookInjectsAFailure) {
 
 TEST(GpuShaderError, NoContextIsARenderError) {
   GpuOptions o;
-  o.context = "no-such-context";
+  o.context = static_cast<ContextKind>(-1);  // a kind no context path serves
   EXPECT_THROW(makeGpuRendererFromGlsl(test::sphereGlsl(), o), RenderError);
 }
 

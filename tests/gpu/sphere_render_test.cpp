@@ -20,7 +20,7 @@ Scene sphereScene(int size = 32) {
 Frame renderWith(const hfc::GlslModel& m, const Scene& s, const std::string& context = "egl",
                  int tile = 128, RenderInfo* infoOut = nullptr) {
   GpuOptions o;
-  o.context = context;
+  o.context = parseContextKind(context);
   o.tileSize = tile;
   auto r = makeGpuRendererFromGlsl(m, o);
   RenderInfo info;
@@ -126,7 +126,7 @@ TEST(GpuSphere, EglDeviceRenders) {
 TEST(GpuSphere, LoopCapHitsAreCounted) {
   Scene s = sphereScene(16);
   GpuOptions o;
-  o.context = "egl";
+  o.context = gpu::ContextKind::Egl;
   RenderInfo info;
   Frame plain = makeGpuRendererFromGlsl(test::sphereGlsl(), o)->render(s, info);
   EXPECT_EQ(info.loopCapHits, 0);

@@ -37,7 +37,7 @@ void expectClosedForm(const std::string& name, const View& view = {}) {
     s.camera.target = view.target;
   }
   GpuOptions o;
-  o.context = "egl";
+  o.context = gpu::ContextKind::Egl;
   auto r = makeGpuRenderer(cm.program, path, o);
   RenderInfo info;
   Frame f = r->render(s, info);

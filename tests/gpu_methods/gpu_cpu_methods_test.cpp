@@ -27,7 +27,7 @@ void expectAgree(const std::string& name, Method method, const char* expectUsed)
   s.width = s.height = 64;
   s.method.method = method;
   GpuOptions go;
-  go.context = "egl";
+  go.context = gpu::ContextKind::Egl;
   RenderInfo gi, ci;
   Frame g = makeGpuRenderer(cm.program, path, go)->render(s, gi);
   Frame c = makeCpuRenderer(cm.program, CpuOptions{})->render(s, ci);

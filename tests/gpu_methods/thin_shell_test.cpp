@@ -23,7 +23,7 @@ TEST(GpuThinShell, ApproxMissesIntervalDoesNot) {
   Scene s = loadSceneFile(scenePath);
   s.width = s.height = 48;
   GpuOptions o;
-  o.context = "egl";
+  o.context = gpu::ContextKind::Egl;
   auto r = makeGpuRenderer(cm.program, path, o);
   RenderInfo info;
   s.method.method = Method::Approx;
@@ -78,7 +78,7 @@ TEST(GpuThinShell, FullIntervalStackIsCountedNotMissed) {
   s.method.intervalStack = 3;
   s.method.step = 0.002f;  // the fallback's sign search, fine enough for the wall
   GpuOptions o;
-  o.context = "egl";
+  o.context = gpu::ContextKind::Egl;
   RenderInfo info;
   Frame f = makeGpuRenderer(cm.program, path, o)->render(s, info);
   CameraFrame cf = cameraFrame(s);

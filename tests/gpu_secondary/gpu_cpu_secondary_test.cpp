@@ -42,7 +42,7 @@ TEST_P(GpuVsCpuSecondary, Agree) {
   Frame c = cpu->render(s, info);
   if (c.color == plain.color) GTEST_SKIP() << "the CPU renderer does not trace secondary rays yet";
   GpuOptions go;
-  go.context = "egl";
+  go.context = gpu::ContextKind::Egl;
   auto gpu = makeGpuRenderer(cm.program, path, go);
   // the paper's depth, then a refraction chain of three passes
   for (int depth : {1, 3}) {

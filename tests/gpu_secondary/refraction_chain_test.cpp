@@ -122,7 +122,7 @@ TEST_P(RefractionChain, GpuMatchesTheClosedForm) {
   hfc::CompiledModel cm = hfc::compileSource(kTwoSlabs, "two_slabs.hf");
   ASSERT_TRUE(cm.ok);
   GpuOptions o;
-  o.context = "egl";
+  o.context = gpu::ContextKind::Egl;
   checkChain(*makeGpuRenderer(cm.program, "two_slabs.hf", o), GetParam());
 }
 

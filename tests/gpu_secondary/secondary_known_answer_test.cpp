@@ -23,7 +23,7 @@ std::unique_ptr<Renderer> rendererFor(const std::string& source) {
   hfc::CompiledModel cm = hfc::compileSource(source, "test.hf");
   EXPECT_TRUE(cm.ok) << (cm.diagnostics.empty() ? "" : hfc::formatDiagnostic(cm.diagnostics[0]));
   GpuOptions o;
-  o.context = "egl";
+  o.context = gpu::ContextKind::Egl;
   return makeGpuRenderer(cm.program, "test.hf", o);
 }
 

@@ -43,7 +43,7 @@ Model loadModel(const std::string& name, int size) {
 bool renderGpu(const Model& m, Frame& out, std::string& why) {
   try {
     GpuOptions o;
-    o.context = "egl";
+    o.context = gpu::ContextKind::Egl;
     auto r = makeGpuRenderer(m.program, m.path, o);
     RenderInfo info;
     out = r->render(m.scene, info);
