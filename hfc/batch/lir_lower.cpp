@@ -4,11 +4,19 @@
 // Grad mode every value gets three forward-mode partials expressed as ordinary ops.
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "hfc/batch/tape.h"
 #include "hfc/eval/hf_math.h"
 
 namespace hfc::batch {
+
+void unexpectedLOp(LOp op, const char* where) {
+  if (op < LOp::Copy) unexpectedOp(static_cast<Op>(op), where);
+  throw std::logic_error(std::string(where) + ": unexpected Lir op " +
+                         std::to_string(static_cast<int>(op)));
+}
 
 double foldOp(LOp op, double a, double b, double c) {
   DomainErr err = DomainErr::None;
@@ -21,8 +29,23 @@ double foldOp(LOp op, double a, double b, double c) {
       double r = hfPow(a, b, err);
       return err == DomainErr::None ? r : std::numeric_limits<double>::quiet_NaN();
     }
-    default: return hfPureOp(static_cast<Op>(op), a, b, c, err);
+    case LOp::Neg: case LOp::Add: case LOp::Sub: case LOp::Mul: case LOp::Div: case LOp::Square:
+    case LOp::Sqrt: case LOp::Exp: case LOp::Log: case LOp::Log10: case LOp::Sin: case LOp::Cos:
+    case LOp::Tan: case LOp::Asin: case LOp::Acos: case LOp::Atan: case LOp::Atan2: case LOp::Sinh:
+    case LOp::Cosh: case LOp::Tanh: case LOp::Abs: case LOp::Min: case LOp::Max: case LOp::Floor:
+    case LOp::Ceil: case LOp::Trunc: case LOp::Frac: case LOp::Round: case LOp::Fmod:
+    case LOp::ROr: case LOp::RAnd: case LOp::RSub:
+    case LOp::Lt: case LOp::Le: case LOp::Gt: case LOp::Ge: case LOp::EqEps: case LOp::NeEps:
+    case LOp::And: case LOp::Or: case LOp::Not: case LOp::Select:
+    case LOp::ZeroSetHint:
+      return hfPureOp(static_cast<Op>(op), a, b, c, err);
+    case LOp::Const: case LOp::Input: case LOp::Param:
+    case LOp::LoadVar: case LOp::StoreVar: case LOp::LoadIdx: case LOp::StoreIdx:
+    case LOp::If: case LOp::Else: case LOp::EndIf: case LOp::Loop: case LOp::LoopTest:
+    case LOp::EndLoop:
+    case LOp::Count: break;
   }
+  unexpectedLOp(op, "foldOp");  // not a pure op
 }
 
 namespace {
@@ -31,8 +54,22 @@ bool commutative(LOp op) {
   switch (op) {
     case LOp::Add: case LOp::Mul: case LOp::Min: case LOp::Max: case LOp::ROr: case LOp::RAnd:
     case LOp::EqEps: case LOp::NeEps: case LOp::And: case LOp::Or: return true;
-    default: return false;
+    case LOp::Const: case LOp::Input: case LOp::Param:
+    case LOp::LoadVar: case LOp::StoreVar: case LOp::LoadIdx: case LOp::StoreIdx:
+    case LOp::Neg: case LOp::Sub: case LOp::Div: case LOp::Pow: case LOp::Square: case LOp::Sqrt:
+    case LOp::Exp: case LOp::Log: case LOp::Log10: case LOp::Sin: case LOp::Cos: case LOp::Tan:
+    case LOp::Asin: case LOp::Acos: case LOp::Atan: case LOp::Atan2: case LOp::Sinh:
+    case LOp::Cosh: case LOp::Tanh: case LOp::Abs: case LOp::Floor: case LOp::Ceil:
+    case LOp::Trunc: case LOp::Frac: case LOp::Round: case LOp::Fmod:
+    case LOp::RSub:
+    case LOp::Lt: case LOp::Le: case LOp::Gt: case LOp::Ge: case LOp::Not: case LOp::Select:
+    case LOp::ZeroSetHint:
+    case LOp::If: case LOp::Else: case LOp::EndIf: case LOp::Loop: case LOp::LoopTest:
+    case LOp::EndLoop:
+    case LOp::Copy: case LOp::Bcast: case LOp::PowInt: case LOp::PowReal: case LOp::Count:
+      return false;
   }
+  return false;
 }
 
 class Lowerer {
@@ -142,9 +179,22 @@ Opnd Lowerer::arith(LOp op, Opnd a, Opnd b, Opnd c) {
         return emit(m, b, a);
       }
       break;
-    default:
+    case LOp::Neg: case LOp::Add: case LOp::Sub: case LOp::Mul: case LOp::Square: case LOp::Sqrt:
+    case LOp::Exp: case LOp::Log: case LOp::Log10: case LOp::Sin: case LOp::Cos: case LOp::Tan:
+    case LOp::Asin: case LOp::Acos: case LOp::Atan: case LOp::Atan2: case LOp::Sinh:
+    case LOp::Cosh: case LOp::Tanh: case LOp::Abs: case LOp::Min: case LOp::Max: case LOp::Floor:
+    case LOp::Ceil: case LOp::Trunc: case LOp::Frac: case LOp::Round: case LOp::Fmod:
+    case LOp::ROr: case LOp::RAnd: case LOp::RSub:
+    case LOp::EqEps: case LOp::NeEps: case LOp::And: case LOp::Or: case LOp::Not:
+    case LOp::Copy: case LOp::Bcast: case LOp::PowInt: case LOp::PowReal:
       if (commutative(op) && a.isImm()) return emit(op, b, a);
       break;
+    case LOp::Const: case LOp::Input: case LOp::Param:
+    case LOp::LoadVar: case LOp::StoreVar: case LOp::LoadIdx: case LOp::StoreIdx:
+    case LOp::If: case LOp::Else: case LOp::EndIf: case LOp::Loop: case LOp::LoopTest:
+    case LOp::EndLoop:
+    case LOp::Count:
+      unexpectedLOp(op, "arith");  // not a pure op
   }
   return emit(op, a, b, c);
 }
@@ -244,7 +294,15 @@ Lir Lowerer::run() {
         break;
       }
       case Op::EndLoop: clearKnown(); emit(LOp::EndLoop); break;
-      default: {
+      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
+      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
+      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
+      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
+      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
+      case Op::ROr: case Op::RAnd: case Op::RSub:
+      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
+      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::ZeroSetHint: {
         int ar = opInfo(in.op).arity;
         Opnd a = ar > 0 ? V(in.a) : Opnd{}, b = ar > 1 ? V(in.b) : Opnd{}, c = ar > 2 ? V(in.c) : Opnd{};
         val_[i] = arith(lopOf(in.op), a, b, c);
@@ -356,7 +414,14 @@ void Lowerer::gradOf(const Instr& in, int i) {
       break;
     }
     case Op::ZeroSetHint: for (int k = 0; k < 3; ++k) d[k] = dA[k]; break;
-    default: break;  // floor/ceil/trunc/round, comparisons, logic: zero
+    case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Round:  // piecewise constant
+    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
+    case Op::And: case Op::Or: case Op::Not:
+      break;  // derivative 0
+    case Op::Const: case Op::Input: case Op::Param:
+    case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
+    case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
+      unexpectedOp(in.op, "gradOf");  // run() lowers these itself
   }
 }
 

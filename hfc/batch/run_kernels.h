@@ -28,9 +28,8 @@ inline float hfRoundF(float x) {
 
 // HyperFun '^' in float, one lane (general exponents only; constant ones are specialised).
 inline float powLane(float a, float b) {
-  const float eps = 1e-6f;
-  if (std::fabs(a) < eps) return b <= eps ? std::numeric_limits<float>::quiet_NaN() : 0.f;
-  if (b - std::floor(b) < eps) {
+  if (std::fabs(a) < kEpsF) return b <= kEpsF ? std::numeric_limits<float>::quiet_NaN() : 0.f;
+  if (b - std::floor(b) < kEpsF) {
     float nf = std::min(hfRoundF(std::fabs(b)), 1048576.f);
     unsigned n = static_cast<unsigned>(nf);
     float r = 1.f, p = a;
@@ -66,14 +65,14 @@ inline vf vpowInt(vf a, unsigned n, int flags) {
   }
   if (flags & 1) r = 1.f / r;
   vf small = (flags & 2) ? splat(std::numeric_limits<float>::quiet_NaN()) : splat(0.f);
-  return vabs(a) < 1e-6f ? small : r;
+  return vabs(a) < kEpsF ? small : r;
 }
 
 inline vf vpowReal(vf a, float b) {
   vf r = vpowf(a, splat(b));
   r = a < 0.f ? splat(std::numeric_limits<float>::quiet_NaN()) : r;
-  vf small = b <= 1e-6f ? splat(std::numeric_limits<float>::quiet_NaN()) : splat(0.f);
-  return vabs(a) < 1e-6f ? small : r;
+  vf small = b <= kEpsF ? splat(std::numeric_limits<float>::quiet_NaN()) : splat(0.f);
+  return vabs(a) < kEpsF ? small : r;
 }
 
 // R-functions without cancellation. Where a + b and the root nearly cancel (a union with
@@ -137,8 +136,8 @@ inline vf rSub(vf a, vf b) {
   X(Le, b2f(a <= b)) \
   X(Gt, b2f(a > b)) \
   X(Ge, b2f(a >= b)) \
-  X(EqEps, b2f(vabs(a - b) < 1e-6f)) \
-  X(NeEps, b2f(vabs(a - b) >= 1e-6f)) \
+  X(EqEps, b2f(vabs(a - b) < kEpsF)) \
+  X(NeEps, b2f(vabs(a - b) >= kEpsF)) \
   X(And, b2f(truth(a) & truth(b))) \
   X(Or, b2f(truth(a) | truth(b)))
 
@@ -199,9 +198,11 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
     }                                           \
     NEXT;                                       \
   }
-#define REG_UNARY(OP, EXPR) tbl[K(OP, 0)] = &&L_##OP##_0;
+#define REG_UNARY(OP, EXPR) \
+  case LOp::OP: tbl[K(OP, 0)] = &&L_##OP##_0; break;
 #define REG_BINARY(OP, EXPR) \
-  tbl[K(OP, 0)] = &&L_##OP##_0; tbl[K(OP, 1)] = &&L_##OP##_1; tbl[K(OP, 2)] = &&L_##OP##_2;
+  case LOp::OP:              \
+    tbl[K(OP, 0)] = &&L_##OP##_0; tbl[K(OP, 1)] = &&L_##OP##_1; tbl[K(OP, 2)] = &&L_##OP##_2; break;
   constexpr int kKeys = static_cast<int>(LOp::Count) * 4;
   // Filled once per chunk size under a lock: two threads making their first call at the same
   // time must not both write it (one would read entries the other was resetting, and with a
@@ -213,28 +214,44 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
   if (!ready.load(std::memory_order_acquire)) fillLock.lock();
   if (!ready.load(std::memory_order_acquire)) {
     for (int k = 0; k < kKeys; ++k) tbl[k] = &&L_skip;
-    HFB_UNARY_OPS(REG_UNARY)
-    HFB_BINARY_OPS(REG_BINARY)
-    tbl[K(PowReal, 0)] = &&L_PowReal_0;
-    tbl[K(Select, 0)] = &&L_Select_0;
-    tbl[K(Select, 1)] = &&L_Select_1;
-    tbl[K(Select, 2)] = &&L_Select_2;
-    tbl[K(Select, 3)] = &&L_Select_3;
-    tbl[K(Bcast, 0)] = &&L_Bcast_0;
-    tbl[K(StoreVar, 0)] = &&L_StoreVar_0;
-    tbl[K(StoreVar, 1)] = &&L_StoreVar_1;
-    tbl[K(StoreVar, 2)] = &&L_StoreVar_2;
-    tbl[K(StoreVar, 3)] = &&L_StoreVar_3;
-    tbl[K(LoadIdx, 0)] = &&L_LoadIdx_0;
-    tbl[K(StoreIdx, 0)] = &&L_StoreIdx_0;
-    tbl[K(StoreIdx, 1)] = &&L_StoreIdx_1;
-    tbl[K(If, 0)] = &&L_If_0;
-    tbl[K(Else, 0)] = &&L_Else_0;
-    tbl[K(EndIf, 0)] = &&L_EndIf_0;
-    tbl[K(Loop, 0)] = &&L_Loop_0;
-    tbl[K(LoopTest, 0)] = &&L_LoopTest_0;
-    tbl[K(EndLoop, 0)] = &&L_EndLoop_0;
-    tbl[0] = &&L_end;  // Const never reaches a tape: its key marks the end
+    // Every op gets its handlers here or says why it has none, so an op added to ops.def
+    // does not compile until the interpreter runs it.
+    for (int op = 0; op < static_cast<int>(LOp::Count); ++op) {
+      switch (static_cast<LOp>(op)) {
+        HFB_UNARY_OPS(REG_UNARY)
+        HFB_BINARY_OPS(REG_BINARY)
+        case LOp::PowReal: tbl[K(PowReal, 0)] = &&L_PowReal_0; break;
+        case LOp::Select:
+          tbl[K(Select, 0)] = &&L_Select_0;
+          tbl[K(Select, 1)] = &&L_Select_1;
+          tbl[K(Select, 2)] = &&L_Select_2;
+          tbl[K(Select, 3)] = &&L_Select_3;
+          break;
+        case LOp::Bcast: tbl[K(Bcast, 0)] = &&L_Bcast_0; break;
+        case LOp::StoreVar:
+          tbl[K(StoreVar, 0)] = &&L_StoreVar_0;
+          tbl[K(StoreVar, 1)] = &&L_StoreVar_1;
+          tbl[K(StoreVar, 2)] = &&L_StoreVar_2;
+          tbl[K(StoreVar, 3)] = &&L_StoreVar_3;
+          break;
+        case LOp::LoadIdx: tbl[K(LoadIdx, 0)] = &&L_LoadIdx_0; break;
+        case LOp::StoreIdx:
+          tbl[K(StoreIdx, 0)] = &&L_StoreIdx_0;
+          tbl[K(StoreIdx, 1)] = &&L_StoreIdx_1;
+          break;
+        case LOp::If: tbl[K(If, 0)] = &&L_If_0; break;
+        case LOp::Else: tbl[K(Else, 0)] = &&L_Else_0; break;
+        case LOp::EndIf: tbl[K(EndIf, 0)] = &&L_EndIf_0; break;
+        case LOp::Loop: tbl[K(Loop, 0)] = &&L_Loop_0; break;
+        case LOp::LoopTest: tbl[K(LoopTest, 0)] = &&L_LoopTest_0; break;
+        case LOp::EndLoop: tbl[K(EndLoop, 0)] = &&L_EndLoop_0; break;
+        case LOp::Const: tbl[0] = &&L_end; break;  // never reaches a tape: its key marks the end
+        case LOp::Input: break;    // skipped: runTapeCh loads the coordinates before the chunk
+        case LOp::Param: break;    // parameters are immediates in a tape
+        case LOp::LoadVar: break;  // encoded as a Copy from the slot's register
+        case LOp::Count: break;
+      }
+    }
     ready.store(true, std::memory_order_release);
   }
   if (fillLock.owns_lock()) fillLock.unlock();

@@ -39,7 +39,7 @@ inline vi splati(int32_t x) { return vi{} + x; }
 
 inline vf vabs(vf x) { return (vf)((vi)x & splati(0x7fffffff)); }
 inline vf b2f(vi m) { return (vf)(m & (vi)splat(1.0f)); }  // mask -> 1.0 / 0.0
-inline vi truth(vf x) { return vabs(x) >= splat(1e-6f); }
+inline vi truth(vf x) { return vabs(x) >= splat(hfc::kEpsF); }
 inline vf blend(vi m, vf a, vf b) { return m ? a : b; }
 
 #if defined(__AVX512F__)

@@ -29,6 +29,9 @@ enum class LOp : uint8_t {
 
 inline LOp lopOf(Op op) { return static_cast<LOp>(op); }
 
+// unexpectedOp (ir.h) for Lir ops: a bug, thrown as std::logic_error naming the op.
+[[noreturn]] void unexpectedLOp(LOp op, const char* where);
+
 // An operand: a Lir value (v >= 0) or an immediate.
 struct Opnd {
   int32_t v = -1;

@@ -110,7 +110,14 @@ inline Dual dualOp(Op op, const Dual& a, const Dual& b, const Dual& c, DomainErr
     }
     case Op::Select: copyD(r, hfTruth(a.v) ? b : c); break;
     case Op::ZeroSetHint: copyD(r, a); break;
-    default: break;  // Floor, Ceil, Trunc, Round, comparisons, logic: derivative 0
+    case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Round:  // piecewise constant
+    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
+    case Op::And: case Op::Or: case Op::Not:
+      break;  // derivative 0
+    case Op::Const: case Op::Input: case Op::Param:
+    case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
+    case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
+      unexpectedOp(op, "dualOp");  // not reached: hfPureOp has thrown already
   }
   return r;
 }

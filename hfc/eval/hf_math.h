@@ -20,7 +20,6 @@ enum class DomainErr : unsigned char {
   Tan,         // "Cannot compute tan for this argument"
   IndexRange,  // "Array index out of range"
   Uninit,      // "Not initialized variable"
-  Unhandled,   // an op this evaluator does not implement (a bug; see the op-coverage test)
 };
 
 // The reference's wording of each run-time error.
@@ -36,7 +35,6 @@ inline const char* domainErrText(DomainErr e) {
     case DomainErr::Tan: return "Cannot compute tan for this argument";
     case DomainErr::IndexRange: return "Array index out of range";
     case DomainErr::Uninit: return "Not initialized variable";
-    case DomainErr::Unhandled: return "unhandled op";
   }
   return "error";
 }
@@ -98,7 +96,7 @@ inline double hfFrac(double a) {
 }
 
 // Every pure op on doubles with the strict checks. Returns the value; sets err on a domain
-// error (the value is then meaningless). Memory and control ops are not handled here.
+// error (the value is then meaningless). Leaves, memory and control ops never reach it.
 inline double hfPureOp(Op op, double a, double b, double c, DomainErr& err) {
   switch (op) {
     case Op::Neg: return -a;
@@ -159,8 +157,12 @@ inline double hfPureOp(Op op, double a, double b, double c, DomainErr& err) {
     case Op::Not: return hfTruth(a) ? 0.0 : 1.0;
     case Op::Select: return hfTruth(a) ? b : c;
     case Op::ZeroSetHint: return a;
-    default: err = DomainErr::Unhandled; return 0.0;
+    case Op::Const: case Op::Input: case Op::Param:
+    case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
+    case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
+      break;
   }
+  unexpectedOp(op, "hfPureOp");  // not an arithmetic op
 }
 
 // True for the pure ops hfPureOp implements (every OpKind::Pure op except the leaves).

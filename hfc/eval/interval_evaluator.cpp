@@ -155,7 +155,16 @@ struct Run {
         case Op::EndIf:
         case Op::LoopTest:
         case Op::EndLoop: break;  // not reached: regions are run by If and Loop
-        default: {
+        case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
+        case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
+        case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
+        case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
+        case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round:
+        case Op::Fmod:
+        case Op::ROr: case Op::RAnd: case Op::RSub:
+        case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
+        case Op::And: case Op::Or: case Op::Not: case Op::Select:
+        case Op::ZeroSetHint: {
           const int ar = ctl.arity[pc];
           const I zero = iv::point(0);
           val[pc] = iv::pureOp(in.op, ar > 0 ? val[in.a] : zero, ar > 1 ? val[in.b] : zero,

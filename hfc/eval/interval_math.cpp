@@ -406,8 +406,12 @@ I pureOp(Op op, const I& a, const I& b, const I& c) {
       return hull(b, c);
     }
     case Op::ZeroSetHint: return a;
-    default: return entire();
+    case Op::Const: case Op::Input: case Op::Param:
+    case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
+    case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
+      break;
   }
+  unexpectedOp(op, "iv::pureOp");  // not an arithmetic op
 }
 
 }  // namespace hfc::iv

@@ -75,8 +75,12 @@ class GradientForm final : public Form {
       case Op::Not: return flat("float(!hf_truth(" + aw + "))");
       case Op::Select: return "(hf_truth(" + aw + ") ? " + b + " : " + c + ")";
       case Op::ZeroSetHint: return a;
-      default: return "vec4(0.0) /* unsupported op */";
+      case Op::Const: case Op::Input: case Op::Param:
+      case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
+      case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
+        break;  // the walker writes these itself
     }
+    unexpectedOp(op, "GLSL gradient form");
   }
 };
 

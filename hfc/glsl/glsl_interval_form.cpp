@@ -15,52 +15,6 @@ std::string call(const char* f, const std::string& a, const std::string& b) {
   return std::string(f) + "(" + a + ", " + b + ")";
 }
 
-const char* helper(Op op) {
-  switch (op) {
-    case Op::Neg: return "hf_ineg";
-    case Op::Add: return "hf_iadd";
-    case Op::Sub: return "hf_isub";
-    case Op::Mul: return "hf_imul";
-    case Op::Div: return "hf_idiv";
-    case Op::Pow: return "hf_ipow";
-    case Op::Square: return "hf_isquare";
-    case Op::Sqrt: return "hf_isqrt";
-    case Op::Exp: return "hf_iexp";
-    case Op::Log: return "hf_ilog";
-    case Op::Log10: return "hf_ilog10";
-    case Op::Sin: return "hf_isin";
-    case Op::Cos: return "hf_icos";
-    case Op::Tan: return "hf_itan";
-    case Op::Asin: return "hf_iasin";
-    case Op::Acos: return "hf_iacos";
-    case Op::Atan: return "hf_iatan";
-    case Op::Atan2: return "hf_iatan2";
-    case Op::Sinh: return "hf_isinh";
-    case Op::Cosh: return "hf_icosh";
-    case Op::Tanh: return "hf_itanh";
-    case Op::Abs: return "hf_iabs";
-    case Op::Min: return "hf_imin";
-    case Op::Max: return "hf_imax";
-    case Op::Floor: return "hf_ifloor";
-    case Op::Ceil: return "hf_iceil";
-    case Op::Trunc: return "hf_itrunc";
-    case Op::Frac: return "hf_ifrac";
-    case Op::Round: return "hf_iround";
-    case Op::Fmod: return "hf_ifmod";
-    case Op::ROr: return "hf_iror";
-    case Op::RAnd: return "hf_irand";
-    case Op::RSub: return "hf_irsub";
-    case Op::Lt: return "hf_ilt";
-    case Op::Le: return "hf_ile";
-    case Op::EqEps: return "hf_ieq";
-    case Op::NeEps: return "hf_ine";
-    case Op::And: return "hf_iand";
-    case Op::Or: return "hf_ior";
-    case Op::Not: return "hf_inot";
-    default: return nullptr;
-  }
-}
-
 class IntervalForm final : public Form {
  public:
   const char* type() const override { return "vec2"; }
@@ -84,15 +38,56 @@ class IntervalForm final : public Form {
   std::string pure(Op op, const std::string& a, const std::string& b,
                    const std::string& c) const override {
     switch (op) {
+      case Op::Neg: return call("hf_ineg", a);
+      case Op::Add: return call("hf_iadd", a, b);
+      case Op::Sub: return call("hf_isub", a, b);
+      case Op::Mul: return call("hf_imul", a, b);
+      case Op::Div: return call("hf_idiv", a, b);
+      case Op::Pow: return call("hf_ipow", a, b);
+      case Op::Square: return call("hf_isquare", a);
+      case Op::Sqrt: return call("hf_isqrt", a);
+      case Op::Exp: return call("hf_iexp", a);
+      case Op::Log: return call("hf_ilog", a);
+      case Op::Log10: return call("hf_ilog10", a);
+      case Op::Sin: return call("hf_isin", a);
+      case Op::Cos: return call("hf_icos", a);
+      case Op::Tan: return call("hf_itan", a);
+      case Op::Asin: return call("hf_iasin", a);
+      case Op::Acos: return call("hf_iacos", a);
+      case Op::Atan: return call("hf_iatan", a);
+      case Op::Atan2: return call("hf_iatan2", a, b);
+      case Op::Sinh: return call("hf_isinh", a);
+      case Op::Cosh: return call("hf_icosh", a);
+      case Op::Tanh: return call("hf_itanh", a);
+      case Op::Abs: return call("hf_iabs", a);
+      case Op::Min: return call("hf_imin", a, b);
+      case Op::Max: return call("hf_imax", a, b);
+      case Op::Floor: return call("hf_ifloor", a);
+      case Op::Ceil: return call("hf_iceil", a);
+      case Op::Trunc: return call("hf_itrunc", a);
+      case Op::Frac: return call("hf_ifrac", a);
+      case Op::Round: return call("hf_iround", a);
+      case Op::Fmod: return call("hf_ifmod", a, b);
+      case Op::ROr: return call("hf_iror", a, b);
+      case Op::RAnd: return call("hf_irand", a, b);
+      case Op::RSub: return call("hf_irsub", a, b);
+      case Op::Lt: return call("hf_ilt", a, b);
+      case Op::Le: return call("hf_ile", a, b);
       case Op::Gt: return call("hf_ilt", b, a);
       case Op::Ge: return call("hf_ile", b, a);
+      case Op::EqEps: return call("hf_ieq", a, b);
+      case Op::NeEps: return call("hf_ine", a, b);
+      case Op::And: return call("hf_iand", a, b);
+      case Op::Or: return call("hf_ior", a, b);
+      case Op::Not: return call("hf_inot", a);
       case Op::Select: return "hf_iselect(" + a + ", " + b + ", " + c + ")";
       case Op::ZeroSetHint: return a;
-      default: break;
+      case Op::Const: case Op::Input: case Op::Param:
+      case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
+      case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
+        break;  // the walker writes these itself
     }
-    const char* h = helper(op);
-    if (!h) return "vec2(-HF_BIG, HF_BIG) /* unsupported op */";
-    return opInfo(op).arity == 1 ? call(h, a) : call(h, a, b);
+    unexpectedOp(op, "GLSL interval form");
   }
 
   void loadIdx(Walk& w, int id) const override;

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 namespace hfc {
 
@@ -20,6 +21,10 @@ int opCount() { return static_cast<int>(sizeof(kOpInfo) / sizeof(kOpInfo[0])); }
 bool hasResult(Op op) {
   if (op == Op::StoreVar || op == Op::StoreIdx) return false;
   return opInfo(op).kind != OpKind::Control;
+}
+
+void unexpectedOp(Op op, const char* where) {
+  throw std::logic_error(std::string(where) + ": unexpected op '" + opInfo(op).name + "'");
 }
 
 bool Program::hasControlFlow() const {
@@ -164,7 +169,17 @@ std::string printProgram(const Program& p) {
       case Op::LoadIdx:
       case Op::StoreIdx: os << " $" << in.ia << "[" << in.ib << "]"; break;
       case Op::Loop: os << " cap=" << in.ia; break;
-      default: break;
+      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
+      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
+      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
+      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
+      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
+      case Op::ROr: case Op::RAnd: case Op::RSub:
+      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
+      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::ZeroSetHint:
+      case Op::If: case Op::Else: case Op::EndIf: case Op::LoopTest: case Op::EndLoop:
+        break;  // no immediates
     }
     const ValueId ops[3] = {in.a, in.b, in.c};
     bool first = in.op != Op::StoreVar && in.op != Op::LoadIdx && in.op != Op::StoreIdx &&
@@ -226,7 +241,19 @@ std::string verifyProgram(const Program& p) {
         closed[open.back()] = true;
         open.pop_back();
         continue;
-      default: break;
+      case Op::Const: case Op::Input: case Op::Param:
+      case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
+      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
+      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
+      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
+      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
+      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
+      case Op::ROr: case Op::RAnd: case Op::RSub:
+      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
+      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::ZeroSetHint:
+      case Op::LoopTest:
+        break;
     }
     regionOf[i] = open.back();
   }

@@ -18,6 +18,7 @@
 namespace hfc {
 
 constexpr double kEps = 1e-6;             // HyperFun EPS (truth, '=', division, '^')
+constexpr float kEpsF = static_cast<float>(kEps);  // EPS in float (the batch kernels)
 constexpr double kSentinel = -1111111111111.0;  // hfLib's "wrong x size" result
 constexpr int kDefaultLoopCap = 100000;   // while-loop iteration cap (configurable)
 
@@ -38,6 +39,10 @@ struct OpInfo {
 const OpInfo& opInfo(Op op);
 int opCount();
 bool hasResult(Op op);  // false for StoreVar, StoreIdx and control ops
+
+// The case of an exhaustive switch for an op that cannot reach it (a memory op in a pure-value
+// emitter, say): a bug, thrown as std::logic_error naming the op and `where`.
+[[noreturn]] void unexpectedOp(Op op, const char* where);
 
 using ValueId = int32_t;
 constexpr ValueId kNoValue = -1;

@@ -3,6 +3,7 @@
 #include "hfc/lower/lower.h"
 
 #include <set>
+#include <stdexcept>
 
 #include "hfc/front/parser.h"
 #include "hfc/lib/library.h"
@@ -231,7 +232,8 @@ class Lowerer {
       case '>': return Op::Gt;
       case 'g': return Op::Ge;
       case '=': return Op::EqEps;
-      default: return Op::NeEps;
+      case 'n': return Op::NeEps;
+      default: throw std::logic_error(std::string("lowering: unknown comparison '") + e.op + "'");
     }
   }
 
@@ -264,7 +266,8 @@ class Lowerer {
       case '|': return Op::ROr;
       case '&':
       case '@': return Op::RAnd;
-      default: return Op::RSub;  // '\\'
+      case '\\': return Op::RSub;
+      default: throw std::logic_error(std::string("lowering: unknown operator '") + op + "'");
     }
   }
 

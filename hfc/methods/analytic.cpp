@@ -98,12 +98,23 @@ class Recogniser {
         if (!poly(in.b, q)) return false;
         return addLeaf(q, m);
       }
-      default: {
+      case Op::Const: case Op::Input: case Op::Param:
+      case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
+      case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow: case Op::Square:
+      case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin: case Op::Cos:
+      case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2: case Op::Sinh:
+      case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Floor: case Op::Ceil: case Op::Trunc:
+      case Op::Frac: case Op::Round: case Op::Fmod:
+      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
+      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest:
+      case Op::EndLoop: {  // a leaf (poly() says whether it is one)
         Poly3 q;
         if (!poly(v, q)) return false;
         return addLeaf(q, m);
       }
     }
+    return false;
   }
 
   bool addLeaf(Poly3 q, AnalyticModel& m) {
@@ -176,7 +187,17 @@ class Recogniser {
           if (!polyMul(out, a, out)) return fail(v, "a power of degree above 4");
         break;
       }
-      default:
+      case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
+      case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin: case Op::Cos:
+      case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2: case Op::Sinh:
+      case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max: case Op::Floor:
+      case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
+      case Op::ROr: case Op::RAnd: case Op::RSub:
+      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
+      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::ZeroSetHint:
+      case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest:
+      case Op::EndLoop:
         return fail(v, std::string("the non-polynomial operation '") + opInfo(in.op).name + "'");
     }
     if (!ok) return false;

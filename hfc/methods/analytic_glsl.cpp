@@ -159,7 +159,7 @@ std::string emitAnalyticGlsl(const AnalyticModel& m) {
         os << "-c" << a;
         break;
       }
-      default: {
+      case CsgOp::Or: case CsgOp::And: case CsgOp::Sub: {
         int b = stack.back();
         stack.pop_back();
         int a = stack.back();

@@ -37,7 +37,7 @@ void forgetStored(const Program& p, int from, int to, ConstState& st) {
 }
 
 // Constant-evaluates the straight-line instructions of [from, to); nested regions only make
-// the slots they store unknown. Returns false if a LoopTest is met (not expected here).
+// the slots they store unknown.
 void constEval(const Program& p, int from, int to, ConstState& st) {
   for (int i = from; i < to; ++i) {
     const Instr& in = p.code[i];
@@ -82,21 +82,31 @@ void constEval(const Program& p, int from, int to, ConstState& st) {
         }
         break;
       }
-      default:
-        if (hfIsArithmetic(in.op)) {
-          const int ar = operandCount(in);
-          bool all = true;
-          for (int k = 0; k < ar; ++k) all = all && st.known[operand(in, k)];
-          if (!all) break;
-          DomainErr err = DomainErr::None;
-          double v = hfPureOp(in.op, ar > 0 ? st.value[in.a] : 0, ar > 1 ? st.value[in.b] : 0,
-                              ar > 2 ? st.value[in.c] : 0, err);
-          if (err == DomainErr::None && std::isfinite(v)) {
-            st.known[i] = 1;
-            st.value[i] = v;
-          }
+      case Op::Input: case Op::Param: break;  // not constants at compile time
+      case Op::Else: case Op::EndIf: case Op::LoopTest: case Op::EndLoop:
+        break;  // skipped with their region by its If or Loop
+      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
+      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
+      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
+      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
+      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
+      case Op::ROr: case Op::RAnd: case Op::RSub:
+      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
+      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::ZeroSetHint: {
+        const int ar = operandCount(in);
+        bool all = true;
+        for (int k = 0; k < ar; ++k) all = all && st.known[operand(in, k)];
+        if (!all) break;
+        DomainErr err = DomainErr::None;
+        double v = hfPureOp(in.op, ar > 0 ? st.value[in.a] : 0, ar > 1 ? st.value[in.b] : 0,
+                            ar > 2 ? st.value[in.c] : 0, err);
+        if (err == DomainErr::None && std::isfinite(v)) {
+          st.known[i] = 1;
+          st.value[i] = v;
         }
         break;
+      }
     }
   }
 }
