@@ -11,14 +11,13 @@
 #include "hfc/front/ast.h"
 #include "hfc/front/diagnostics.h"
 #include "hfc/front/token.h"
+#include "hfc/ir/arg_kind.h"
 
 namespace hfc {
 
-enum class ParamKind : uint8_t { Real, Array };
-
 // Looks up a callable function by lower-case name: returns false when there is none, else
 // fills *params (when non-null) with its exact parameter kinds.
-using FunctionSignatures = std::function<bool(std::string_view name, std::vector<ParamKind>* params)>;
+using FunctionSignatures = std::function<bool(std::string_view name, std::vector<ArgKind>* params)>;
 
 struct ParseLimits {
   int maxNesting = 200;         // parentheses / prefix operators / nested if-while

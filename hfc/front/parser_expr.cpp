@@ -213,7 +213,7 @@ ExprId Parser::parseLibCall() {
   e.kind = ExprKind::LibCall;
   e.loc = cur().loc;
   e.name = cur().text;
-  std::vector<ParamKind> params;
+  std::vector<ArgKind> params;
   if (!functions_ || !functions_(e.name, &params)) fail("unknown function '" + e.name + "'");
   next();
   expect(Tok::LParen, "left parenthesis '(' expected after function '" + e.name + "'");
@@ -225,7 +225,7 @@ ExprId Parser::parseLibCall() {
       next();
     }
     CallArg a;
-    if (params[i] == ParamKind::Array) {
+    if (params[i] == ArgKind::Array) {
       a.isArray = true;
       a.array = parseArrayArg(true);
       if (a.array.kind == ArrayRef::Kind::A) obj_->aNeedsSlots = true;

@@ -8,11 +8,10 @@
 #include <string_view>
 #include <vector>
 
+#include "hfc/ir/arg_kind.h"
 #include "hfc/ir/ir.h"
 
 namespace hfc {
-
-enum class ArgKind { Real, Array };
 
 // One actual argument at a call site: a real expression's value, or an array passed by
 // reference as a run of variable slots (x, a, s or a local array).

@@ -13,13 +13,10 @@
 namespace hfc {
 
 FunctionSignatures libraryFunctionSignatures() {
-  return [](std::string_view name, std::vector<ParamKind>* params) {
+  return [](std::string_view name, std::vector<ArgKind>* params) {
     const LibFunction* f = findLibFunction(name);
     if (!f) return false;
-    if (params) {
-      params->clear();
-      for (ArgKind k : f->params) params->push_back(k == ArgKind::Array ? ParamKind::Array : ParamKind::Real);
-    }
+    if (params) *params = f->params;
     return true;
   };
 }

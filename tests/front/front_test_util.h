@@ -13,8 +13,8 @@
 
 namespace hfc::test {
 
-inline bool fakeSignatures(std::string_view n, std::vector<ParamKind>* p) {
-  using K = ParamKind;
+inline bool fakeSignatures(std::string_view n, std::vector<ArgKind>* p) {
+  using K = ArgKind;
   std::vector<K> sig;
   if (n == "sin" || n == "sqrt" || n == "sign") sig = {K::Real};
   else if (n == "max" || n == "min") sig = {K::Real, K::Real};
