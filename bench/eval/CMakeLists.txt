@@ -1,11 +1,7 @@
-# bench_eval: batch-evaluator throughput (see bench/README.md). Not a test.
+# bench_eval: batch-evaluator throughput, Google Benchmark microbenchmarks (see
+# bench/README.md). Not a test.
 find_package(Threads REQUIRED)
-if(TARGET hfc_batch)
-  add_executable(bench_eval bench_eval.cpp)
-  target_link_libraries(bench_eval PRIVATE hfc_batch Threads::Threads)
-  target_compile_definitions(bench_eval PRIVATE FREP_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  if(TARGET hfc_lower)
-    target_link_libraries(bench_eval PRIVATE hfc_lower)
-    target_compile_definitions(bench_eval PRIVATE FREP_BENCH_HAVE_COMPILER=1)
-  endif()
-endif()
+find_package(benchmark REQUIRED)
+add_executable(bench_eval bench_eval.cpp)
+target_link_libraries(bench_eval PRIVATE hfc_batch hfc_lower benchmark::benchmark Threads::Threads)
+target_compile_definitions(bench_eval PRIVATE FREP_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,35 +1,35 @@
-// bench_eval: batch-evaluator throughput (not a test). For the Virtual Shikki model
-// (assets/models/shikki.hf, when the compiler is built) and a generated model of >= 5,000
-// operations: evaluations per second and lane-operations per cycle per core, medians of several
-// runs, on one thread and on all threads. Lane-ops = tape instructions x evaluations; cycles =
-// time x clock, the clock read from /proc/cpuinfo "cpu MHz" (also shown: a clock measured with a
-// chain of dependent multiplies, which sees turbo).
+// bench_eval: batch-evaluator throughput, as Google Benchmark microbenchmarks (not a test).
+// For the Virtual Shikki model (assets/models/shikki.hf; skipped when missing) and a
+// generated model of >= 5,000 operations: BatchEvaluator::eval and evalGrad over one batch of
+// points per iteration, on one thread (CPU time) and on all threads (wall time, one
+// evaluator per thread). Counters: evaluations per second, ns per point, and lane-operations
+// per cycle per core = tape instructions x evaluations / (seconds x clock); the clock is
+// /proc/cpuinfo "cpu MHz" (the measured clock of a chain of dependent multiplies, which sees
+// turbo, is in the context lines for rescaling).
 //
-//   bench_eval [--model FILE.hf]... [--ops N] [--points N] [--runs N] [--seconds S] [--threads N]
-//              [--no-grad] [--chunk-sweep]
+//   bench_eval [--model FILE.hf]... [--ops N] [--points N] [--runs N] [--seconds S]
+//              [--threads N] [--no-grad] [--chunk-sweep] [--benchmark_...]
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <random>
 #include <string>
 #include <thread>
-#include <ctime>
 #include <vector>
 
 #include "bench/eval/random_model.h"
 #include "hfc/batch/batch_evaluator.h"
 #include "hfc/batch/run_tape.h"
 #include "hfc/batch/tape.h"
-#ifdef FREP_BENCH_HAVE_COMPILER
 #include "hfc/compile.h"
-#endif
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 double cpuinfoMHz() {
   std::ifstream f("/proc/cpuinfo");
@@ -73,161 +73,165 @@ struct Options {
 struct Workload {
   std::string name;
   hfc::Program prog;
+  int valueOps = 0, gradOps = 0;  // instructions of the evaluation tapes (lane-op figures)
 };
 
-struct Figures {
-  double evalsPerSec = 0;
-  double evalsPerSecAll = 0;
-};
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-// Evaluations per second of one thread, median of runs; each run repeats one batch of points
-// for about `seconds`.
 enum class Kind { Value, Grad };
 
-struct Rate {
-  double wall = 0, cpu = 0;  // evaluations per second of wall time / of the thread's CPU time
+struct Points {
+  std::vector<float> x, y, z;
 };
 
-Rate runOne(const hfc::Program& p, Kind kind, const Options& o, int runs, double seconds, unsigned seed) {
+Points randomPoints(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(-1.5f, 1.5f);
-  const int n = o.points;
-  std::vector<float> xs(n), ys(n), zs(n), out(n), gx(n), gy(n), gz(n);
+  Points p{std::vector<float>(n), std::vector<float>(n), std::vector<float>(n)};
   for (int i = 0; i < n; ++i) {
-    xs[i] = u(rng);
-    ys[i] = u(rng);
-    zs[i] = u(rng);
+    p.x[i] = u(rng);
+    p.y[i] = u(rng);
+    p.z[i] = u(rng);
   }
-  hfc::BatchEvaluator be(p);
+  return p;
+}
+
+// One iteration = one call over `points` points. chunk > 0 forces the lanes per register
+// (one thread only: the setting is global).
+void evalBench(benchmark::State& state, const Workload& w, Kind kind, int points, double clockMHz,
+               int chunk) {
+  const int n = points;
+  const Points pts = randomPoints(n, 7 + static_cast<unsigned>(state.thread_index()));
+  std::vector<float> out(n), gx(n), gy(n), gz(n);
+  hfc::BatchEvaluator be(w.prog);
   auto once = [&] {
     if (kind == Kind::Value)
-      be.eval(xs.data(), ys.data(), zs.data(), out.data(), n);
+      be.eval(pts.x.data(), pts.y.data(), pts.z.data(), out.data(), n);
     else
-      be.evalGrad(xs.data(), ys.data(), zs.data(), out.data(), gx.data(), gy.data(), gz.data(), n);
+      be.evalGrad(pts.x.data(), pts.y.data(), pts.z.data(), out.data(), gx.data(), gy.data(),
+                  gz.data(), n);
   };
+  if (chunk > 0) hfc::batch::forceChunk(chunk);
   once();  // compile the tape, warm the caches
-  auto t0 = Clock::now();
-  long calls = 0;
-  while (std::chrono::duration<double>(Clock::now() - t0).count() < seconds / 4) {
+  // The time base of the benchmark's rates: this thread's CPU time on one thread, wall time
+  // on several (they run with UseRealTime).
+  const bool wall = state.threads() > 1;
+  auto seconds = [wall] {
+    return wall ? std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count()
+                : threadSeconds();
+  };
+  const double t0 = seconds();
+  for (auto _ : state) {
     once();
-    ++calls;
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
   }
-  long per = std::max<long>(1, calls * 4 / std::max(1, runs) / 2);
-  std::vector<double> wall, cpu;
-  for (int r = 0; r < runs; ++r) {
-    auto a = Clock::now();
-    double c = threadSeconds();
-    for (long i = 0; i < per; ++i) once();
-    double s = std::chrono::duration<double>(Clock::now() - a).count();
-    wall.push_back(static_cast<double>(per) * n / s);
-    cpu.push_back(static_cast<double>(per) * n / (threadSeconds() - c));
-  }
-  return {median(wall), median(cpu)};
+  const double elapsed = seconds() - t0;
+  if (chunk > 0) hfc::batch::forceChunk(0);
+  // Rates are per thread (Google Benchmark divides by the threads' summed time).
+  using benchmark::Counter;
+  const double evals = static_cast<double>(state.iterations()) * n;
+  const int tapeOps = kind == Kind::Value ? w.valueOps : w.gradOps;
+  state.SetItemsProcessed(static_cast<int64_t>(evals));
+  state.counters["per_point"] = Counter(evals, Counter::kIsRate | Counter::kInvert);
+  // Per core: each thread's own figure, averaged over the threads.
+  state.counters["lane_ops_per_cycle"] =
+      Counter(tapeOps * evals / (elapsed * clockMHz * 1e6), Counter::kAvgThreads);
+  if (state.threads() > 1)
+    state.counters["all_threads_evals_per_s"] = Counter(evals * state.threads(), Counter::kIsRate);
 }
 
-Rate runAll(const hfc::Program& p, Kind kind, const Options& o, int threads) {
-  std::vector<Rate> rates(threads);
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] { rates[t] = runOne(p, kind, o, o.runs, o.seconds, 100 + t); });
-  for (auto& th : pool) th.join();
-  Rate sum;
-  for (const Rate& r : rates) {
-    sum.wall += r.wall;
-    sum.cpu += r.cpu;
+void registerWorkload(const Workload& w, const Options& o, int threads, double clockMHz) {
+  auto reg = [&](const std::string& name, Kind kind, int chunk) {
+    auto* b = benchmark::RegisterBenchmark(
+        name.c_str(), [&w, kind, chunk, points = o.points, clockMHz](benchmark::State& s) {
+          evalBench(s, w, kind, points, clockMHz, chunk);
+        });
+    b->Unit(benchmark::kMicrosecond)->MinTime(o.seconds);
+    if (o.runs > 1) b->Repetitions(o.runs)->ReportAggregatesOnly(true);
+    return b;
+  };
+  for (Kind kind : {Kind::Value, Kind::Grad}) {
+    if (kind == Kind::Grad && !o.grad) continue;
+    const std::string name = w.name + (kind == Kind::Value ? "/value" : "/grad");
+    reg(name, kind, 0);
+    if (threads > 1) reg(name, kind, 0)->Threads(threads)->UseRealTime();
   }
-  return sum;
+  if (o.chunkSweep)  // lanes per register A/B in one process, one thread, value tape
+    for (int c : hfc::batch::kChunkSizes) reg(w.name + "/value/chunk:" + std::to_string(c), Kind::Value, c);
 }
 
-void report(const Workload& w, const Options& o, double clk, int threads) {
+// IR size, tape sizes and the lanes per register picked for this call size.
+void describe(Workload& w, const Options& o) {
   using namespace hfc::batch;
-  const Tape vt = buildTape(lowerToLir(w.prog, std::vector<double>(std::max(w.prog.aDim, 0), 0.0), LirMode::Value));
-  const Tape gt = buildTape(lowerToLir(w.prog, std::vector<double>(std::max(w.prog.aDim, 0), 0.0), LirMode::Grad));
-  std::printf("\n== %s: %d IR ops (%zu instructions), value tape %d ops / %d registers%s, gradient tape %d ops\n",
-              w.name.c_str(), frep::bench::countOps(w.prog), w.prog.code.size(), vt.opCount, vt.regCount,
-              vt.hasControl ? " (control flow)" : "", gt.opCount);
-  std::printf("  lanes per register (chunk): value %d, gradient %d (gradient tape %d registers)\n",
-              chooseChunk(o.points, vt), chooseChunk(o.points, gt), gt.regCount);
-  if (o.chunkSweep) {  // A/B of chunk sizes in one process, one thread, value tape
-    for (int c : kChunkSizes) {
-      forceChunk(c);
-      Rate r = runOne(w.prog, Kind::Value, o, o.runs, o.seconds, 7);
-      std::printf("  chunk %3d: %9.3f M evals/s CPU-time %6.2f lane-ops/cycle/core\n", c, r.cpu / 1e6,
-                  vt.opCount * r.cpu / (clk * 1e6));
-    }
-    forceChunk(0);
-  }
-  const int nk = o.grad ? 2 : 1;
-  for (int k = 0; k < nk; ++k) {
-    Kind kind = k == 0 ? Kind::Value : Kind::Grad;
-    const int ops = k == 0 ? vt.opCount : gt.opCount;
-    Rate one = runOne(w.prog, kind, o, o.runs, o.seconds, 7);
-    Rate all = runAll(w.prog, kind, o, threads);
-    auto lpc = [&](double evals, int cores) { return ops * evals / (cores * clk * 1e6); };
-    const char* what = k == 0 ? "value" : "grad";
-    std::printf("  %-5s 1 thread : %9.3f M evals/s wall %6.2f lane-ops/cycle/core | %9.3f M evals/s CPU-time %6.2f lane-ops/cycle/core\n",
-                what, one.wall / 1e6, lpc(one.wall, 1), one.cpu / 1e6, lpc(one.cpu, 1));
-    std::printf("  %-5s %2d threads: %8.3f M evals/s wall %6.2f lane-ops/cycle/core | %9.3f M evals/s CPU-time %6.2f lane-ops/cycle/core\n",
-                what, threads, all.wall / 1e6, lpc(all.wall, threads), all.cpu / 1e6, lpc(all.cpu, threads));
-  }
+  const std::vector<double> params(std::max(w.prog.aDim, 0), 0.0);
+  const Tape vt = buildTape(lowerToLir(w.prog, params, LirMode::Value));
+  const Tape gt = buildTape(lowerToLir(w.prog, params, LirMode::Grad));
+  w.valueOps = vt.opCount;
+  w.gradOps = gt.opCount;
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "%d IR ops (%zu instructions), value tape %d ops / %d registers%s, gradient tape "
+                "%d ops / %d registers; lanes per register: value %d, gradient %d",
+                frep::bench::countOps(w.prog), w.prog.code.size(), vt.opCount, vt.regCount,
+                vt.hasControl ? " (control flow)" : "", gt.opCount, gt.regCount,
+                chooseChunk(o.points, vt), chooseChunk(o.points, gt));
+  benchmark::AddCustomContext(w.name, buf);
+}
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: bench_eval [--model FILE.hf]... [--ops N] [--points N] [--runs N] [--seconds S] "
+               "[--threads N] [--no-grad] [--chunk-sweep] [--benchmark_...]\n");
+  return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);  // takes the --benchmark_... flags
   Options o;
   for (int i = 1; i < argc; ++i) {
     auto next = [&] { return i + 1 < argc ? argv[++i] : ""; };
     if (!std::strcmp(argv[i], "--model")) o.models.push_back(next());
     else if (!std::strcmp(argv[i], "--ops")) o.ops = std::atoi(next());
-    else if (!std::strcmp(argv[i], "--points")) o.points = std::atoi(next());
+    else if (!std::strcmp(argv[i], "--points")) o.points = std::max(1, std::atoi(next()));
     else if (!std::strcmp(argv[i], "--runs")) o.runs = std::max(1, std::atoi(next()));
     else if (!std::strcmp(argv[i], "--seconds")) o.seconds = std::atof(next());
     else if (!std::strcmp(argv[i], "--threads")) o.threads = std::atoi(next());
     else if (!std::strcmp(argv[i], "--no-grad")) o.grad = false;
     else if (!std::strcmp(argv[i], "--chunk-sweep")) o.chunkSweep = true;
-    else {
-      std::printf("usage: bench_eval [--model FILE.hf]... [--ops N] [--points N] [--runs N] [--seconds S] [--threads N] [--no-grad] [--chunk-sweep]\n");
-      return 2;
-    }
+    else return usage();
   }
-  const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const double mhz = cpuinfoMHz();
   const double measured = measuredMHz();
-  std::printf("bench_eval: ISA %s, %d points per call, median of %d runs, %d threads\n",
-              hfc::batch::selectedIsaName(), o.points, o.runs, threads);
-  std::printf("clock: /proc/cpuinfo %.0f MHz, measured (dependent imul chain) %.0f MHz\n", mhz, measured);
-  if (mhz <= 0) {
-    std::printf("no 'cpu MHz' in /proc/cpuinfo; using the measured clock\n");
-  }
   const double clk = mhz > 0 ? mhz : measured;
+  char buf[200];
+  benchmark::AddCustomContext("isa", hfc::batch::selectedIsaName());
+  benchmark::AddCustomContext("points_per_call", std::to_string(o.points));
+  std::snprintf(buf, sizeof buf, "%.0f MHz from %s (measured with a dependent imul chain: %.0f MHz)",
+                clk, mhz > 0 ? "/proc/cpuinfo" : "the measurement", measured);
+  benchmark::AddCustomContext("clock", buf);
 
   std::vector<Workload> work;
   if (o.models.empty()) o.models.push_back(std::string(FREP_BENCH_SOURCE_DIR) + "/assets/models/shikki.hf");
   for (const std::string& m : o.models) {
-#ifdef FREP_BENCH_HAVE_COMPILER
     if (!std::ifstream(m)) {
-      std::printf("model %s is missing: skipped\n", m.c_str());
+      std::fprintf(stderr, "model %s is missing: skipped\n", m.c_str());
       continue;
     }
     hfc::CompiledModel cm = hfc::compileFile(m);
     if (!cm.ok) {
-      std::printf("model %s does not compile: skipped\n", m.c_str());
-      for (const auto& d : cm.diagnostics) std::printf("%s", hfc::formatDiagnostic(d).c_str());
+      std::fprintf(stderr, "model %s does not compile: skipped\n", m.c_str());
+      for (const auto& d : cm.diagnostics) std::fprintf(stderr, "%s", hfc::formatDiagnostic(d).c_str());
       continue;
     }
     work.push_back({m.substr(m.find_last_of('/') + 1), std::move(cm.program)});
-#else
-    std::printf("model %s: skipped, this build has no HyperFun compiler (hfc::compileFile)\n", m.c_str());
-#endif
   }
   frep::bench::RandomModel gen(12345);
-  work.push_back({"generated CSG model (seed 12345)", gen.build(o.ops)});
-  for (const Workload& w : work) report(w, o, clk, threads);
+  work.push_back({"generated_csg_seed12345", gen.build(o.ops)});
+  for (Workload& w : work) describe(w, o);
+  for (const Workload& w : work) registerWorkload(w, o, threads, clk);  // work no longer grows
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
   return 0;
 }

@@ -1,22 +1,27 @@
 // bench_analytic: the analytic method's ray routine, scalar (analyticIntersect<float>, one ray
 // per call) against the packet routine (hfc::AnalyticPacket, 16 rays per call, every
-// instruction-set variant this processor has), on one thread: nanoseconds per ray, the median
-// of several runs over the same rays, and the packet's speed-up in the same run. The rays
-// start outside the model's box and aim at random points in it (about half hit), entering
-// and, with --exit, leaving. Not a test.
+// instruction-set variant this processor has), as Google Benchmark microbenchmarks on one
+// thread: one iteration traces every ray once; counters give ns per ray and rays per
+// second, and the last table the packet's speed-up over the scalar routine in the same run
+// (medians when --runs > 1). The rays start outside the model's box and aim at random points
+// in it (about half hit), entering and, with --exit, leaving. Not a test.
 //
-//   bench_analytic [--model FILE.hf] [--rays N] [--runs N] [--box B] [--exit] [--isa NAME]
-//
-// --isa avx512|avx2|generic: that packet variant only, and no scalar run (for a profiler).
+//   bench_analytic [--model FILE.hf] [--rays N] [--runs N] [--seconds S] [--box B] [--exit]
+//                  [--benchmark_...]
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <unistd.h>
 
 #include "hfc/compile.h"
 #include "hfc/methods/analytic.h"
@@ -24,10 +29,9 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 struct Rays {
   std::vector<float> ox, oy, oz, dx, dy, dz, t0, t1;
+  int size() const { return static_cast<int>(ox.size()); }
 };
 
 Rays makeRays(int n, float box) {
@@ -46,30 +50,82 @@ Rays makeRays(int n, float box) {
   return r;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+// Every ray through the scalar routine; returns the number of hits.
+long traceScalar(const hfc::AnalyticModel& m, const Rays& r, bool seekExit, std::vector<float>& t,
+                 std::vector<int>& roots) {
+  long hits = 0;
+  for (int i = 0; i < r.size(); ++i) {
+    const float o[3] = {r.ox[i], r.oy[i], r.oz[i]}, d[3] = {r.dx[i], r.dy[i], r.dz[i]};
+    const hfc::AnalyticHit h = hfc::analyticIntersect<float>(m, o, d, r.t0[i], r.t1[i], seekExit);
+    hits += h.hit;
+    t[i] = static_cast<float>(h.t), roots[i] = h.roots;
+  }
+  return hits;
 }
 
-template <class F>
-double nsPerRay(int runs, int n, F f) {
-  std::vector<double> t;
-  for (int r = 0; r < runs; ++r) {
-    const auto a = Clock::now();
-    f();
-    t.push_back(std::chrono::duration<double, std::nano>(Clock::now() - a).count() / n);
+void tracePackets(const hfc::AnalyticPacket& packet, const Rays& r, bool seekExit,
+                  std::vector<float>& t, std::vector<int>& roots) {
+  bool hit[hfc::AnalyticPacket::kLanes];
+  const int n = r.size();
+  for (int b = 0; b < n; b += hfc::AnalyticPacket::kLanes) {
+    const hfc::AnalyticPacket::Rays rays{std::min(hfc::AnalyticPacket::kLanes, n - b),
+                                         &r.ox[b], &r.oy[b], &r.oz[b], &r.dx[b], &r.dy[b],
+                                         &r.dz[b], &r.t0[b], &r.t1[b]};
+    packet.intersect(rays, seekExit, hit, &t[b], &roots[b]);
   }
-  return median(t);
+}
+
+void setRayCounters(benchmark::State& state, int rays) {
+  using benchmark::Counter;
+  const double traced = static_cast<double>(state.iterations()) * rays;
+  state.SetItemsProcessed(static_cast<int64_t>(traced));
+  state.counters["per_ray"] = Counter(traced, Counter::kIsRate | Counter::kInvert);
+}
+
+// The console table, then each routine's speed-up over the scalar one (by per_ray, from the
+// median row when there are repetitions).
+class SpeedUpReporter : public benchmark::ConsoleReporter {
+ public:
+  SpeedUpReporter() : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_Color : OO_None) {}
+
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      const bool use = run.run_type == Run::RT_Iteration ? run.repetitions <= 1
+                                                         : run.aggregate_name == "median";
+      auto c = run.counters.find("per_ray");
+      if (use && c != run.counters.end()) perRay_.push_back({run.run_name.function_name, c->second.value});
+    }
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    if (perRay_.empty() || perRay_.front().first != "scalar") return;  // filtered out
+    const double scalar = perRay_.front().second;
+    std::printf("\n| routine | ns per ray | speed-up |\n|---|---|---|\n");
+    for (const auto& [name, s] : perRay_)
+      std::printf("| %s | %.1f | %.2f |\n", name.c_str(), s * 1e9, scalar / s);
+  }
+
+ private:
+  std::vector<std::pair<std::string, double>> perRay_;  // in run order: scalar first
+};
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: bench_analytic [--model FILE.hf] [--rays N] [--runs N] [--seconds S] [--box B] "
+               "[--exit] [--benchmark_...]\n");
+  return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);  // takes the --benchmark_... flags
   std::string model = std::string(FREP_BENCH_SOURCE_DIR) + "/assets/models/cup.hf";
   int n = 1 << 16, runs = 9;
+  double seconds = 0.1;
   float box = 6.0f;
   bool seekExit = false;
-  std::string only;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> const char* {
@@ -82,13 +138,10 @@ int main(int argc, char** argv) {
     if (a == "--model") model = next();
     else if (a == "--rays") n = std::max(16, std::atoi(next()));
     else if (a == "--runs") runs = std::max(1, std::atoi(next()));
+    else if (a == "--seconds") seconds = std::atof(next());
     else if (a == "--box") box = static_cast<float>(std::atof(next()));
     else if (a == "--exit") seekExit = true;
-    else if (a == "--isa") only = next();
-    else {
-      std::fprintf(stderr, "usage: bench_analytic [--model FILE.hf] [--rays N] [--runs N] [--box B] [--exit] [--isa NAME]\n");
-      return 2;
-    }
+    else return usage();
   }
   auto compiled = hfc::compileFile(model);
   if (!compiled.ok) {
@@ -100,40 +153,45 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_analytic: %s: not analytic: %s\n", model.c_str(), rec.reason.c_str());
     return 1;
   }
+  const hfc::AnalyticModel& m = *rec.model;
   const Rays r = makeRays(n, box);
-  const size_t rays = static_cast<size_t>(n);
-  std::vector<char> hit(rays);
-  std::vector<float> t(rays);
-  std::vector<int> roots(rays);
-  long hits = 0;
-  const double scalar = !only.empty() ? NAN : nsPerRay(runs, n, [&] {
-    for (int i = 0; i < n; ++i) {
-      const float o[3] = {r.ox[i], r.oy[i], r.oz[i]}, d[3] = {r.dx[i], r.dy[i], r.dz[i]};
-      const hfc::AnalyticHit h = hfc::analyticIntersect<float>(*rec.model, o, d, r.t0[i], r.t1[i], seekExit);
-      hit[i] = h.hit, t[i] = static_cast<float>(h.t), roots[i] = h.roots;
-    }
-  });
-  for (char h : hit) hits += h;
-  std::printf("model %s: %zu leaves, degree %d, %d rays (%.0f%% %s), %d runs, one thread\n",
-              model.c_str(), rec.model->leaves.size(), rec.model->maxDegree, n,
-              100.0 * hits / n, seekExit ? "leave" : "hit", runs);
-  std::printf("| routine | ns per ray (median) | speed-up |\n|---|---|---|\n");
-  std::printf("| scalar | %.1f | 1.00 |\n", scalar);
+  std::vector<float> t(n);
+  std::vector<int> roots(n);
+  const long hits = traceScalar(m, r, seekExit, t, roots);
+  char buf[300];
+  std::snprintf(buf, sizeof buf, "%s: %zu leaves, degree %d, %d rays (%.0f%% %s), one thread",
+                model.c_str(), m.leaves.size(), m.maxDegree, n, 100.0 * hits / n,
+                seekExit ? "leave" : "hit");
+  benchmark::AddCustomContext("model", buf);
+
+  auto configure = [&](benchmark::internal::Benchmark* b) {
+    b->Unit(benchmark::kMicrosecond)->MinTime(seconds);
+    if (runs > 1) b->Repetitions(runs)->ReportAggregatesOnly(true);
+  };
+  configure(benchmark::RegisterBenchmark("scalar", [&](benchmark::State& s) {
+    for (auto _ : s) benchmark::DoNotOptimize(traceScalar(m, r, seekExit, t, roots));
+    setRayCounters(s, n);
+  }));
+  // One packet routine per variant the processor has (FREP_ANALYTIC_ISA picks it at
+  // construction; a variant it lacks falls back to another, which is then skipped).
+  std::vector<std::unique_ptr<hfc::AnalyticPacket>> packets;
   for (const char* isa : {"avx512", "avx2", "generic"}) {
-    if (!only.empty() && only != isa) continue;
     setenv("FREP_ANALYTIC_ISA", isa, 1);
-    hfc::AnalyticPacket packet(*rec.model);
-    if (std::strcmp(packet.isa(), isa) != 0) continue;
-    bool ph[16];
-    const double ns = nsPerRay(runs, n, [&] {
-      for (int b = 0; b < n; b += 16) {
-        const hfc::AnalyticPacket::Rays rays{std::min(16, n - b), &r.ox[b], &r.oy[b], &r.oz[b],
-                                             &r.dx[b], &r.dy[b], &r.dz[b], &r.t0[b], &r.t1[b]};
-        packet.intersect(rays, seekExit, ph, &t[b], &roots[b]);
+    auto packet = std::make_unique<hfc::AnalyticPacket>(m);
+    if (std::strcmp(packet->isa(), isa) != 0) continue;
+    const hfc::AnalyticPacket& p = *packet;
+    packets.push_back(std::move(packet));
+    configure(benchmark::RegisterBenchmark((std::string("packet_") + isa).c_str(), [&, &p = p](benchmark::State& s) {
+      for (auto _ : s) {
+        tracePackets(p, r, seekExit, t, roots);
+        benchmark::ClobberMemory();
       }
-    });
-    std::printf("| packet %s | %.1f | %.2f |\n", isa, ns, scalar / ns);
+      setRayCounters(s, n);
+    }));
   }
   unsetenv("FREP_ANALYTIC_ISA");
+  SpeedUpReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
   return 0;
 }
