@@ -6,20 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "hfc/front/diagnostics.h"
 #include "hfc/ir/ir.h"
 
 namespace hfc {
-
-struct Diagnostic {
-  enum class Severity { Error, Warning, Note } severity = Severity::Error;
-  std::string file;
-  SourceLoc loc;
-  std::string message;
-  std::string sourceLine;  // the offending line, for the caret display
-};
-
-// "file:line:col: error: message\n  source line\n  ^" (one per diagnostic).
-std::string formatDiagnostic(const Diagnostic& d);
 
 struct CompileOptions {
   std::string objectName;        // --object; empty = "my_model", else the first object

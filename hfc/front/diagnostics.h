@@ -1,15 +1,26 @@
-// The diagnostics sink of the front end and the lowering: collects errors and warnings with
-// their position and source line; formatDiagnostic (compile.h) prints them as
+// Diagnostics of the front end and the lowering: one Diagnostic (position, message, source
+// line), the sink that collects them, and formatDiagnostic, which prints one as
 // "file:line:col: error: message" + source line + caret.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "hfc/compile.h"
 #include "hfc/front/source.h"
+#include "hfc/ir/ir.h"
 
 namespace hfc {
+
+struct Diagnostic {
+  enum class Severity { Error, Warning, Note } severity = Severity::Error;
+  std::string file;
+  SourceLoc loc;
+  std::string message;
+  std::string sourceLine;  // the offending line, for the caret display
+};
+
+// "file:line:col: error: message\n  source line\n  ^" (one per diagnostic).
+std::string formatDiagnostic(const Diagnostic& d);
 
 class DiagSink {
  public:
