@@ -8,8 +8,12 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <stdexcept>
+#include <string>
 
 #include "hfc/eval/evaluators.h"
+#include "hfc/eval/hf_math.h"
+#include "hfc/eval/interval_math.h"
 #include "ir_fixtures.h"
 
 namespace hfc {
@@ -170,6 +174,25 @@ TEST(OpCoverage, EveryOpIsHandledByEveryEvaluator) {
       double fd = (c.expected(xp[0], xp[1], xp[2]) - c.expected(xm[0], xm[1], xm[2])) / (2 * h);
       EXPECT_NEAR(g.grad[i], fd, 1e-6 * (1 + std::fabs(fd))) << "d/dx" << i + 1;
     }
+  }
+}
+
+// An op that has no value semantics (a leaf, memory or control op) reaching the pure-op
+// evaluators is a bug: it throws, naming the op, instead of yielding a value.
+TEST(OpCoverage, NonArithmeticOpsAreRejectedByName) {
+  for (int k = 0; k < opCount(); ++k) {
+    Op op = static_cast<Op>(k);
+    if (hfIsArithmetic(op)) continue;
+    SCOPED_TRACE(opInfo(op).name);
+    DomainErr err = DomainErr::None;
+    try {
+      hfPureOp(op, 1, 2, 3, err);
+      ADD_FAILURE() << "hfPureOp returned";
+    } catch (const std::logic_error& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("'") + opInfo(op).name + "'"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_THROW(iv::pureOp(op, iv::point(1), iv::point(2), iv::point(3)), std::logic_error);
   }
 }
 
