@@ -69,7 +69,7 @@ class CpuRenderer : public Renderer {
     if (scene.width <= 0 || scene.height <= 0)
       throw RenderError("render: image size must be positive");
     const ResolvedMethod& rm = resolve(scene);
-    info.methodUsed = rm.name;
+    info.methodUsed = methodName(rm.method);
     info.methodReason = rm.reason;
     prepareSearches(scene, rm);
     loadEnvironment(scene);
@@ -78,7 +78,7 @@ class CpuRenderer : public Renderer {
       modelScene_ = std::make_unique<ModelScene>(*device_, scene.boxMin, scene.boxMax);
 
     std::vector<SurfaceKernel*> kernels;
-    const bool approx = rm.method == SearchMethod::Approx;
+    const bool approx = rm.method == Method::Approx;
     const hfc::SignGrid* grid = approx && !opts_.reference ? signGridFor(scene) : nullptr;
     // FREP_NO_PROXY (a testing aid): the kernels walk the grid themselves
     const bool useProxy = grid && !std::getenv("FREP_NO_PROXY");

@@ -1,6 +1,6 @@
-// Which ray-surface method a CPU render uses (approx, analytic or interval): the scene's request resolved through
-// hfc::chooseMethod (auto: analytic when the model is a CSG tree of polynomials, otherwise
-// approx), with the analytic model it needs. Reference mode keeps the double fine-step
+// Which ray-surface method a CPU render uses (approx, analytic or interval): the scene's
+// request resolved through hfc::chooseMethod (auto: analytic when the model is a CSG tree of
+// polynomials, otherwise approx), with the analytic model it needs. Reference mode keeps the double fine-step
 // approximate method as the yardstick, except for the analytic method (double analytic).
 #pragma once
 
@@ -16,10 +16,9 @@
 namespace frep::cpu {
 
 struct ResolvedMethod {
-  SearchMethod method = SearchMethod::Approx;
-  std::string name;    // approx | analytic | interval
-  std::string reason;  // for RenderInfo::methodReason
-  std::optional<hfc::AnalyticModel> model;  // SearchMethod::Analytic only
+  Method method = Method::Approx;  // never Auto
+  std::string reason;              // for RenderInfo::methodReason
+  std::optional<hfc::AnalyticModel> model;  // Method::Analytic only
 };
 
 // Throws frep::RenderError (with hfc's reason, naming the first non-polynomial part) when the

@@ -4,6 +4,7 @@
 #include "cpu/ray_search.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "frep/scene/camera.h"
@@ -70,17 +71,18 @@ RaySearch::RaySearch(const hfc::Program& program)
   battrs_.resize(static_cast<size_t>(std::max(sDim_, 1)) * 6 * kChunk);
   for (int k = 0; k < sDim_; ++k) attrPtrs_.push_back(&battrs_[static_cast<size_t>(k) * 6 * kChunk]);
   pattrs_.resize(std::max(sDim_, 1));
-  prepare(SearchMethod::Approx, false, MethodParams{}, {}, nullptr);
+  prepare(Method::Approx, false, MethodParams{}, {}, nullptr);
 }
 
-void RaySearch::prepare(SearchMethod method, bool reference, const MethodParams& mp,
+void RaySearch::prepare(Method method, bool reference, const MethodParams& mp,
                         const std::vector<double>& params, const hfc::AnalyticModel* model) {
+  assert(method != Method::Auto && "resolve Auto (resolveMethod) before preparing a search");
   method_ = method;
   reference_ = reference;
   mp_ = mp;
   model_ = model;
   packet_.reset();
-  if (method == SearchMethod::Analytic && !reference && model)
+  if (method == Method::Analytic && !reference && model)
     packet_ = std::make_unique<hfc::AnalyticPacket>(*model);
   params_.assign(std::max(aDim_, 1), 0.0);
   for (size_t i = 0; i < params_.size() && i < params.size(); ++i) params_[i] = params[i];
@@ -104,11 +106,11 @@ double RaySearch::pointValue(const double p[3]) const {
 SearchHit RaySearch::find(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, bool withNormal) {
   SearchHit h;
   switch (method_) {
-    case SearchMethod::Approx:
+    case Method::Approx:
       h = reference_ ? findApproxDouble(o, d, t0, t1, seekExit)
                      : findApproxFloat(o, d, t0, t1, seekExit);
       break;
-    case SearchMethod::Analytic: {
+    case Method::Analytic: {
       if (!model_) return h;
       hfc::AnalyticHit a;
       if (reference_) {
@@ -122,8 +124,10 @@ SearchHit RaySearch::find(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, boo
       h.steps = a.roots;
       break;
     }
-    case SearchMethod::Interval:
+    case Method::Interval:
       h = findInterval(o, d, t0, t1, seekExit);
+      break;
+    case Method::Auto:  // resolved before prepare(): no search
       break;
   }
   if (h.hit && withNormal) h.n = normalAt(addv(o, scale(d, h.t)), d);

@@ -19,8 +19,6 @@
 
 namespace frep::cpu {
 
-enum class SearchMethod { Approx, Analytic, Interval };
-
 struct SearchHit {
   bool hit = false;
   float t = INFINITY;
@@ -37,9 +35,10 @@ struct SearchStats {
 class RaySearch {
  public:
   explicit RaySearch(const hfc::Program& program);
-  // model: the analytic model for SearchMethod::Analytic (kept by pointer; must outlive the
-  // frame). reference: double precision; approx with step/8 and tolerance 1e-7.
-  void prepare(SearchMethod method, bool reference, const MethodParams& mp,
+  // method: resolved (method_select.h), never Auto. model: the analytic model for
+  // Method::Analytic (kept by pointer; must outlive the frame). reference: double precision;
+  // approx with step/8 and tolerance 1e-7.
+  void prepare(Method method, bool reference, const MethodParams& mp,
                const std::vector<double>& params, const hfc::AnalyticModel* model);
   // The first t in [t0, t1] where o + t d enters the solid (seekExit false) or leaves it.
   // withNormal: also the outward normal at the hit.
@@ -68,7 +67,7 @@ class RaySearch {
   void colors(const float* xs, const float* ys, const float* zs, float* r, float* g, float* b,
               int n);
   SearchStats& stats() { return stats_; }
-  SearchMethod method() const { return method_; }
+  Method method() const { return method_; }
   bool reference() const { return reference_; }
 
  private:
@@ -79,7 +78,7 @@ class RaySearch {
   void noteLoopCap();
 
   int aDim_, sDim_;
-  SearchMethod method_ = SearchMethod::Approx;
+  Method method_ = Method::Approx;  // never Auto
   bool reference_ = false;
   MethodParams mp_;
   std::vector<double> params_;

@@ -421,7 +421,7 @@ class BlockShader {
     // (batched Newton); the other methods go to RaySearch::findMany
     std::vector<int> exitOwner;
     std::vector<Vec3> exitO, exitD;
-    const bool batchExit = w_.search->method() == SearchMethod::Approx &&
+    const bool batchExit = w_.search->method() == Method::Approx &&
                            !w_.search->reference() && w_.kernel->canDefer();
     if (batchExit) {
       exitBrackets(inO, inD, inA, inB);

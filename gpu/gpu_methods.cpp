@@ -10,29 +10,6 @@
 
 namespace frep::gpu {
 
-namespace {
-
-hfc::RayMethod toHfc(Method m) {
-  switch (m) {
-    case Method::Approx: return hfc::RayMethod::Approx;
-    case Method::Analytic: return hfc::RayMethod::Analytic;
-    case Method::Interval: return hfc::RayMethod::Interval;
-    case Method::Auto: break;
-  }
-  return hfc::RayMethod::Auto;
-}
-
-}  // namespace
-
-const char* methodName(RootMethod m) {
-  switch (m) {
-    case RootMethod::Approx: return "approx";
-    case RootMethod::Interval: return "interval";
-    case RootMethod::Analytic: return "analytic";
-  }
-  return "approx";
-}
-
 MethodChoice chooseMethod(const Scene& scene, const hfc::Program* program,
                           const hfc::GlslModel& glsl) {
   MethodChoice c;
@@ -42,7 +19,7 @@ MethodChoice chooseMethod(const Scene& scene, const hfc::Program* program,
       case Method::Interval:
         if (glsl.code.find("hf_interval(") == std::string::npos)
           throw RenderError("the interval method needs the model's interval form (hf_interval)");
-        c.method = RootMethod::Interval;
+        c.method = Method::Interval;
         c.reason = "requested";
         return c;
       case Method::Auto: c.reason = "auto: approximate (no compiled model for the analytic test)"; return c;
@@ -52,29 +29,29 @@ MethodChoice chooseMethod(const Scene& scene, const hfc::Program* program,
   // the rule is hfc's (hfc/methods/method_choice.h), shared with the CPU renderer
   std::vector<double> params(std::max<size_t>(program->aDim, scene.params.size()), 0.0);
   for (size_t i = 0; i < scene.params.size(); ++i) params[i] = scene.params[i];
-  hfc::MethodChoice h = hfc::chooseMethod(*program, params, toHfc(scene.method.method));
+  hfc::MethodChoice h = hfc::chooseMethod(*program, params, scene.method.method);
   if (!h.ok)
     throw RenderError("the analytic method does not apply to this model: " + h.reason +
                       " (use --method approx or interval)");
   c.reason = h.reason;
-  if (h.method == hfc::RayMethod::Interval) c.method = RootMethod::Interval;
-  if (h.method == hfc::RayMethod::Analytic) {
+  if (h.method == Method::Interval) c.method = Method::Interval;
+  if (h.method == Method::Analytic) {
     hfc::AnalyticRecognition r = hfc::recogniseAnalytic(*program, params);
     if (!r.model) throw RenderError("the analytic method does not apply to this model: " + r.reason);
-    c.method = RootMethod::Analytic;
+    c.method = Method::Analytic;
     c.analyticCode = hfc::emitAnalyticGlsl(*r.model);
     c.analyticPoly = hfc::analyticUniforms(*r.model);
   }
   return c;
 }
 
-hfc::GlslModel emitForMethod(const hfc::Program& program, RootMethod method,
+hfc::GlslModel emitForMethod(const hfc::Program& program, Method method,
                              const std::string& analyticCode) {
   hfc::GlslOptions go;
-  go.emitInterval = method == RootMethod::Interval;
+  go.emitInterval = method == Method::Interval;
   hfc::GlslModel m = hfc::emitGlsl(program, go);
   m.file = program.file;
-  if (method == RootMethod::Analytic) {
+  if (method == Method::Analytic) {
     if (!m.code.empty() && m.code.back() != '\n') m.code += '\n';
     // Only the passes that include root_analytic.glsl (HF_METHOD_ANALYTIC) get the part: it
     // calls solvePoly, which the shade pass does not have (a link error for coloured models).

@@ -13,7 +13,7 @@
 namespace frep::gpu {
 
 struct MethodChoice {
-  RootMethod method = RootMethod::Approx;
+  Method method = Method::Approx;  // never Auto
   std::string reason;
   std::string analyticCode;        // hfc::emitAnalyticGlsl (analytic only)
   std::vector<float> analyticPoly;  // the hf_poly uniform (analytic only)
@@ -24,11 +24,9 @@ struct MethodChoice {
 MethodChoice chooseMethod(const Scene& scene, const hfc::Program* program,
                           const hfc::GlslModel& glsl);
 
-const char* methodName(RootMethod m);
-
 // The model code for a method: the value and gradient forms always, the interval form for
 // interval only (it is large and slows compiles), the analytic part appended for analytic.
-hfc::GlslModel emitForMethod(const hfc::Program& program, RootMethod method,
+hfc::GlslModel emitForMethod(const hfc::Program& program, Method method,
                              const std::string& analyticCode);
 
 // Uploads hf_poly to every pass of the chain that has it (coefficients depend on a[]).

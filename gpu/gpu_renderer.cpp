@@ -17,8 +17,6 @@ namespace frep {
 
 namespace {
 
-using gpu::RootMethod;
-
 class GpuRenderer : public Renderer {
  public:
   // program: when present, the GLSL for each method is emitted from it; otherwise `glsl` is the
@@ -35,7 +33,7 @@ class GpuRenderer : public Renderer {
       context_ = owned_.get();
     }
     context_->makeCurrent();
-    chainFor(RootMethod::Approx, {});  // compile errors show here, not at the first frame
+    chainFor(Method::Approx, {});  // compile errors show here, not at the first frame
   }
 
   ~GpuRenderer() override {
@@ -54,11 +52,11 @@ class GpuRenderer : public Renderer {
     if (scene.width <= 0 || scene.height <= 0) throw RenderError("image size must be positive");
     context_->makeCurrent();
     gpu::MethodChoice choice = gpu::chooseMethod(scene, program_ ? &*program_ : nullptr, glsl_);
-    info.methodUsed = gpu::methodName(choice.method);
+    info.methodUsed = methodName(choice.method);
     info.methodReason = choice.reason;
     gpu::SecondaryPasses secondary = gpu::secondaryPasses(scene);
     gpu::PassChain& chain = chainFor(choice.method, choice.analyticCode, secondary);
-    if (choice.method == RootMethod::Analytic) gpu::setAnalyticUniforms(chain, choice.analyticPoly);
+    if (choice.method == Method::Analytic) gpu::setAnalyticUniforms(chain, choice.analyticPoly);
     if (!textures_) textures_ = std::make_unique<gpu::RayTextures>();
     if (secondary.any()) bindEnvironment(scene, chain);
     chain.run(scene, *textures_, opts_.tileSize);
@@ -71,7 +69,7 @@ class GpuRenderer : public Renderer {
   }
 
  private:
-  gpu::PassChain& chainFor(RootMethod method, const std::string& analyticCode,
+  gpu::PassChain& chainFor(Method method, const std::string& analyticCode,
                            const gpu::SecondaryPasses& secondary = {}) {
     auto key = std::make_pair(method, secondary);
     auto it = chains_.find(key);
@@ -152,7 +150,7 @@ class GpuRenderer : public Renderer {
   std::unique_ptr<gpu::Context> owned_;
   gpu::Context* context_ = nullptr;
   static constexpr int kEnvUnit = 15;  // above every pass's input units
-  std::map<std::pair<RootMethod, gpu::SecondaryPasses>, Built> chains_;
+  std::map<std::pair<Method, gpu::SecondaryPasses>, Built> chains_;
   std::unique_ptr<gpu::RayTextures> textures_;
   std::unique_ptr<gpu::EnvironmentTexture> env_;
   std::string envPath_;

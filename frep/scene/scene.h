@@ -7,11 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "hfc/methods/ray_method.h"
+
 namespace frep {
 
 using Vec3 = std::array<float, 3>;
 
-enum class Method { Approx, Analytic, Interval, Auto };
+// The ray-surface method: hfc's type, passed unchanged to both backends.
+using Method = hfc::RayMethod;
+constexpr const char* methodName(Method m) { return hfc::rayMethodName(m); }
+
 enum class NormalMode { Gradient, CentralDifference };
 
 struct Camera {

@@ -183,21 +183,10 @@ const std::map<std::string, Setter>& setters() {
 }  // namespace
 
 Method parseMethodName(const std::string& s) {
-  if (s == "approx") return Method::Approx;
-  if (s == "analytic") return Method::Analytic;
-  if (s == "interval") return Method::Interval;
-  if (s == "auto") return Method::Auto;
-  throw Bad("unknown method '" + s + "' (expected approx|analytic|interval|auto)");
-}
-
-const char* methodName(Method m) {
-  switch (m) {
-    case Method::Approx: return "approx";
-    case Method::Analytic: return "analytic";
-    case Method::Interval: return "interval";
-    case Method::Auto: return "auto";
-  }
-  return "?";
+  Method m = Method::Approx;
+  if (!hfc::parseRayMethod(s, m))
+    throw Bad("unknown method '" + s + "' (expected approx|analytic|interval|auto)");
+  return m;
 }
 
 void parseSize(const std::string& s, int& width, int& height) {

@@ -36,8 +36,8 @@ Scene loadSceneFile(const std::string& path, Scene base = {});
 std::string findSceneFor(const std::string& modelPath);
 
 // Value parsers shared with the command line (throw std::invalid_argument).
+// parseMethodName: hfc::parseRayMethod, an unknown name thrown as std::invalid_argument.
 Method parseMethodName(const std::string& s);
-const char* methodName(Method m);
 void parseSize(const std::string& s, int& width, int& height);
 
 }  // namespace frep

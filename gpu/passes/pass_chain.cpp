@@ -1,6 +1,7 @@
 // Running the passes in order, each reading the textures earlier ones wrote.
 #include "gpu/passes/pass_chain.h"
 
+#include <cassert>
 #include <cstdlib>
 
 #include "gpu/passes/scene_uniforms.h"
@@ -11,6 +12,25 @@ int modelSDim(const hfc::GlslModel& model) {
   const std::string key = "#define HF_S_DIM ";
   size_t at = model.code.find(key);
   return at == std::string::npos ? 1 : std::atoi(model.code.c_str() + at + key.size());
+}
+
+void setRootMethod(PassSpec& spec, Method method) {
+  switch (method) {
+    case Method::Approx:
+      spec.aliases["root_method.glsl"] = "root_approx.glsl";
+      return;
+    case Method::Interval:
+      spec.defines += "#define HF_METHOD_INTERVAL 1\n";
+      spec.aliases["root_method.glsl"] = "root_interval.glsl";
+      return;
+    case Method::Analytic:
+      spec.defines += "#define HF_METHOD_ANALYTIC 1\n";
+      spec.aliases["root_method.glsl"] = "root_analytic.glsl";
+      return;
+    case Method::Auto:
+      break;
+  }
+  assert(false && "resolve Auto (gpu::chooseMethod) before building a chain");
 }
 
 void PassChain::add(const PassSpec& spec, const hfc::GlslModel& model) {
@@ -37,22 +57,10 @@ void PassChain::run(const Scene& scene, RayTextures& textures, int tile) {
   }
 }
 
-PassChain primaryChain(const hfc::GlslModel& model, RootMethod method) {
+PassChain primaryChain(const hfc::GlslModel& model, Method method) {
   PassChain chain;
   PassSpec first{"first_hit", {}, {"hit", "normal"}, "", true, {}};
-  switch (method) {
-    case RootMethod::Approx:
-      first.aliases["root_method.glsl"] = "root_approx.glsl";
-      break;
-    case RootMethod::Interval:
-      first.defines = "#define HF_METHOD_INTERVAL 1\n";
-      first.aliases["root_method.glsl"] = "root_interval.glsl";
-      break;
-    case RootMethod::Analytic:
-      first.defines = "#define HF_METHOD_ANALYTIC 1\n";
-      first.aliases["root_method.glsl"] = "root_analytic.glsl";
-      break;
-  }
+  setRootMethod(first, method);
   chain.add(first, model);
   // The shade pass calls the model only for its colour s[1..3].
   bool colour = modelSDim(model) >= 3;

@@ -23,11 +23,13 @@ struct PassSpec {
   IncludeAliases aliases;  // e.g. root_method.glsl -> root_interval.glsl
 };
 
-// Which root search the first-hit pass compiles (gpu/shaders/root_*.glsl).
-enum class RootMethod { Approx, Interval, Analytic };
-
 // HF_S_DIM as the emitted code defines it (1 when absent).
 int modelSDim(const hfc::GlslModel& model);
+
+// Makes a pass that searches roots compile the method's search: root_method.glsl aliased to
+// gpu/shaders/root_<method>.glsl, and HF_METHOD_INTERVAL / HF_METHOD_ANALYTIC defined for
+// those two. method: resolved (gpu_methods.h), never Auto.
+void setRootMethod(PassSpec& spec, Method method);
 
 class PassChain {
  public:
@@ -45,6 +47,7 @@ class PassChain {
 
 // The primary-ray chain: first_hit -> (hit, normal) -> shade -> color. The model code must
 // hold what the method needs (interval: hf_interval; analytic: hfc::emitAnalyticGlsl's part).
-PassChain primaryChain(const hfc::GlslModel& model, RootMethod method = RootMethod::Approx);
+// method: never Auto.
+PassChain primaryChain(const hfc::GlslModel& model, Method method = Method::Approx);
 
 }  // namespace frep::gpu

@@ -7,22 +7,6 @@ namespace frep::gpu {
 
 namespace {
 
-void setMethod(PassSpec& spec, RootMethod method) {
-  switch (method) {
-    case RootMethod::Approx:
-      spec.aliases["root_method.glsl"] = "root_approx.glsl";
-      break;
-    case RootMethod::Interval:
-      spec.defines += "#define HF_METHOD_INTERVAL 1\n";
-      spec.aliases["root_method.glsl"] = "root_interval.glsl";
-      break;
-    case RootMethod::Analytic:
-      spec.defines += "#define HF_METHOD_ANALYTIC 1\n";
-      spec.aliases["root_method.glsl"] = "root_analytic.glsl";
-      break;
-  }
-}
-
 const std::pair<std::string, std::string> kHit{"u_hitTex", "hit"}, kNormal{"u_normalTex", "normal"};
 
 }  // namespace
@@ -39,15 +23,15 @@ int secondaryTextureCount(const SecondaryPasses& p) {
   return 3 + int(p.shadow) + int(p.reflect) + int(p.refract);
 }
 
-PassChain secondaryChain(const hfc::GlslModel& model, RootMethod method, const SecondaryPasses& passes) {
+PassChain secondaryChain(const hfc::GlslModel& model, Method method, const SecondaryPasses& passes) {
   PassChain chain;
   PassSpec first{"first_hit", {}, {"hit", "normal"}, "", true, {}};
-  setMethod(first, method);
+  setRootMethod(first, method);
   chain.add(first, model);
   PassSpec compose{"compose", {kHit, kNormal}, {"color"}, "", modelSDim(model) >= 3, {}};
   auto secondary = [&](const char* name, const char* sampler, const char* tex, const char* define) {
     PassSpec spec{name, {kHit, kNormal}, {tex}, "", true, {}};
-    setMethod(spec, method);
+    setRootMethod(spec, method);
     chain.add(spec, model);
     compose.inputs.push_back({sampler, tex});
     compose.defines += std::string("#define ") + define + " 1\n";

@@ -27,8 +27,8 @@ SecondaryPasses secondaryPasses(const Scene& scene);
 int secondaryTextureCount(const SecondaryPasses& passes);
 
 // first_hit -> [shadow] -> [reflection] -> [refraction] -> compose. Every secondary pass
-// compiles the model and the method's root search (both directions).
-PassChain secondaryChain(const hfc::GlslModel& model, RootMethod method, const SecondaryPasses& passes);
+// compiles the model and the method's root search (both directions); method: never Auto.
+PassChain secondaryChain(const hfc::GlslModel& model, Method method, const SecondaryPasses& passes);
 
 // The uniforms only these passes use (eps, depth, material terms, the environment's unit and
 // size); call before PassChain::run. envUnit: the texture unit the environment is bound to.

@@ -5,25 +5,6 @@
 
 namespace hfc {
 
-const char* rayMethodName(RayMethod m) {
-  switch (m) {
-    case RayMethod::Approx: return "approx";
-    case RayMethod::Analytic: return "analytic";
-    case RayMethod::Interval: return "interval";
-    case RayMethod::Auto: return "auto";
-  }
-  return "?";
-}
-
-bool parseRayMethod(const std::string& name, RayMethod& out) {
-  for (RayMethod m : {RayMethod::Approx, RayMethod::Analytic, RayMethod::Interval, RayMethod::Auto})
-    if (name == rayMethodName(m)) {
-      out = m;
-      return true;
-    }
-  return false;
-}
-
 MethodChoice chooseMethod(const Program& p, std::span<const double> params, RayMethod requested) {
   MethodChoice c;
   switch (requested) {

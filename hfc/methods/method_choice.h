@@ -10,14 +10,9 @@
 #include <string>
 
 #include "hfc/ir/ir.h"
+#include "hfc/methods/ray_method.h"
 
 namespace hfc {
-
-enum class RayMethod { Approx, Analytic, Interval, Auto };
-
-const char* rayMethodName(RayMethod m);
-// "approx" | "analytic" | "interval" | "auto"; false for anything else.
-bool parseRayMethod(const std::string& name, RayMethod& out);
 
 struct MethodChoice {
   RayMethod method = RayMethod::Approx;  // never Auto
