@@ -34,6 +34,9 @@ int main(int argc, char** argv) {
   app.set_help_flag("-h,--help", "print this help (every option with its default), then exit");
   app.set_version_flag("--version", kVersion, "print the version and the git commit, then exit");
   app.require_subcommand(1);
+  app.footer("Exit codes: 0 success; 1 failure (model, scene or render error, comparison over its\n"
+             "thresholds); 2 usage mistake, or an input compare/validate cannot compare.\n"
+             "Each command's options: frep COMMAND --help. See docs/frep_command.md.");
 
   frep::RenderOptions render;
   frep::CompareCommandOptions compare;

@@ -106,6 +106,8 @@ std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& out) {
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app.set_help_flag("-h,--help", "print this help (every option with its default), then exit");
   app.set_version_flag("--version", kVersion, "print the version and the git commit, then exit");
+  app.footer("Exit codes: 0 ok; 1 compile error or conformance failures; 2 domain error or loop\n"
+             "cap at --eval; 64 usage mistake. See docs/hfc.md.");
   addModelOptions(app, out);
   CLI::App* conform = app.add_subcommand(
       "conform", "run every NAME.hf/NAME.expect pair of a conformance directory; exit 1 if any fails");
