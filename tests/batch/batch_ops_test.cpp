@@ -26,11 +26,8 @@ int check(const Program& p, const std::string& what, const Points& pts, std::vec
 
 // The argument of op at input v: squeezed into the op's natural domain where it has one.
 ValueId domainArg(Builder& b, Op op, ValueId v) {
-  switch (op) {
-    case Op::Asin: case Op::Acos: return b.mul(v, b.constant(1.0 / 3.0));
-    case Op::Exp: case Op::Sinh: case Op::Cosh: return v;
-    default: return v;
-  }
+  if (op == Op::Asin || op == Op::Acos) return b.mul(v, b.constant(1.0 / 3.0));
+  return v;
 }
 
 void arithmeticOps() {
