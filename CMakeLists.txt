@@ -17,8 +17,12 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Werror=switch)
 
-# The repo root is the include root: #include "hfc/ir/ir.h".
-include_directories(${CMAKE_SOURCE_DIR})
+# Includes are rooted at the repository (#include "hfc/ir/ir.h"), each target offering only
+# its own headers (frep_headers), so a missing target_link_libraries is a build error.
+include(cmake/frep_headers.cmake)
+if(NOT FREP_STRICT_INCLUDES)
+  include_directories(${CMAKE_SOURCE_DIR})
+endif()
 
 # Where the shared reference material lives (tests skip when it is absent).
 set(FREP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "shared/ reference folder")

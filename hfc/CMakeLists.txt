@@ -3,8 +3,7 @@
 #   passes (optimisations), eval (CPU evaluators), glsl (GLSL emitter), methods (analytic and
 #   interval ray methods), batch (SIMD float evaluator), and the hfc command.
 add_library(hfc_ir ir/ir.cpp)
+frep_headers(hfc_ir hfc/ir)
 foreach(sub passes eval batch front lib lower glsl methods cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
+  add_subdirectory(${sub})
 endforeach()

@@ -17,4 +17,5 @@ set_source_files_properties(run_avx512.cpp PROPERTIES COMPILE_OPTIONS
 set_source_files_properties(run_avx2.cpp PROPERTIES COMPILE_OPTIONS
   "${hfc_batch_fast};-mavx2;-mfma")
 set_source_files_properties(run_generic.cpp PROPERTIES COMPILE_OPTIONS "${hfc_batch_fast}")
-target_link_libraries(hfc_batch PUBLIC hfc_ir PRIVATE mvec m)
+frep_headers(hfc_batch hfc/batch)
+target_link_libraries(hfc_batch PUBLIC hfc_ir PRIVATE hfc_eval mvec m)

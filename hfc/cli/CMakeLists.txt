@@ -2,9 +2,11 @@
 find_package(CLI11 CONFIG REQUIRED)
 
 add_library(hfc_conform conformance.cpp)
+frep_headers(hfc_conform hfc/cli/conformance.h)
 target_link_libraries(hfc_conform PUBLIC hfc_lower hfc_eval)
 
 add_executable(hfc main.cpp options.cpp)
+frep_headers(hfc hfc/cli)
 target_link_libraries(hfc PRIVATE hfc_conform hfc_lower hfc_eval hfc_glsl CLI11::CLI11)
 
 # `hfc --version`: the project version and the commit this build was configured at.

@@ -6,4 +6,5 @@ add_library(hfc_eval
   interval_math.cpp
   interval_evaluator.cpp
 )
+frep_headers(hfc_eval hfc/eval)
 target_link_libraries(hfc_eval PUBLIC hfc_ir)

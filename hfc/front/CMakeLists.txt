@@ -8,4 +8,5 @@ add_library(hfc_front
   parser_expr.cpp
   ast_dump.cpp
 )
+frep_headers(hfc_front hfc/front)
 target_link_libraries(hfc_front PUBLIC hfc_ir)

@@ -21,4 +21,5 @@ add_library(hfc_glsl
   glsl_emitter.cpp
   glsl_log_map.cpp
   ${glsl_prelude_sources})
+frep_headers(hfc_glsl hfc/glsl)
 target_link_libraries(hfc_glsl PUBLIC hfc_ir)

@@ -4,4 +4,5 @@ add_library(hfc_lower
   lower.cpp
   compile.cpp
 )
-target_link_libraries(hfc_lower PUBLIC hfc_front hfc_ir hfc_lib hfc_passes)
+frep_headers(hfc_lower hfc/lower hfc/compile.h)
+target_link_libraries(hfc_lower PUBLIC hfc_front hfc_ir PRIVATE hfc_lib hfc_passes)

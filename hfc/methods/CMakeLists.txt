@@ -18,4 +18,5 @@ foreach(kernel span_walk analytic_packet)
   set_source_files_properties(${kernel}_avx2.cpp PROPERTIES COMPILE_OPTIONS
     "${packet_flags};-mavx2;-mfma")
 endforeach()
+frep_headers(hfc_methods hfc/methods)
 target_link_libraries(hfc_methods PUBLIC hfc_ir hfc_eval PRIVATE hfc_batch Threads::Threads)

@@ -10,4 +10,5 @@ add_library(hfc_passes
   if_convert.cpp
   optimize.cpp
 )
-target_link_libraries(hfc_passes PUBLIC hfc_ir)
+frep_headers(hfc_passes hfc/passes)
+target_link_libraries(hfc_passes PUBLIC hfc_ir PRIVATE hfc_eval)
