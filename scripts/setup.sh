@@ -9,7 +9,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libembree-dev libtbb-dev libglfw3-dev libosmesa6-dev libegl1-mesa-dev libgl1-mesa-dri
   libopenexr-dev libopenimageio-dev openimageio-tools libglm-dev libgtest-dev libbenchmark-dev
-  python3-glad xvfb xauth
+  libcli11-dev clang-format python3-glad xvfb xauth
 )
 
 missing=()
