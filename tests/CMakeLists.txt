@@ -2,9 +2,28 @@
 # golden, conformance, render.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+
+# frep_add_isa_tests(<name> <target> FILTER <gtest filter> [LABELS ...] [ENVIRONMENT ...]):
+# the filtered tests of <target> once more per instruction set the CPU renderer's kernels can
+# be forced to (hfc/batch/simd_variant.cpp; a plain run takes the widest the CPU has), as the
+# ctest entries <name>.avx2 and <name>.generic. The second runs after the first, so that the
+# GL driver's shader cache spares it compiling the same shaders again.
+function(frep_add_isa_tests name target)
+  cmake_parse_arguments(arg "" "FILTER" "LABELS;ENVIRONMENT" ${ARGN})
+  foreach(isa avx2 generic)
+    add_test(NAME ${name}.${isa} COMMAND ${target} --gtest_filter=${arg_FILTER})
+    set_tests_properties(${name}.${isa} PROPERTIES
+      ENVIRONMENT "FREP_BATCH_ISA=${isa};FREP_WALK_ISA=${isa};FREP_ANALYTIC_ISA=${isa};${arg_ENVIRONMENT}"
+      LABELS "${arg_LABELS}"
+      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  endforeach()
+  set_tests_properties(${name}.generic PROPERTIES DEPENDS ${name}.avx2)
+endfunction()
+
+# Every sub-folder is an area with its own CMakeLists.txt.
+file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(d ${test_dirs})
-  if(IS_DIRECTORY ${d} AND EXISTS ${d}/CMakeLists.txt)
+  if(IS_DIRECTORY ${d})
     add_subdirectory(${d})
   endif()
 endforeach()

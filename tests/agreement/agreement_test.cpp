@@ -1,5 +1,6 @@
-// Agreement of the four evaluators on every conformance model that compiles
-// (${FREP_SHARED_DIR}/conformance/cases), at many random points and at the cases' own points:
+// Agreement of the four evaluators on every conformance model the reference evaluated
+// (${FREP_SHARED_DIR}/conformance/cases) and on assets/models, at many random points and at
+// the cases' own points:
 //   * batch (float) = point (double) within 1e-4 relative, widened where float rounding of
 //     large intermediate terms cancels into a small result, or where the point value itself
 //     moves by as much when the inputs move by float rounding (branch edges);
@@ -30,19 +31,39 @@ namespace fs = std::filesystem;
 
 std::string casesDir() { return std::string(FREP_SHARED_DIR) + "/conformance/cases"; }
 
-// Conformance case names, then the project's own models as "models/NAME".
+// Whether the reference evaluated the case somewhere: its .expect is no parse error and has a
+// sample line with status 1 (cases that fail everywhere have nothing for the evaluators to
+// agree on; tests/conformance checks them).
+bool evaluatedByTheReference(const fs::path& expect) {
+  std::ifstream f(expect);
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.rfind("parse-error", 0) == 0) return false;
+    const size_t tab = line.find('\t');
+    if (line.empty() || line[0] == '#' || tab == std::string::npos) continue;
+    std::istringstream is(line.substr(tab + 1));
+    std::string value;
+    int status = 0;
+    if (is >> value >> status && status == 1) return true;
+  }
+  return false;
+}
+
+// Conformance case names (those the reference evaluated), then the project's own models as
+// "models/NAME".
 std::vector<std::string> caseNames() {
   std::vector<std::string> names;
   std::error_code ec;
   if (fs::is_directory(casesDir(), ec))
     for (const auto& e : fs::directory_iterator(casesDir(), ec))
-      if (e.path().extension() == ".hf") names.push_back(e.path().stem().string());
+      if (e.path().extension() == ".hf" &&
+          evaluatedByTheReference(fs::path(e.path()).replace_extension(".expect")))
+        names.push_back(e.path().stem().string());
   std::sort(names.begin(), names.end());
   std::vector<std::string> models;
   const std::string dir = std::string(FREP_SOURCE_DIR) + "/assets/models";
-  if (fs::is_directory(dir, ec))
-    for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.path().extension() == ".hf") models.push_back("models/" + e.path().stem().string());
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".hf") models.push_back("models/" + e.path().stem().string());
   std::sort(models.begin(), models.end());
   names.insert(names.end(), models.begin(), models.end());
   return names;
@@ -99,7 +120,7 @@ class Agreement : public ::testing::TestWithParam<std::string> {
     if (GetParam().empty()) GTEST_SKIP() << "no conformance cases at " << casesDir();
     const std::string path = modelPath(GetParam());
     model_ = compileFile(path);
-    if (!model_.ok) GTEST_SKIP() << GetParam() << " does not compile (a parse-error case)";
+    ASSERT_TRUE(model_.ok) << path << " does not compile";
     // The case's points and random ones in boxes of several sizes around the origin.
     std::vector<std::array<double, 3>> pts = casePoints(GetParam());
     std::mt19937 rng(42);
@@ -145,7 +166,7 @@ class Agreement : public ::testing::TestWithParam<std::string> {
 
 TEST_P(Agreement, BatchEqualsPoint) {
   const int n = static_cast<int>(samples_.size());
-  if (n == 0) GTEST_SKIP() << "no point with a value";
+  ASSERT_GT(n, 0) << GetParam() << ": no point with a value";
   std::vector<float> xs(n), ys(n), zs(n), out(n);
   for (int i = 0; i < n; ++i) {
     xs[i] = static_cast<float>(samples_[i].x[0]);
@@ -258,9 +279,10 @@ TEST_P(Agreement, GradientsMatchCentralDifferences) {
   EXPECT_EQ(bad, 0) << GetParam() << ": " << smooth << " smooth points";
 }
 
+// The cases, and without ../shared one placeholder that skips with a message.
 std::vector<std::string> paramNames() {
   std::vector<std::string> n = caseNames();
-  if (n.empty()) n.push_back("");  // one placeholder so the suite can skip with a message
+  if (!fs::is_directory(casesDir())) n.push_back("");
   return n;
 }
 

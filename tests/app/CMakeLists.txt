@@ -1,5 +1,5 @@
 # tests/app: scene files, image files, the layer comparison (unit), and the frep command end
-# to end (render: the backend tests are compiled only for the backends this build has).
+# to end on both backends (render).
 add_executable(app_tests scene_file_test.cpp image_io_test.cpp compare_test.cpp
   environment_image_test.cpp)
 target_link_libraries(app_tests PRIVATE frep_scene frep_image frep_compare GTest::gtest_main)
@@ -11,13 +11,7 @@ target_link_libraries(app_cli_tests PRIVATE frep_image GTest::gtest_main)
 add_dependencies(app_cli_tests frep hfc)
 target_compile_definitions(app_cli_tests PRIVATE
   FREP_BIN="$<TARGET_FILE:frep>" HFC_BIN="$<TARGET_FILE:hfc>"
-  FREP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-foreach(pair "hfc_lower;HFC" "frep_gpu;GPU" "frep_cpu;CPU")
-  list(GET pair 0 target)
-  list(GET pair 1 name)
-  if(TARGET ${target})
-    target_compile_definitions(app_cli_tests PRIVATE FREP_TEST_${name})
-  endif()
-endforeach()
+  FREP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  FREP_TEST_HFC FREP_TEST_GPU FREP_TEST_CPU)
 gtest_discover_tests(app_cli_tests PROPERTIES LABELS render)
 

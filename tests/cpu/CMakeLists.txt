@@ -1,8 +1,6 @@
-# CPU renderer tests (frep_cpu): hand-built spheres, packet widths, Embree errors; the
-# benchmark models once the compiler front end (hfc_lower) is there.
-if(NOT TARGET frep_cpu)
-  return()
-endif()
+# CPU renderer tests (frep_cpu), what only the CPU backend has: packet widths, the primary-ray
+# loop, Embree errors, threads and reference mode on a hand-built sphere, the sign grid on the
+# benchmark models (the suites every backend runs are in tests/renderer).
 find_package(embree 3 REQUIRED)
 add_executable(cpu_tests
   packet_width_test.cpp
@@ -14,10 +12,8 @@ set_source_files_properties(primary_directions_test.cpp PROPERTIES COMPILE_OPTIO
 target_link_libraries(cpu_tests PRIVATE frep_cpu hfc_batch hfc_eval embree GTest::gtest_main)
 gtest_discover_tests(cpu_tests PROPERTIES LABELS "unit;render")
 
-if(TARGET hfc_lower AND TARGET frep_scene)
-  add_executable(cpu_model_tests model_render_test.cpp sign_grid_render_test.cpp)
-  target_link_libraries(cpu_model_tests PRIVATE frep_cpu hfc_lower frep_scene GTest::gtest_main)
-  target_compile_definitions(cpu_model_tests PRIVATE
-    FREP_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
-  gtest_discover_tests(cpu_model_tests PROPERTIES LABELS render)
-endif()
+add_executable(cpu_model_tests sign_grid_render_test.cpp)
+target_link_libraries(cpu_model_tests PRIVATE frep_cpu hfc_lower frep_scene GTest::gtest_main)
+target_compile_definitions(cpu_model_tests PRIVATE
+  FREP_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
+gtest_discover_tests(cpu_model_tests PROPERTIES LABELS render)

@@ -11,10 +11,13 @@
 #include "cpu/user_geometry.h"
 #include "frep/scene/renderer.h"
 #include "frep/scene/camera.h"
-#include "tests/cpu/cpu_fixtures.h"
+#include "tests/renderer/sphere_fixtures.h"
 
 namespace frep::cpu::test {
 namespace {
+
+using frep::test::axisScene;
+using frep::test::sphereProgram;
 
 struct Result {
   bool hit = false;

@@ -1,6 +1,7 @@
 // On the benchmark models the interval and approximate methods (and analytic where the model
-// qualifies) agree with the reference mode at 24x24 (16x16 for the biggest): hit masks and depths within the method
-// tolerances (a few silhouette pixels may differ).
+// qualifies) agree with the reference mode at 24x24 (16x16 for the biggest): hit masks and
+// depths within the method tolerances (a few silhouette pixels may differ). CTest runs these
+// once more per instruction set of the CPU kernels (cpu_methods_agreement.avx2, .generic).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +15,9 @@ struct Case {
   const char* model;
   Method method;
 };
+
+std::string caseName(const Case& c) { return std::string(c.model) + "_" + methodName(c.method); }
+void PrintTo(const Case& c, std::ostream* os) { *os << caseName(c); }
 
 class MethodAgreement : public testing::TestWithParam<Case> {};
 
@@ -56,11 +60,7 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{"torus", Method::Analytic}, Case{"shikki", Method::Interval},
                     Case{"noise_csg", Method::Interval}, Case{"fractal", Method::Interval},
                     Case{"metamorphosis", Method::Interval}),
-    [](const testing::TestParamInfo<Case>& i) {
-      return std::string(i.param.model) + "_" +
-             (i.param.method == Method::Interval ? "interval"
-              : i.param.method == Method::Analytic ? "analytic" : "approx");
-    });
+    [](const testing::TestParamInfo<Case>& i) { return caseName(i.param); });
 
 }  // namespace
 }  // namespace frep::cpu::test

@@ -157,7 +157,7 @@ TEST(ModelAgreement, ConformanceModels) {
 // The project's own models (assets/models), at random points in two cubes.
 TEST(ModelAgreement, AssetModels) {
   fs::path dir = fs::path(FREP_SOURCE_DIR) / "assets" / "models";
-  if (!fs::is_directory(dir)) GTEST_SKIP() << "no " << dir;
+  ASSERT_TRUE(fs::is_directory(dir)) << dir << " is missing";
   std::vector<ModelCase> cases;
   std::mt19937 rng(7);
   for (const auto& e : fs::directory_iterator(dir)) {

@@ -1,15 +1,13 @@
-# Front-end and lowering tests: lexer, parser (no library needed), and, once the library and
-# the point evaluator exist, lowering/semantics and the robustness (mutation) test.
+# Front-end and lowering tests: lexer, parser (no library needed), lowering/semantics and the
+# robustness (mutation) test.
 add_executable(front_tests lexer_test.cpp parser_test.cpp)
 target_link_libraries(front_tests PRIVATE hfc_front GTest::gtest_main)
 gtest_discover_tests(front_tests PROPERTIES LABELS "unit;lang")
 
-if(TARGET hfc_eval AND TARGET hfc_lib)
-  add_executable(lower_tests lower_test.cpp robustness_test.cpp)
-  target_link_libraries(lower_tests PRIVATE hfc_lower hfc_eval GTest::gtest_main)
-  target_compile_definitions(lower_tests PRIVATE FREP_SHARED_DIR="${FREP_SHARED_DIR}")
-  gtest_discover_tests(lower_tests PROPERTIES LABELS "unit;lang")
-endif()
+add_executable(lower_tests lower_test.cpp robustness_test.cpp)
+target_link_libraries(lower_tests PRIVATE hfc_lower hfc_eval GTest::gtest_main)
+target_compile_definitions(lower_tests PRIVATE FREP_SHARED_DIR="${FREP_SHARED_DIR}")
+gtest_discover_tests(lower_tests PROPERTIES LABELS "unit;lang")
 
 # libFuzzer target for the front end (optional): only with clang and -DHFC_FUZZ=ON.
 if(HFC_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -14,13 +14,11 @@
 #include <fstream>
 #include <memory>
 
+#include "hfc/compile.h"
 #include "hfc/eval/evaluators.h"
 #include "hfc/glsl/glsl_emitter.h"
 #include "tests/glsl/gl_harness.h"
 #include "tests/glsl/test_programs.h"
-#ifdef FREP_HAVE_COMPILE
-#include "hfc/compile.h"
-#endif
 
 namespace {
 
@@ -133,14 +131,11 @@ TEST(GlslGl, HandBuiltProgramsMatchTheCpu) {
     checkProgram(t.program, t.params, testPoints(48, 7u, 0.9f), 0.05f, t.name);
 }
 
-// The benchmark models of assets/models (once the front end exists).
+// The benchmark models of assets/models.
 TEST(GlslGl, AssetModelsMatchTheCpu) {
-#ifndef FREP_HAVE_COMPILE
-  GTEST_SKIP() << "hfc_lower (the front end) is not built";
-#else
   REQUIRE_GL();
   const std::filesystem::path dir = std::filesystem::path(FREP_SOURCE_DIR) / "assets/models";
-  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " absent";
+  ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir << " is missing";
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".hf") files.push_back(e.path());
@@ -151,7 +146,7 @@ TEST(GlslGl, AssetModelsMatchTheCpu) {
     std::vector<double> params(std::max(cm.program.aDim, 1), 0.0);
     checkProgram(cm.program, params, testPoints(32, 11u, 4.0f), 0.02f, f.filename().string());
   }
-#endif
+  EXPECT_GE(files.size(), 5u) << "the benchmark models in " << dir;
 }
 
 TEST(GlslGl, IntervalIsTightOnASphere) {

@@ -1,5 +1,5 @@
-// Golden tests: the GLSL emitted for hand-built programs (and, once the front end exists,
-// for assets/models/sphere.hf and cup.hf) is compared with tests/glsl/golden/*.glsl.
+// Golden tests: the GLSL emitted for hand-built programs and for assets/models/sphere.hf and
+// cup.hf is compared with tests/glsl/golden/*.glsl.
 // FREP_UPDATE_GOLDEN=1 rewrites the files.
 #include <gtest/gtest.h>
 
@@ -8,11 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "hfc/compile.h"
 #include "hfc/glsl/glsl_emitter.h"
 #include "tests/glsl/test_programs.h"
-#ifdef FREP_HAVE_COMPILE
-#include "hfc/compile.h"
-#endif
 
 namespace hfc::glsl {
 extern const char* const kPrelude_value;
@@ -97,21 +95,15 @@ TEST(GlslGolden, FormsCanBeLeftOut) {
 }
 
 TEST(GlslGolden, ModelFiles) {
-#ifndef FREP_HAVE_COMPILE
-  GTEST_SKIP() << "hfc_compile (the front end) is not built";
-#else
   for (const char* stem : {"sphere", "cup"}) {
-    std::filesystem::path path = std::filesystem::path(FREP_SOURCE_DIR) / "assets/models" / (std::string(stem) + ".hf");
-    if (!std::filesystem::exists(path)) {
-      std::cout << "skipping " << path << " (absent)\n";
-      continue;
-    }
+    std::filesystem::path path =
+        std::filesystem::path(FREP_SOURCE_DIR) / "assets/models" / (std::string(stem) + ".hf");
+    ASSERT_TRUE(std::filesystem::exists(path)) << path;
     hfc::CompiledModel cm = hfc::compileFile(path.string());
     ASSERT_TRUE(cm.ok) << path;
     cm.program.file = std::string(stem) + ".hf";  // golden text independent of the checkout path
     checkGolden(std::string("model_") + stem, hfc::emitGlsl(cm.program).code);
   }
-#endif
 }
 
 }  // namespace

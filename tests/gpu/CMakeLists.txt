@@ -1,6 +1,7 @@
-# GPU renderer tests (label render), on llvmpipe here: contexts, the pass chain on a
-# hand-written sphere, shader error mapping, the benchmark models, and a GLFW window smoke test
-# under xvfb-run.
+# GPU renderer tests (label render), on llvmpipe here, what only the GPU backend has: contexts,
+# the pass chain on a hand-written GLSL sphere, shader error mapping, context paths on a model,
+# and a GLFW window smoke test under xvfb-run (the suites every backend runs are in
+# tests/renderer).
 find_package(glfw3 3.3 REQUIRED)
 
 add_executable(gpu_tests context_test.cpp sphere_render_test.cpp shader_error_test.cpp)
@@ -17,11 +18,9 @@ if(XVFB_RUN)
   set_tests_properties(gpu_glfw_window_smoke PROPERTIES LABELS render TIMEOUT 60)
 endif()
 
-# The benchmark models need the compiler front end and the scene files.
-if(TARGET hfc_lower AND TARGET hfc_glsl AND TARGET frep_scene)
-  add_executable(gpu_model_tests model_render_test.cpp)
-  target_link_libraries(gpu_model_tests PRIVATE frep_gpu hfc_lower frep_scene GTest::gtest_main)
-  target_compile_definitions(gpu_model_tests PRIVATE
-    FREP_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets/models")
-  gtest_discover_tests(gpu_model_tests PROPERTIES LABELS render ENVIRONMENT "LP_NUM_THREADS=2")
-endif()
+# Compiled models: the compiler front end and the scene files.
+add_executable(gpu_model_tests model_render_test.cpp)
+target_link_libraries(gpu_model_tests PRIVATE frep_gpu hfc_lower frep_scene GTest::gtest_main)
+target_compile_definitions(gpu_model_tests PRIVATE
+  FREP_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets/models")
+gtest_discover_tests(gpu_model_tests PROPERTIES LABELS render ENVIRONMENT "LP_NUM_THREADS=2")

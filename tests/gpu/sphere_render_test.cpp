@@ -1,5 +1,6 @@
-// The GPU pass chain on a hand-written sphere: depth and normals against the closed form,
-// colour from s[1..3], parameters through hf_a, tiling invariance, EGL vs OSMesa.
+// The GPU pass chain on a hand-written GLSL sphere, what only the GPU backend has: the device
+// line naming the context, tiling invariance, EGL vs OSMesa, the EGL device path, the loop-cap
+// flag (what every backend must do with a sphere is in tests/renderer/sphere_render_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,41 +52,12 @@ void expectMatchesClosedForm(const Frame& f, const Scene& s, float normalTol) {
   EXPECT_GT(hits, s.width * s.height / 40);
 }
 
-TEST(GpuSphere, DepthAndNormalMatchClosedForm) {
+TEST(GpuSphere, DeviceLineNamesTheContext) {
   Scene s = sphereScene();
   RenderInfo info;
   Frame f = renderWith(test::sphereGlsl(), s, "egl", 128, &info);
   EXPECT_NE(info.device.find("egl"), std::string::npos) << info.device;
-  EXPECT_EQ(info.methodUsed, "approx");
-  EXPECT_GT(info.milliseconds, 0.0);
   expectMatchesClosedForm(f, s, 1e-3f);
-  // The centre pixel of an auto-framed view looks at the box centre: a hit.
-  EXPECT_EQ(f.hit[(s.height / 2) * s.width + s.width / 2], 1.0f);
-}
-
-TEST(GpuSphere, CentralDifferenceNormals) {
-  Scene s = sphereScene();
-  s.method.normals = NormalMode::CentralDifference;
-  expectMatchesClosedForm(renderWith(test::sphereGlsl(), s), s, 1e-2f);
-}
-
-TEST(GpuSphere, ParameterDrivesRadius) {
-  Scene s = sphereScene();
-  s.params = {0.0, 0.0};  // radius 0: nothing to hit
-  Frame f = renderWith(test::sphereGlsl(), s);
-  for (float h : f.hit) ASSERT_EQ(h, 0.0f);
-  // Misses show the background gradient (top row brighter blue than the bottom).
-  EXPECT_GT(f.color[2], f.color[4 * (f.pixels() - 1) + 2]);
-}
-
-TEST(GpuSphere, ColourFromAttributes) {
-  Scene s = sphereScene();
-  Frame f = renderWith(test::sphereGlsl(true), s);
-  size_t c = (s.height / 2) * s.width + s.width / 2;
-  EXPECT_GT(f.color[4 * c + 0], f.color[4 * c + 1] + 0.2f);
-  EXPECT_NEAR(f.color[4 * c + 1], f.color[4 * c + 2], 1e-6f);
-  Frame plain = renderWith(test::sphereGlsl(false), s);
-  EXPECT_GT(plain.color[4 * c + 1], f.color[4 * c + 1]);  // material colour has green
 }
 
 TEST(GpuSphere, TilesDoNotChangeTheImage) {
@@ -95,13 +67,6 @@ TEST(GpuSphere, TilesDoNotChangeTheImage) {
   EXPECT_EQ(a.color, b.color);
   EXPECT_EQ(a.hit, b.hit);
   EXPECT_EQ(a.steps, b.steps);
-}
-
-TEST(GpuSphere, NonSquareImageRowsTopDown) {
-  Scene s = sphereScene();
-  s.width = 48;
-  s.height = 24;
-  expectMatchesClosedForm(renderWith(test::sphereGlsl(), s), s, 1e-3f);
 }
 
 TEST(GpuSphere, EglAndOsmesaGiveTheSameImage) {

@@ -1,8 +1,10 @@
-// GPU against CPU with secondary rays on the five benchmark models at 48x48, in the
-// GPU(S) configuration (shadows, one reflection and one refraction bounce, then a refraction
-// depth of 3) with a material that both reflects and refracts: frep validate's thresholds on the hit mask, depth and normals, and a
-// looser colour bound (reflected and refracted pixels follow secondary hits whose small float
-// differences can flip what they show). Skipped while the CPU renderer ignores secondary rays.
+// GPU against CPU with secondary rays on the five benchmark models at 128x128, in the GPU(S)
+// configuration (shadows, one reflection and one refraction bounce, then a refraction depth of
+// 3) with a material that both reflects and refracts: frep validate's thresholds on the hit
+// mask, depth and normals, and a looser colour bound (reflected and refracted pixels follow
+// secondary hits whose small float differences can flip what they show). At 128x128 every
+// model covers 2700 pixels or more, so the 0.1% of depths allowed past their bound is a few
+// pixels, not none; the time goes into compiling the model's shaders, not into the pixels.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -11,8 +13,8 @@
 #include "cpu/cpu_renderer.h"
 #include "frep/app/compare.h"
 #include "frep/scene/scene_file.h"
-#include "gpu/gpu_renderer.h"
 #include "hfc/compile.h"
+#include "tests/renderer/backend.h"
 
 namespace frep {
 namespace {
@@ -22,7 +24,9 @@ class GpuVsCpuSecondary : public testing::TestWithParam<const char*> {};
 TEST_P(GpuVsCpuSecondary, Agree) {
   std::string name = GetParam();
   std::string path = std::string(FREP_ASSETS_DIR) + "/models/" + name + ".hf";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not written yet";
+  test::skipUnlessAvailable(test::backendNamed("gpu"));
+  if (IsSkipped()) return;
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
   hfc::CompiledModel cm = hfc::compileFile(path);
   ASSERT_TRUE(cm.ok);
   Scene s;
@@ -30,7 +34,7 @@ TEST_P(GpuVsCpuSecondary, Agree) {
   if (!sceneFile.empty()) s = loadSceneFile(sceneFile);
   if (name == "metamorphosis" && s.params.empty()) s.params = {0.5};
   s.modelPath = path;
-  s.width = s.height = 48;
+  s.width = s.height = 128;
   auto cpu = makeCpuRenderer(cm.program, CpuOptions{});
   RenderInfo info;
   Frame plain = cpu->render(s, info);
@@ -40,10 +44,8 @@ TEST_P(GpuVsCpuSecondary, Agree) {
   s.material.reflectivity = 0.3f;
   s.material.transparency = 0.3f;
   Frame c = cpu->render(s, info);
-  if (c.color == plain.color) GTEST_SKIP() << "the CPU renderer does not trace secondary rays yet";
-  GpuOptions go;
-  go.context = gpu::ContextKind::Egl;
-  auto gpu = makeGpuRenderer(cm.program, path, go);
+  ASSERT_TRUE(c.color != plain.color) << "the secondary rays change nothing";
+  auto gpu = test::backendNamed("gpu").make(cm.program, path);
   // the paper's depth, then a refraction chain of three passes
   for (int depth : {1, 3}) {
     s.refractionDepth = depth;
@@ -53,8 +55,8 @@ TEST_P(GpuVsCpuSecondary, Agree) {
     t.maxColor = 0.1;
     t.colorFrac = 0.97;
     CompareResult r = compareFrames(g, c, t);
-    std::printf("[%s] GPU vs CPU with secondary rays 48x48, refraction depth %d:\n%s", name.c_str(),
-                depth, formatReport(r, t).c_str());
+    std::printf("[%s] GPU vs CPU with secondary rays 128x128, refraction depth %d:\n%s",
+                name.c_str(), depth, formatReport(r, t).c_str());
     EXPECT_TRUE(r.maskOk) << r.maskDiff << " mask disagreements";
     EXPECT_TRUE(r.depthOk) << r.depthOver << " pixels over the depth bound";
     EXPECT_TRUE(r.normalOk) << r.normalOver << " pixels over the normal bound";

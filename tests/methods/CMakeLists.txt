@@ -4,17 +4,13 @@ add_executable(methods_tests solvers_test.cpp analytic_test.cpp interval_ray_tes
 target_link_libraries(methods_tests PRIVATE hfc_methods GTest::gtest_main)
 gtest_discover_tests(methods_tests PROPERTIES LABELS unit)
 
-if(TARGET hfc_lower AND TARGET hfc_eval)
-  add_executable(methods_model_tests analytic_models_test.cpp analytic_packet_test.cpp)
-  target_link_libraries(methods_model_tests PRIVATE hfc_methods hfc_lower hfc_eval GTest::gtest_main)
-  target_compile_definitions(methods_model_tests PRIVATE FREP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-  gtest_discover_tests(methods_model_tests PROPERTIES LABELS unit)
-endif()
+add_executable(methods_model_tests analytic_models_test.cpp analytic_packet_test.cpp)
+target_link_libraries(methods_model_tests PRIVATE hfc_methods hfc_lower hfc_eval GTest::gtest_main)
+target_compile_definitions(methods_model_tests PRIVATE FREP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+gtest_discover_tests(methods_model_tests PROPERTIES LABELS unit)
 
-if(TARGET hfc_lower AND TARGET hfc_batch AND TARGET frep_scene)
-  add_executable(sign_grid_tests sign_grid_test.cpp)
-  target_link_libraries(sign_grid_tests PRIVATE hfc_methods hfc_lower hfc_eval hfc_batch frep_scene
-    GTest::gtest_main)
-  target_compile_definitions(sign_grid_tests PRIVATE FREP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-  gtest_discover_tests(sign_grid_tests PROPERTIES LABELS unit)
-endif()
+add_executable(sign_grid_tests sign_grid_test.cpp)
+target_link_libraries(sign_grid_tests PRIVATE hfc_methods hfc_lower hfc_eval hfc_batch frep_scene
+  GTest::gtest_main)
+target_compile_definitions(sign_grid_tests PRIVATE FREP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+gtest_discover_tests(sign_grid_tests PROPERTIES LABELS unit)

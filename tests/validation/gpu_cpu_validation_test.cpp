@@ -12,8 +12,8 @@
 #include "cpu/cpu_renderer.h"
 #include "frep/app/compare.h"
 #include "frep/scene/scene_file.h"
-#include "gpu/gpu_renderer.h"
 #include "hfc/compile.h"
+#include "tests/renderer/backend.h"
 
 namespace frep::validation {
 namespace {
@@ -40,18 +40,9 @@ Model loadModel(const std::string& name, int size) {
   return m;
 }
 
-bool renderGpu(const Model& m, Frame& out, std::string& why) {
-  try {
-    GpuOptions o;
-    o.context = gpu::ContextKind::Egl;
-    auto r = makeGpuRenderer(m.program, m.path, o);
-    RenderInfo info;
-    out = r->render(m.scene, info);
-    return true;
-  } catch (const RenderError& e) {
-    why = e.what();
-    return false;
-  }
+Frame renderGpu(const Model& m) {
+  RenderInfo info;
+  return test::backendNamed("gpu").make(m.program, m.path)->render(m.scene, info);
 }
 
 Frame renderCpu(const Model& m, bool reference) {
@@ -67,9 +58,9 @@ class GpuVsCpu : public testing::TestWithParam<const char*> {};
 TEST_P(GpuVsCpu, LayersAgree) {
   Model m = loadModel(GetParam(), 128);
   ASSERT_FALSE(m.program.code.empty());
-  Frame gpu;
-  std::string why;
-  if (!renderGpu(m, gpu, why)) GTEST_SKIP() << "no GPU renderer here: " << why;
+  test::skipUnlessAvailable(test::backendNamed("gpu"));
+  if (IsSkipped()) return;
+  Frame gpu = renderGpu(m);
   Frame cpu = renderCpu(m, false);
   CompareThresholds t;  // the defaults are frep validate's thresholds
   CompareResult r = compareFrames(gpu, cpu, t);
@@ -98,9 +89,8 @@ TEST_P(GpuVsCpu, AgainstReferenceReported) {
   CompareResult rc = compareFrames(cpu, ref, t);
   std::printf("[%s] CPU vs reference %dx%d:\n%s", GetParam(), size, size, formatReport(rc, t).c_str());
   RecordProperty("cpu_vs_ref_depth_max", std::to_string(rc.depth.value));
-  Frame gpu;
-  std::string why;
-  if (renderGpu(m, gpu, why)) {
+  if (test::backendNamed("gpu").unavailable().empty()) {
+    Frame gpu = renderGpu(m);
     CompareResult rg = compareFrames(gpu, ref, t);
     std::printf("[%s] GPU vs reference %dx%d:\n%s", GetParam(), size, size, formatReport(rg, t).c_str());
     RecordProperty("gpu_vs_ref_depth_max", std::to_string(rg.depth.value));

@@ -1,21 +1,20 @@
-// The refraction chain (refraction_depth >= 2) against a closed-form answer, on both backends
-// and with every root-search method: two glass slabs, one behind the other, seen nearly
-// head-on. Depth 1: the ray through the front slab shows the back slab's local shading.
-// Depth 2: it also goes through the back slab, which then shows (1 - transparency) of its
-// local shading and transparency times the environment behind it.
+// The refraction chain (refraction_depth >= 2) against a closed-form answer, on every backend
+// with every root-search method: two glass slabs, one behind the other, seen nearly head-on.
+// Depth 1: the ray through the front slab shows the back slab's local shading. Depth 2: it
+// also goes through the back slab, which then shows (1 - transparency) of its local shading
+// and transparency times the environment behind it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "cpu/cpu_renderer.h"
 #include "frep/scene/camera.h"
 #include "frep/scene/environment.h"
-#include "frep/scene/scene_file.h"
 #include "frep/scene/shading.h"
-#include "gpu/gpu_renderer.h"
-#include "hfc/compile.h"
+#include "tests/renderer/assets.h"
+#include "tests/renderer/backend.h"
+#include "tests/renderer/optics.h"
 
-namespace frep {
+namespace frep::test {
 namespace {
 
 // Slab A: |z| <= 0.5; slab B: z in [-2.5, -1.5]; both |x|, |y| <= 4.
@@ -23,20 +22,14 @@ const char* kTwoSlabs =
     "m(x[3], a[1]) { array v[3], w[3]; v = [-4, -4, -0.5]; w = [-4, -4, -2.5];\n"
     "  m = hfBlock(x, v, 8, 8, 1) | hfBlock(x, w, 8, 8, 1); }\n";
 
-Vec3 refractv(Vec3 i, Vec3 n, float eta) {  // GLSL refract
-  float c = dot(n, i), k = 1 - eta * eta * (1 - c * c);
-  if (k < 0) return {0, 0, 0};
-  return sub(scale(i, eta), scale(n, eta * c + std::sqrt(k)));
-}
-
 // Through a slab between z = front and z = front - 1 (outward normals +z and -z), entering
 // at p along d: where the ray leaves and its direction.
 void throughSlab(Vec3 p, Vec3 d, float eps, Vec3& out, Vec3& dir) {
   Vec3 t1 = refractv(d, {0, 0, 1}, 1 / 1.5f);
-  Vec3 e = addv(p, {0, 0, -eps});
-  Vec3 q = addv(e, scale(t1, (p[2] - 1 - e[2]) / t1[2]));
-  dir = normalize(refractv(t1, {0, 0, 1}, 1.5f));
-  out = addv(q, {0, 0, -eps});
+  Vec3 e = p + Vec3{0, 0, -eps};
+  Vec3 q = e + t1 * ((p[2] - 1 - e[2]) / t1[2]);
+  dir = safeNormalize(refractv(t1, {0, 0, 1}, 1.5f));
+  out = q + Vec3{0, 0, -eps};
 }
 
 Scene twoSlabScene(Method method, int depth) {
@@ -62,11 +55,11 @@ Scene twoSlabScene(Method method, int depth) {
 bool expected(const Scene& s, Vec3 d, float depth, Vec3& want1, Vec3& want2) {
   const float eps = std::max(10.0f * s.method.tolerance, 1e-3f);
   const Material& m = s.material;
-  Vec3 p = addv(s.camera.eye, scale(d, depth));
+  Vec3 p = s.camera.eye + d * depth;
   if (std::fabs(p[2] - 0.5f) > 1e-3f) return false;
   Vec3 q, t2;
   throughSlab(p, d, eps, q, t2);
-  Vec3 b = addv(q, scale(t2, (-1.5f - q[2]) / t2[2]));  // the back slab's front face
+  Vec3 b = q + t2 * ((-1.5f - q[2]) / t2[2]);  // the back slab's front face
   Vec3 q2, t3;
   throughSlab(b, t2, eps, q2, t3);
   for (Vec3 v : {p, q, b, q2})
@@ -75,29 +68,26 @@ bool expected(const Scene& s, Vec3 d, float depth, Vec3& want1, Vec3& want2) {
   Vec3 local = shadeBlinnPhong(s, p, n, d, m.color);
   Vec3 back = shadeBlinnPhong(s, b, n, t2, m.color);
   Vec3 behind = proceduralEnvironment(t3);
-  float f0 = 0.04f, c = std::clamp(-dot(d, n), 0.0f, 1.0f);
-  float F = f0 + (1 - f0) * std::pow(1 - c, 5.0f);
+  float F = schlick(d, n);
   float kl = 1 - m.transparency, kr = m.transparency * F, kt = m.transparency * (1 - F);
-  Vec3 chain2 = addv(scale(back, 1 - m.transparency), scale(behind, m.transparency));
-  want1 = addv(scale(local, kl + kr), scale(back, kt));
-  want2 = addv(scale(local, kl + kr), scale(chain2, kt));
-  for (Vec3* w : {&want1, &want2})
-    for (auto& v : *w) v = std::clamp(v, 0.0f, 1.0f);
+  Vec3 chain2 = back * (1 - m.transparency) + behind * m.transparency;
+  want1 = glm::clamp(local * (kl + kr) + back * kt, 0.0f, 1.0f);
+  want2 = glm::clamp(local * (kl + kr) + chain2 * kt, 0.0f, 1.0f);
   return true;
 }
 
-float maxDiff(const Frame& f, size_t i, Vec3 c) {
-  float m = 0;
-  for (int k = 0; k < 3; ++k) m = std::max(m, std::fabs(f.color[4 * i + k] - c[k]));
-  return m;
-}
+class RefractionChain : public BackendCaseTest<Method> {};
 
-void checkChain(Renderer& r, Method method) {
+TEST_P(RefractionChain, MatchesTheClosedForm) {
+  hfc::Program p;
+  std::string err;
+  ASSERT_TRUE(compileText(kTwoSlabs, p, &err)) << err;
+  auto r = renderer(p, "two_slabs.hf");
   for (int depth : {1, 2}) {
-    Scene s = twoSlabScene(method, depth);
+    Scene s = twoSlabScene(testCase(), depth);
     RenderInfo info;
-    Frame f = r.render(s, info);
-    CameraFrame cf = cameraFrame(s);
+    const Frame f = r->render(s, info);
+    const CameraFrame cf = cameraFrame(s);
     int checked = 0, bad = 0, distinct = 0;
     for (int y = 0; y < s.height; ++y)
       for (int x = 0; x < s.width; ++x) {
@@ -116,27 +106,10 @@ void checkChain(Renderer& r, Method method) {
   }
 }
 
-class RefractionChain : public testing::TestWithParam<Method> {};
-
-TEST_P(RefractionChain, GpuMatchesTheClosedForm) {
-  hfc::CompiledModel cm = hfc::compileSource(kTwoSlabs, "two_slabs.hf");
-  ASSERT_TRUE(cm.ok);
-  GpuOptions o;
-  o.context = gpu::ContextKind::Egl;
-  checkChain(*makeGpuRenderer(cm.program, "two_slabs.hf", o), GetParam());
-}
-
-TEST_P(RefractionChain, CpuMatchesTheClosedForm) {
-  hfc::CompiledModel cm = hfc::compileSource(kTwoSlabs, "two_slabs.hf");
-  ASSERT_TRUE(cm.ok);
-  checkChain(*makeCpuRenderer(cm.program, CpuOptions{}), GetParam());
-}
-
-INSTANTIATE_TEST_SUITE_P(Methods, RefractionChain,
-                         testing::Values(Method::Approx, Method::Analytic, Method::Interval),
-                         [](const testing::TestParamInfo<Method>& i) {
-                           return std::string(methodName(i.param));
-                         });
+FREP_INSTANTIATE_FOR_BACKENDS_AND_CASES(RefractionChain,
+                                        testing::Values(Method::Approx, Method::Analytic,
+                                                        Method::Interval),
+                                        methodCaseName);
 
 }  // namespace
-}  // namespace frep
+}  // namespace frep::test
