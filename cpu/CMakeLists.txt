@@ -28,7 +28,8 @@ add_library(frep_cpu
 # enable floating-point exceptions): a square root is then one instruction, and loops with
 # selects over rays (primary directions) vectorise. Neither changes a result.
 target_compile_options(frep_cpu PRIVATE -ffp-contract=off -fno-math-errno -fno-trapping-math)
-target_link_libraries(frep_cpu PUBLIC hfc_ir PRIVATE hfc_batch hfc_eval hfc_methods embree Threads::Threads)
+target_link_libraries(frep_cpu PUBLIC hfc_ir frep_scene
+  PRIVATE hfc_batch hfc_eval hfc_methods embree Threads::Threads)
 if(TARGET frep_image)  # loadEnvironmentMap (cube maps for secondary rays)
   target_link_libraries(frep_cpu PRIVATE frep_image)
 endif()

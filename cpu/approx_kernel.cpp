@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "frep/scene/camera.h"
+#include "frep/scene/constants.h"
 
 namespace frep::cpu {
 
@@ -19,7 +20,6 @@ constexpr int kTargetPoints = 256;
 constexpr int kMinChunk = 4;
 constexpr int kMaxChunk = 256;
 constexpr int kCapacity = kMaxLanes * 64 > kTargetPoints ? kMaxLanes * 64 : kTargetPoints;
-constexpr float kCentralH = 1e-3f;
 constexpr int kMaxRanges = 16;  // sample ranges per lane from the sign grid
 
 enum class LaneState : unsigned char { Searching, Bracketed, HitAtStart, Miss };
@@ -314,7 +314,7 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
       iters[q] = 0;  // hit at t0
     } else {
       float r = std::ceil(std::log2((B[q] - A[q]) / tol));
-      iters[q] = r >= 1.0f ? static_cast<int>(std::min(r, 50.0f)) : 1;
+      iters[q] = r >= 1.0f ? static_cast<int>(std::min(r, float(kNewtonMaxIterations))) : 1;
     }
   }
   auto evalAt = [&](const int* which, int m) {
@@ -344,7 +344,7 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
       // a Newton step below tol/16 has converged: take it and stop (the bracket test would
       // otherwise reject it at an end point and bisect away from the root)
       const bool converged =
-          gp != 0.0f && std::fabs(step) < tol * (1.0f / 16.0f) && c >= A[q] && c <= B[q];
+          gp != 0.0f && std::fabs(step) < tol * kNewtonConverged && c >= A[q] && c <= B[q];
       if (converged) iters[q] = it + 1;
       if (!converged && (gp == 0.0f || !(c > A[q] && c < B[q]))) {
         c = A[q] - FA[q] * (B[q] - A[q]) / (FB[q] - FA[q]);
@@ -365,8 +365,8 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
     nLive = still;
   }
   for (int q = 0; q < n; ++q) {
-    Vec3 nrm = normalize(Vec3{-gxs[q], -gys[q], -gzs[q]});
-    if (!std::isfinite(nrm[0] + nrm[1] + nrm[2]) || dot(nrm, nrm) == 0.0f)
+    Vec3 nrm = safeNormalize(Vec3{-gxs[q], -gys[q], -gzs[q]});
+    if (!std::isfinite(nrm[0] + nrm[1] + nrm[2]) || glm::dot(nrm, nrm) == 0.0f)
       nrm = {-dx[q], -dy[q], -dz[q]};  // no gradient: face the ray
     e.nx[base + q] = nrm[0], e.ny[base + q] = nrm[1], e.nz[base + q] = nrm[2];
   }
@@ -383,7 +383,7 @@ void ApproxKernel::centralNormals(EntrySet& e, int base, int n) {
       const float y = e.oy[i] + e.t[i] * e.dy[i];
       const float z = e.oz[i] + e.t[i] * e.dz[i];
       for (int k = 0; k < 6; ++k) {
-        const float h = (k & 1) ? -kCentralH : kCentralH;
+        const float h = (k & 1) ? -kCentralStep : kCentralStep;
         px_[6 * q + k] = x + (k / 2 == 0 ? h : 0.0f);
         py_[6 * q + k] = y + (k / 2 == 1 ? h : 0.0f);
         pz_[6 * q + k] = z + (k / 2 == 2 ? h : 0.0f);
@@ -393,10 +393,10 @@ void ApproxKernel::centralNormals(EntrySet& e, int base, int n) {
     for (int q = 0; q < m; ++q) {
       const int i = s0 + q;
       const float* v = &f_[6 * q];
-      Vec3 grad{(v[0] - v[1]) / (2 * kCentralH), (v[2] - v[3]) / (2 * kCentralH),
-                (v[4] - v[5]) / (2 * kCentralH)};
-      Vec3 nrm = normalize(scale(grad, -1.0f));
-      if (!std::isfinite(nrm[0] + nrm[1] + nrm[2]) || dot(nrm, nrm) == 0.0f)
+      Vec3 grad{(v[0] - v[1]) / (2 * kCentralStep), (v[2] - v[3]) / (2 * kCentralStep),
+                (v[4] - v[5]) / (2 * kCentralStep)};
+      Vec3 nrm = safeNormalize(-grad);
+      if (!std::isfinite(nrm[0] + nrm[1] + nrm[2]) || glm::dot(nrm, nrm) == 0.0f)
         nrm = {-e.dx[i], -e.dy[i], -e.dz[i]};
       e.nx[i] = nrm[0], e.ny[i] = nrm[1], e.nz[i] = nrm[2];
     }

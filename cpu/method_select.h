@@ -1,7 +1,8 @@
 // Which ray-surface method a CPU render uses (approx, analytic or interval): the scene's
 // request resolved through hfc::chooseMethod (auto: analytic when the model is a CSG tree of
-// polynomials, otherwise approx), with the analytic model it needs. Reference mode keeps the double fine-step
-// approximate method as the yardstick, except for the analytic method (double analytic).
+// polynomials, otherwise approx), with the analytic model it needs. Reference mode keeps the
+// double fine-step approximate method as the yardstick, except for the analytic method
+// (double analytic).
 #pragma once
 
 #include <optional>

@@ -7,16 +7,15 @@
 #include <cassert>
 #include <cmath>
 
+#include "cpu/reference_kernel.h"
 #include "frep/scene/camera.h"
+#include "frep/scene/constants.h"
 #include "hfc/methods/interval_ray.h"
 
 namespace frep::cpu {
 
 namespace {
-constexpr int kChunk = 64;          // sign-search points per batch evaluator call
-constexpr int kStepDivisor = 8;     // reference mode: step / 8 (as ReferenceKernel)
-constexpr double kRefTol = 1e-7;    // reference mode tolerance (as ReferenceKernel)
-constexpr float kCentralH = 1e-3f;  // `normals = central`
+constexpr int kChunk = 64;  // sign-search points per batch evaluator call
 
 // Whether f at a sign-search point ends the search: inside for an entry, outside (or no
 // value) for an exit.
@@ -35,15 +34,17 @@ T refineBracket(T a, T b, T fa, T fb, T tol, bool seekExit, bool reference, VG v
   T ha = sgn * fa, hb = sgn * fb;
   T t = reference ? b : a, f, fp;
   vg(t, f, fp);
-  const int iters = static_cast<int>(std::clamp<T>(std::ceil(std::log2((b - a) / tol)), 1, 50));
+  const int iters =
+      static_cast<int>(std::clamp<T>(std::ceil(std::log2((b - a) / tol)), 1, kNewtonMaxIterations));
   for (int it = 0; it < iters; ++it) {
     const T g = sgn * f, gp = sgn * fp;
-    if (reference && (g == 0 || (gp != 0 && std::fabs(g / gp) < T(1e-3) * tol))) {
+    if (reference && (g == 0 || (gp != 0 && std::fabs(g / gp) < T(kReferenceConverged) * tol))) {
       if (g != 0) t -= g / gp;
       break;  // converged (as ReferenceKernel)
     }
     T c = t - g / gp;
-    if (!reference && gp != 0 && std::fabs(g / gp) < tol / 16 && c >= a && c <= b) return c;
+    if (!reference && gp != 0 && std::fabs(g / gp) < tol * T(kNewtonConverged) && c >= a && c <= b)
+      return c;
     if (gp == 0 || !(c > a && c < b)) {
       c = a - ha * (b - a) / (hb - ha);
       if (!(c > a && c < b)) c = T(0.5) * (a + b);
@@ -97,9 +98,9 @@ void RaySearch::noteLoopCap() {
   }
 }
 
-double RaySearch::pointValue(const double p[3]) const {
+double RaySearch::pointValue(const DVec3& p) const {
   double v;
-  hfc::EvalStatus st = point_.evalInto(std::span<const double>(p, 3), params_, v, {});
+  hfc::EvalStatus st = point_.evalInto(coords(p), params_, v, {});
   return st == hfc::EvalStatus::Ok ? v : NAN;
 }
 
@@ -114,10 +115,12 @@ SearchHit RaySearch::find(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, boo
       if (!model_) return h;
       hfc::AnalyticHit a;
       if (reference_) {
-        const double od[3] = {o[0], o[1], o[2]}, dd[3] = {d[0], d[1], d[2]};
-        a = hfc::analyticIntersect<double>(*model_, od, dd, t0, t1, seekExit);
+        const DVec3 od(o), dd(d);
+        a = hfc::analyticIntersect<double>(*model_, glm::value_ptr(od), glm::value_ptr(dd), t0,
+                                           t1, seekExit);
       } else {
-        a = hfc::analyticIntersect<float>(*model_, o.data(), d.data(), t0, t1, seekExit);
+        a = hfc::analyticIntersect<float>(*model_, glm::value_ptr(o), glm::value_ptr(d), t0, t1,
+                                          seekExit);
       }
       h.hit = a.hit;
       h.t = a.hit ? static_cast<float>(a.t) : INFINITY;
@@ -130,7 +133,7 @@ SearchHit RaySearch::find(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, boo
     case Method::Auto:  // resolved before prepare(): no search
       break;
   }
-  if (h.hit && withNormal) h.n = normalAt(addv(o, scale(d, h.t)), d);
+  if (h.hit && withNormal) h.n = normalAt(o + d * h.t, d);
   return h;
 }
 
@@ -231,14 +234,11 @@ bool RaySearch::approxBracket(Vec3 o, Vec3 d, float t0, float t1, bool seekExit,
 
 SearchHit RaySearch::findApproxDouble(Vec3 o3, Vec3 d3, float t0f, float t1f, bool seekExit) {
   SearchHit h;
-  const double o[3] = {o3[0], o3[1], o3[2]}, d[3] = {d3[0], d3[1], d3[2]};
+  const DVec3 o(o3), d(d3);
   const double t0 = t0f, t1 = t1f;
-  const double step = static_cast<double>(mp_.step) / kStepDivisor;
-  const long maxSteps = static_cast<long>(std::max(mp_.maxSteps, 1)) * kStepDivisor;
-  auto f = [&](double t) {
-    const double p[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
-    return pointValue(p);
-  };
+  const double step = static_cast<double>(mp_.step) / kReferenceStepDivisor;
+  const long maxSteps = static_cast<long>(std::max(mp_.maxSteps, 1)) * kReferenceStepDivisor;
+  auto f = [&](double t) { return pointValue(o + t * d); };
   double a = t0, fa = f(t0), b = t0, fb = fa;
   if (found(fa, seekExit)) {
     h.hit = true, h.t = t0f, h.steps = 1;
@@ -260,34 +260,32 @@ SearchHit RaySearch::findApproxDouble(Vec3 o3, Vec3 d3, float t0f, float t1f, bo
     a = tk, fa = fk;
   }
   auto vg = [&](double t, double& v, double& vp) {
-    const double p[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
-    hfc::GradientResult r = grad_.eval(p, params_);
+    hfc::GradientResult r = grad_.eval(coords(o + t * d), params_);
     const bool ok = r.status == hfc::EvalStatus::Ok;
     v = ok ? r.value : NAN;
     vp = ok ? r.grad[0] * d[0] + r.grad[1] * d[1] + r.grad[2] * d[2] : NAN;
   };
   h.hit = true;
-  h.t = static_cast<float>(refineBracket<double>(a, b, fa, fb, kRefTol, seekExit, true, vg));
+  h.t = static_cast<float>(
+      refineBracket<double>(a, b, fa, fb, kReferenceTolerance, seekExit, true, vg));
   return h;
 }
 
 SearchHit RaySearch::findInterval(Vec3 o3, Vec3 d3, float t0, float t1, bool seekExit) {
   SearchHit h;
-  const double o[3] = {o3[0], o3[1], o3[2]}, d[3] = {d3[0], d3[1], d3[2]};
+  const DVec3 o(o3), d(d3);
   auto encl = [&](double ta, double tb, double& lo, double& hi) {
-    hfc::Interval r = interval_.evalSegment(o, d, hfc::Interval{ta, tb}, params_);
+    hfc::Interval r =
+        interval_.evalSegment(glm::value_ptr(o), glm::value_ptr(d), hfc::Interval{ta, tb}, params_);
     if (r.empty()) {
       lo = hi = -INFINITY;  // no value anywhere on the segment: outside
     } else {
       lo = r.lo, hi = r.hi;
     }
   };
-  auto value = [&](double t) {
-    const double p[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
-    return pointValue(p);
-  };
+  auto value = [&](double t) { return pointValue(o + t * d); };
   hfc::IntervalRayOptions opt;
-  opt.tolerance = reference_ ? kRefTol : static_cast<double>(mp_.tolerance);
+  opt.tolerance = reference_ ? kReferenceTolerance : static_cast<double>(mp_.tolerance);
   opt.stackDepth = mp_.intervalStack;
   opt.fallbackStep = mp_.step;
   opt.seekExit = seekExit;
@@ -315,7 +313,7 @@ void RaySearch::refineMany(int n, const Vec3* o, const Vec3* d, const float* a0,
       A[q] = a0[i], B[q] = b0[i], HA[q] = sgn * fa0[i], HB[q] = sgn * fb0[i], T[q] = A[q];
       if (A[q] == B[q]) continue;  // found at t0
       const float r = std::ceil(std::log2((B[q] - A[q]) / tol));
-      iters[q] = r >= 1.0f ? static_cast<int>(std::min(r, 50.0f)) : 1;
+      iters[q] = r >= 1.0f ? static_cast<int>(std::min(r, float(kNewtonMaxIterations))) : 1;
       live[nLive++] = q;
     }
     float G[kSlice], GP[kSlice];
@@ -343,7 +341,7 @@ void RaySearch::refineMany(int n, const Vec3* o, const Vec3* d, const float* a0,
         const int q = live[j];
         const float step = G[q] / GP[q];
         float c = T[q] - step;
-        if (GP[q] != 0.0f && std::fabs(step) < tol * (1.0f / 16.0f) && c >= A[q] && c <= B[q]) {
+        if (GP[q] != 0.0f && std::fabs(step) < tol * kNewtonConverged && c >= A[q] && c <= B[q]) {
           T[q] = c;  // converged
           continue;
         }
@@ -391,18 +389,18 @@ void RaySearch::normals(int n, const float* px, const float* py, const float* pz
   };
   if (reference_) {
     for (int i = 0; i < n; ++i) {
-      const double p[3] = {px[i], py[i], pz[i]};
+      const DVec3 p(px[i], py[i], pz[i]);
       double g[3];
       if (central) {
         for (int k = 0; k < 3; ++k) {
-          double q[3] = {p[0], p[1], p[2]};
-          q[k] = p[k] + 1e-3;
+          DVec3 q = p;
+          q[k] = p[k] + kCentralStepDouble;
           const double hi = pointValue(q);
-          q[k] = p[k] - 1e-3;
-          g[k] = (hi - pointValue(q)) / 2e-3;
+          q[k] = p[k] - kCentralStepDouble;
+          g[k] = (hi - pointValue(q)) / (2 * kCentralStepDouble);
         }
       } else {
-        hfc::GradientResult r = grad_.eval(p, params_);
+        hfc::GradientResult r = grad_.eval(coords(p), params_);
         for (int k = 0; k < 3; ++k) g[k] = r.status == hfc::EvalStatus::Ok ? r.grad[k] : NAN;
       }
       finish(i, g[0], g[1], g[2]);
@@ -416,7 +414,7 @@ void RaySearch::normals(int n, const float* px, const float* py, const float* pz
     if (central) {
       for (int q = 0; q < m; ++q)
         for (int k = 0; k < 6; ++k) {
-          const float h = (k & 1) ? -kCentralH : kCentralH;
+          const float h = (k & 1) ? -kCentralStep : kCentralStep;
           bx_[6 * q + k] = px[base + q] + (k / 2 == 0 ? h : 0.0f);
           by_[6 * q + k] = py[base + q] + (k / 2 == 1 ? h : 0.0f);
           bz_[6 * q + k] = pz[base + q] + (k / 2 == 2 ? h : 0.0f);
@@ -425,8 +423,8 @@ void RaySearch::normals(int n, const float* px, const float* py, const float* pz
       noteLoopCap();
       for (int q = 0; q < m; ++q) {
         const float* v = &bf_[6 * q];
-        finish(base + q, (v[0] - v[1]) / (2 * kCentralH), (v[2] - v[3]) / (2 * kCentralH),
-               (v[4] - v[5]) / (2 * kCentralH));
+        finish(base + q, (v[0] - v[1]) / (2 * kCentralStep), (v[2] - v[3]) / (2 * kCentralStep),
+               (v[4] - v[5]) / (2 * kCentralStep));
       }
     } else {
       batch_.evalGrad(px + base, py + base, pz + base, bf_.data(), bgx_.data(), bgy_.data(),
@@ -442,10 +440,10 @@ void RaySearch::colors(const float* xs, const float* ys, const float* zs, float*
   const int sd = sDim_;
   if (reference_) {
     for (int i = 0; i < n; ++i) {
-      const double p[3] = {xs[i], ys[i], zs[i]};
+      const DVec3 p(xs[i], ys[i], zs[i]);
       double v;
       std::fill(pattrs_.begin(), pattrs_.end(), 0.0);
-      point_.evalInto(std::span<const double>(p, 3), params_, v, pattrs_);
+      point_.evalInto(coords(p), params_, v, pattrs_);
       r[i] = sd > 0 ? static_cast<float>(pattrs_[0]) : 0.0f;
       g[i] = sd > 1 ? static_cast<float>(pattrs_[1]) : 0.0f;
       b[i] = sd > 2 ? static_cast<float>(pattrs_[2]) : 0.0f;

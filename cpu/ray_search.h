@@ -74,7 +74,7 @@ class RaySearch {
   SearchHit findApproxFloat(Vec3 o, Vec3 d, float t0, float t1, bool seekExit);
   SearchHit findApproxDouble(Vec3 o, Vec3 d, float t0, float t1, bool seekExit);
   SearchHit findInterval(Vec3 o, Vec3 d, float t0, float t1, bool seekExit);
-  double pointValue(const double p[3]) const;
+  double pointValue(const DVec3& p) const;
   void noteLoopCap();
 
   int aDim_, sDim_;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "frep/scene/constants.h"
+
 namespace frep::cpu {
 
 ReferenceKernel::ReferenceKernel(const hfc::Program& program)
@@ -17,24 +19,22 @@ void ReferenceKernel::prepare(const MethodParams& method, const std::vector<doub
   for (size_t i = 0; i < params_.size() && i < params.size(); ++i) params_[i] = params[i];
 }
 
-double ReferenceKernel::f(const double* o, const double* d, double t) const {
-  const double p[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
-  hfc::PointResult r = point_.eval(p, params_);
+double ReferenceKernel::f(const DVec3& o, const DVec3& d, double t) const {
+  hfc::PointResult r = point_.eval(coords(o + t * d), params_);
   return r.status == hfc::EvalStatus::Ok ? r.value : NAN;
 }
 
-void ReferenceKernel::gradAt(const double* o, const double* d, double t, double& value,
-                             double* grad) const {
-  const double p[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
-  hfc::GradientResult r = grad_.eval(p, params_);
+void ReferenceKernel::gradAt(const DVec3& o, const DVec3& d, double t, double& value,
+                             DVec3& grad) const {
+  hfc::GradientResult r = grad_.eval(coords(o + t * d), params_);
   const bool ok = r.status == hfc::EvalStatus::Ok;
   value = ok ? r.value : NAN;
   for (int k = 0; k < 3; ++k) grad[k] = ok ? r.grad[k] : NAN;
 }
 
 void ReferenceKernel::intersectOne(RayBatch& rays, int i) {
-  const double o[3] = {rays.ox[i], rays.oy[i], rays.oz[i]};
-  const double d[3] = {rays.dx[i], rays.dy[i], rays.dz[i]};
+  const DVec3 o(rays.ox[i], rays.oy[i], rays.oz[i]);
+  const DVec3 d(rays.dx[i], rays.dy[i], rays.dz[i]);
   const double t0 = rays.t0[i], t1 = rays.t1[i];
   const double step = static_cast<double>(method_.step) / kReferenceStepDivisor;
   const long maxSteps = static_cast<long>(method_.maxSteps) * kReferenceStepDivisor;
@@ -64,17 +64,19 @@ void ReferenceKernel::intersectOne(RayBatch& rays, int i) {
     }
     t = b;
   }
-  double g, grad[3];
+  double g;
+  DVec3 grad;
   gradAt(o, d, t, g, grad);
   if (bracketed) {
     const double tol = kReferenceTolerance;
-    const int iters = static_cast<int>(std::clamp(std::ceil(std::log2((b - a) / tol)), 1.0, 50.0));
+    const int iters = static_cast<int>(
+        std::clamp(std::ceil(std::log2((b - a) / tol)), 1.0, double(kNewtonMaxIterations)));
     for (int it = 0; it < iters; ++it) {
-      const double gp = grad[0] * d[0] + grad[1] * d[1] + grad[2] * d[2];
+      const double gp = glm::dot(grad, d);
       // Unlike the fast paths (docs/ray_methods.md), a Newton step shorter than a thousandth
       // of the tolerance ends the search: past convergence the candidate is no longer
       // strictly inside the bracket and the safeguard would bisect t away from the root.
-      if (g == 0.0 || (gp != 0.0 && std::fabs(g / gp) < 1e-3 * tol)) {
+      if (g == 0.0 || (gp != 0.0 && std::fabs(g / gp) < kReferenceConverged * tol)) {
         if (g != 0.0) t -= g / gp;
         gradAt(o, d, t, g, grad);
         break;
@@ -95,20 +97,20 @@ void ReferenceKernel::intersectOne(RayBatch& rays, int i) {
   }
   Vec3 n{0, 0, 0};
   if (method_.normals == NormalMode::CentralDifference) {
-    const double h = 1e-3, p[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
+    const double h = kCentralStepDouble;
+    const DVec3 p = o + t * d;
     for (int k = 0; k < 3; ++k) {
-      double q[3] = {p[0], p[1], p[2]};
+      DVec3 q = p;
       q[k] = p[k] + h;
-      hfc::PointResult hi = point_.eval(q, params_);
+      hfc::PointResult hi = point_.eval(coords(q), params_);
       q[k] = p[k] - h;
-      hfc::PointResult lo = point_.eval(q, params_);
+      hfc::PointResult lo = point_.eval(coords(q), params_);
       grad[k] = (hi.value - lo.value) / (2 * h);
     }
   }
-  const double len = std::sqrt(grad[0] * grad[0] + grad[1] * grad[1] + grad[2] * grad[2]);
+  const double len = glm::length(grad);
   if (len > 0 && std::isfinite(len))
-    n = {static_cast<float>(-grad[0] / len), static_cast<float>(-grad[1] / len),
-         static_cast<float>(-grad[2] / len)};
+    n = Vec3(-grad / len);
   else
     n = {-rays.dx[i], -rays.dy[i], -rays.dz[i]};
   rays.hit[i] = true;
@@ -123,8 +125,7 @@ void ReferenceKernel::intersect(RayBatch& rays) {
 void ReferenceKernel::colors(const float* xs, const float* ys, const float* zs, float* r,
                              float* g, float* b, int n) {
   for (int i = 0; i < n; ++i) {
-    const double p[3] = {xs[i], ys[i], zs[i]};
-    hfc::PointResult res = point_.eval(p, params_);
+    hfc::PointResult res = point_.eval(coords(DVec3(xs[i], ys[i], zs[i])), params_);
     auto at = [&](size_t k) { return k < res.attrs.size() ? static_cast<float>(res.attrs[k]) : 0.f; };
     r[i] = at(0), g[i] = at(1), b[i] = at(2);
   }

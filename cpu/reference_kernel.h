@@ -13,6 +13,8 @@ namespace frep::cpu {
 
 constexpr int kReferenceStepDivisor = 8;
 constexpr double kReferenceTolerance = 1e-7;
+// A Newton step shorter than this fraction of the tolerance ends the refinement.
+constexpr double kReferenceConverged = 1e-3;
 
 class ReferenceKernel : public SurfaceKernel {
  public:
@@ -23,8 +25,8 @@ class ReferenceKernel : public SurfaceKernel {
               int n) override;
 
  private:
-  double f(const double* o, const double* d, double t) const;
-  void gradAt(const double* o, const double* d, double t, double& value, double* grad) const;
+  double f(const DVec3& o, const DVec3& d, double t) const;
+  void gradAt(const DVec3& o, const DVec3& d, double t, double& value, DVec3& grad) const;
   void intersectOne(RayBatch& rays, int i);
 
   MethodParams method_;

@@ -27,6 +27,7 @@
 
 #include "cpu/skip_proxy.h"
 #include "cpu/user_geometry.h"
+#include "frep/scene/constants.h"
 #include "frep/scene/shading.h"
 
 namespace frep::cpu {
@@ -35,14 +36,14 @@ namespace {
 
 constexpr int kRows = 2;  // rows per work item
 
-Vec3 reflectDir(Vec3 d, Vec3 n) { return sub(d, scale(n, 2.0f * dot(d, n))); }
+Vec3 reflectDir(Vec3 d, Vec3 n) { return d - n * (2.0f * glm::dot(d, n)); }
 
 // GLSL refract(I, N, eta); the zero vector on total internal reflection.
 Vec3 refractDir(Vec3 i, Vec3 n, float eta) {
-  const float c = dot(n, i);
+  const float c = glm::dot(n, i);
   const float k = 1.0f - eta * eta * (1.0f - c * c);
   if (k < 0.0f) return {0, 0, 0};
-  return sub(scale(i, eta), scale(n, eta * c + std::sqrt(k)));
+  return i * eta - n * (eta * c + std::sqrt(k));
 }
 
 // A set of rays of one stage, and their first entries.
@@ -66,7 +67,7 @@ class BlockShader {
  public:
   BlockShader(const SecondaryWorker& w, const SecondaryJob& job)
       : w_(w), job_(job), s_(*job.scene), m_(job.scene->material),
-        eps_(std::max(10.0f * job.scene->method.tolerance, 1e-3f)) {}
+        eps_(secondaryRayOffset(job.scene->method.tolerance)) {}
 
   void shadeRows(int y0, int y1) {
     Frame& fr = *job_.frame;
@@ -88,10 +89,10 @@ class BlockShader {
         const float t = fr.depth[i];
         const Vec3 n{fr.normal[3 * i], fr.normal[3 * i + 1], fr.normal[3 * i + 2]};
         pix_.push_back(i);
-        p_.push_back({o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]});
+        p_.push_back(o + t * d);
         d_.push_back(d);
         n_.push_back(n);
-        nf_.push_back(dot(n, d) < 0 ? n : scale(n, -1.0f));
+        nf_.push_back(glm::dot(n, d) < 0 ? n : -n);
       }
     }
     const int np = static_cast<int>(pix_.size());
@@ -105,13 +106,13 @@ class BlockShader {
       for (size_t l = 0; l < nl; ++l) {
         rays_.clear();
         for (int i = 0; i < np; ++i) {
-          const Vec3 toL = sub(s_.lights[l].position, p_[i]);
+          const Vec3 toL = s_.lights[l].position - p_[i];
           // a light behind the side the shading sees adds nothing: no ray to trace
-          const Vec3 ns = dot(n_[i], d_[i]) > 0 ? scale(n_[i], -1.0f) : n_[i];
-          if (!(dot(ns, normalize(toL)) > 0.0f)) continue;
-          const float dist = std::sqrt(dot(toL, toL));
+          const Vec3 ns = glm::dot(n_[i], d_[i]) > 0 ? -n_[i] : n_[i];
+          if (!(glm::dot(ns, safeNormalize(toL)) > 0.0f)) continue;
+          const float dist = glm::length(toL);
           if (!(eps_ <= dist)) continue;
-          rays_.add(addv(p_[i], scale(nf_[i], eps_)), normalize(toL), eps_, dist, i);
+          rays_.add(p_[i] + nf_[i] * eps_, safeNormalize(toL), eps_, dist, i);
         }
         occludedSet(rays_);
         for (int r = 0; r < rays_.size(); ++r)
@@ -133,7 +134,7 @@ class BlockShader {
 
     const float F0 = std::pow((m_.ior - 1.0f) / (m_.ior + 1.0f), 2.0f);
     for (int i = 0; i < np; ++i) {
-      const float c = std::clamp(-dot(d_[i], nf_[i]), 0.0f, 1.0f);
+      const float c = std::clamp(-glm::dot(d_[i], nf_[i]), 0.0f, 1.0f);
       const float F = F0 + (1.0f - F0) * std::pow(1.0f - c, 5.0f);
       const float kr = m_.reflectivity + m_.transparency * F;
       const float kt = m_.transparency * (1.0f - F);
@@ -145,7 +146,7 @@ class BlockShader {
   }
 
  private:
-  Vec3 environment(Vec3 dir) const { return environmentColor(*job_.env, normalize(dir)); }
+  Vec3 environment(Vec3 dir) const { return environmentColor(*job_.env, safeNormalize(dir)); }
 
   // Model colour s[1..3] (clamped) or the material colour at each point.
   void baseColors(const std::vector<Vec3>& q, std::vector<Vec3>& out) {
@@ -165,7 +166,7 @@ class BlockShader {
     std::vector<Vec3> q;
     std::vector<int> which;
     for (int r = 0; r < rs.size(); ++r)
-      if (rs.hit[r]) q.push_back(addv(rs.o[r], scale(rs.d[r], rs.t[r]))), which.push_back(r);
+      if (rs.hit[r]) q.push_back(rs.o[r] + rs.d[r] * rs.t[r]), which.push_back(r);
     std::vector<Vec3> base;
     baseColors(q, base);
     out.assign(rs.o.size(), Vec3{0, 0, 0});
@@ -305,16 +306,16 @@ class BlockShader {
     for (int r = 0; r < rays_.size(); ++r) {
       const int i = rays_.owner[r];
       if (!rays_.hit[r]) {
-        c.acc[i] = addv(c.acc[i], scale(environment(rays_.d[r]), c.weight[i]));
+        c.acc[i] += environment(rays_.d[r]) * c.weight[i];
       } else if (!more) {
-        c.acc[i] = addv(c.acc[i], scale(local[r], c.weight[i]));
+        c.acc[i] += local[r] * c.weight[i];
       } else {
-        c.acc[i] = addv(c.acc[i], scale(local[r], c.weight[i] * (1.0f - rho)));
+        c.acc[i] += local[r] * (c.weight[i] * (1.0f - rho));
         c.weight[i] *= rho;
         const Vec3 nq = rays_.n[r];
-        c.from[i] = addv(rays_.o[r], scale(rays_.d[r], rays_.t[r]));
+        c.from[i] = rays_.o[r] + rays_.d[r] * rays_.t[r];
         c.fromD[i] = rays_.d[r];
-        c.fromNf[i] = dot(nq, rays_.d[r]) < 0 ? nq : scale(nq, -1.0f);
+        c.fromNf[i] = glm::dot(nq, rays_.d[r]) < 0 ? nq : -nq;
         next.push_back(i);
       }
     }
@@ -326,8 +327,8 @@ class BlockShader {
     for (int level = 1; !c.active.empty(); ++level) {
       rays_.clear();
       for (int i : c.active) {
-        const Vec3 r = normalize(reflectDir(c.fromD[i], c.fromNf[i]));
-        rays_.add(addv(c.from[i], scale(c.fromNf[i], eps_)), r, 0.0f, INFINITY, i);
+        const Vec3 r = safeNormalize(reflectDir(c.fromD[i], c.fromNf[i]));
+        rays_.add(c.from[i] + c.fromNf[i] * eps_, r, 0.0f, INFINITY, i);
       }
       chainLevel(c, m_.reflectivity, level < s_.reflectionDepth && m_.reflectivity > 0.0f);
     }
@@ -396,20 +397,18 @@ class BlockShader {
   void passThrough(Chain& c) {
     rays_.clear();
     const std::vector<Vec3>&from = c.from, &fromD = c.fromD, &fromNf = c.fromNf;
-    auto end = [&](int i, Vec3 dir) {
-      c.acc[i] = addv(c.acc[i], scale(environment(dir), c.weight[i]));
-    };
+    auto end = [&](int i, Vec3 dir) { c.acc[i] += environment(dir) * c.weight[i]; };
     // the entering rays, clipped to the box
     std::vector<int> who;
     std::vector<Vec3> inO, inD;
     std::vector<float> inA, inB;
     for (int i : c.active) {
       const Vec3 t1 = refractDir(fromD[i], fromNf[i], 1.0f / m_.ior);
-      if (dot(t1, t1) == 0.0f) {  // only when ior < 1
+      if (glm::dot(t1, t1) == 0.0f) {  // only when ior < 1
         end(i, reflectDir(fromD[i], fromNf[i]));
         continue;
       }
-      const Vec3 o = sub(from[i], scale(fromNf[i], eps_));
+      const Vec3 o = from[i] - fromNf[i] * eps_;
       float ta, tb;
       if (!clipToBox(o, t1, s_.boxMin, s_.boxMax, ta, tb)) {
         end(i, t1);
@@ -440,7 +439,7 @@ class BlockShader {
       if (ne > 0)
         w_.search->refineMany(ne, exitO.data(), exitD.data(), ea.data(), efa.data(), eb.data(),
                               efb.data(), true, te.data());
-      for (int e = 0; e < ne; ++e) exitO[e] = addv(exitO[e], scale(exitD[e], te[e]));
+      for (int e = 0; e < ne; ++e) exitO[e] += exitD[e] * te[e];
     } else {
       const int nw = static_cast<int>(who.size());
       std::vector<float> ox(nw), oy(nw), oz(nw), dx(nw), dy(nw), dz(nw), te(nw);
@@ -458,7 +457,7 @@ class BlockShader {
           continue;
         }
         exitOwner.push_back(who[r]);
-        exitO.push_back(addv(inO[r], scale(inD[r], te[r]))), exitD.push_back(inD[r]);
+        exitO.push_back(inO[r] + inD[r] * te[r]), exitD.push_back(inD[r]);
       }
     }
     // the exit normals, and the rays that leave
@@ -474,13 +473,13 @@ class BlockShader {
     for (int e = 0; e < ne; ++e) {
       const int i = exitOwner[e];
       const Vec3 n2{nx[e], ny[e], nz[e]};
-      const Vec3 inward = scale(n2, -1.0f);
+      const Vec3 inward = -n2;
       const Vec3 t2 = refractDir(exitD[e], inward, m_.ior);
-      if (dot(t2, t2) == 0.0f) {  // total internal reflection
+      if (glm::dot(t2, t2) == 0.0f) {  // total internal reflection
         end(i, reflectDir(exitD[e], inward));
         continue;
       }
-      rays_.add(addv(exitO[e], scale(n2, eps_)), normalize(t2), 0.0f, INFINITY, i);
+      rays_.add(exitO[e] + n2 * eps_, safeNormalize(t2), 0.0f, INFINITY, i);
     }
   }
 

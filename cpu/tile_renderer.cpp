@@ -1,4 +1,7 @@
-// Tile rendering and the worker threads (see tile_renderer.h).
+// Tile rendering and the worker threads (see tile_renderer.h). A tile goes through four
+// phases: its 4x4 packets of primary rays are made, traced (after the sign-grid proxy's
+// prefilter) and sorted into misses and hits; then the hits are refined together and
+// written, and last shaded.
 #include "cpu/tile_renderer.h"
 
 #include <pmmintrin.h>
@@ -20,6 +23,35 @@ namespace frep::cpu {
 namespace {
 constexpr int kTilePixels = kTileSize * kTileSize;
 
+// The pixels [x0, x1) x [y0, y1) of one tile (clipped to the image).
+struct TileRect {
+  int x0, y0, x1, y1;
+};
+
+// What the Embree callbacks fill while a tile is traced, by ray id (the pixel's place in the
+// tile): sign-search steps, the deferred brackets and the proxy's spans.
+struct TileTrace {
+  TileTrace(SurfaceKernel& kernel, bool withSpans) : defer(kernel.canDefer()) {
+    initTraceContext(tc, kernel, steps, kTilePixels);
+    // The tile's primary hits are refined together after tracing (one evaluator call per
+    // Newton iteration for up to 256 rays instead of 16) when the kernel can defer.
+    if (defer) tc.pending = pending;
+    // With a sign-grid proxy: each packet's spans first; lanes without any cannot hit and
+    // are not traced against the model at all.
+    if (withSpans) tc.spans = spans, tc.nSpans = nSpans;
+  }
+  TileTrace(const TileTrace&) = delete;  // tc points into the arrays
+  TileTrace& operator=(const TileTrace&) = delete;
+
+  const bool defer;
+  int steps[kTilePixels] = {};
+  PendingEntry pending[kTilePixels];
+  float spans[kTilePixels][2 * kMaxSpans];
+  int nSpans[kTilePixels];
+  TraceContext tc;
+};
+
+// The tile's hits in structure-of-arrays form, from tracing to shading.
 struct TileHits {
   int n = 0;
   int pixel[kTilePixels];
@@ -30,92 +62,84 @@ struct TileHits {
   float x[kTilePixels], y[kTilePixels], z[kTilePixels];
   float r[kTilePixels], g[kTilePixels], bl[kTilePixels];
 };
-}  // namespace
 
-void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
+// The primary rays of the packet whose top-left pixel is (bx, by); lanes outside the tile
+// are invalid (valid[j] == 0) and point along +z.
+void primaryPacket(const FrameJob& job, const TileRect& tile, int bx, int by, RTCRayHit16& rh,
+                   int valid[16]) {
+  const Scene& s = *job.scene;
+  int pxs[16], pys[16];
+  for (int j = 0; j < 16; ++j) pxs[j] = bx + j % kPacketSide, pys[j] = by + j / kPacketSide;
+  primaryDirections(job.camera, pxs, pys, 16, s.width, s.height, rh.ray.dir_x, rh.ray.dir_y,
+                    rh.ray.dir_z);
+  for (int j = 0; j < 16; ++j) {
+    const int px = pxs[j], py = pys[j];
+    valid[j] = (px < tile.x1 && py < tile.y1) ? -1 : 0;
+    if (!valid[j]) rh.ray.dir_x[j] = 0, rh.ray.dir_y[j] = 0, rh.ray.dir_z[j] = 1;
+    rh.ray.org_x[j] = job.camera.eye[0];
+    rh.ray.org_y[j] = job.camera.eye[1];
+    rh.ray.org_z[j] = job.camera.eye[2];
+    rh.ray.tnear[j] = 0.0f;
+    rh.ray.tfar[j] = INFINITY;
+    rh.ray.time[j] = 0.0f;
+    rh.ray.mask[j] = 0xFFFFFFFFu;
+    rh.ray.id[j] = static_cast<unsigned>((py - tile.y0) * kTileSize + (px - tile.x0));
+    rh.ray.flags[j] = 0;
+    rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
+// Traces the packet's valid lanes, those the proxy leaves (all of them without a proxy).
+void tracePacket(const FrameJob& job, TileTrace& trace, RTCRayHit16& rh, const int valid[16]) {
+  const Scene& s = *job.scene;
+  alignas(64) int traced[16];
+  std::copy(valid, valid + 16, traced);
+  const bool any = !job.proxy ||
+                   job.proxy->prefilter(traced, rh.ray, s.boxMin, s.boxMax, s.method.step,
+                                        std::max(s.method.maxSteps, 1), SkipProxy::Packet::Coherent,
+                                        trace.spans, trace.nSpans, kTilePixels, trace.steps);
+  if (any) rtcIntersect16(traced, job.rtcScene, &trace.tc.context, &rh);
+}
+
+// The packet's results: a miss is written (background colour) now, a hit is queued in hits.
+void collectPacket(const FrameJob& job, int bx, int by, const RTCRayHit16& rh, const int valid[16],
+                   const TileTrace& trace, TileHits& hits) {
   const Scene& s = *job.scene;
   Frame& fr = *job.frame;
-  const int w = s.width, h = s.height;
-  const int x0 = tx * kTileSize, y0 = ty * kTileSize;
-  const int x1 = std::min(x0 + kTileSize, w), y1 = std::min(y0 + kTileSize, h);
-  int steps[kTilePixels] = {};
-  // The tile's primary hits are refined together after tracing (one evaluator call per
-  // Newton iteration for up to 256 rays instead of 16) when the kernel can defer.
-  PendingEntry pending[kTilePixels];
-  const bool defer = kernel.canDefer();
-  TraceContext tc;
-  initTraceContext(tc, kernel, steps, kTilePixels);
-  if (defer) tc.pending = pending;
-  // With a sign-grid proxy: each packet's spans first; lanes without any cannot hit and
-  // are not traced against the model at all.
-  float spans[kTilePixels][2 * kMaxSpans];
-  int nSpans[kTilePixels];
-  if (job.proxy) tc.spans = spans, tc.nSpans = nSpans;
-  TileHits hits;
-
-  for (int by = y0; by < y1; by += kPacketSide) {
-    for (int bx = x0; bx < x1; bx += kPacketSide) {
-      RTCRayHit16 rh;
-      alignas(64) int valid[16];
-      int pxs[16], pys[16];
-      for (int j = 0; j < 16; ++j) pxs[j] = bx + j % kPacketSide, pys[j] = by + j / kPacketSide;
-      primaryDirections(job.camera, pxs, pys, 16, w, h, rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
-      for (int j = 0; j < 16; ++j) {
-        const int px = pxs[j], py = pys[j];
-        valid[j] = (px < x1 && py < y1) ? -1 : 0;
-        if (!valid[j]) rh.ray.dir_x[j] = 0, rh.ray.dir_y[j] = 0, rh.ray.dir_z[j] = 1;
-        rh.ray.org_x[j] = job.camera.eye[0];
-        rh.ray.org_y[j] = job.camera.eye[1];
-        rh.ray.org_z[j] = job.camera.eye[2];
-        rh.ray.tnear[j] = 0.0f;
-        rh.ray.tfar[j] = INFINITY;
-        rh.ray.time[j] = 0.0f;
-        rh.ray.mask[j] = 0xFFFFFFFFu;
-        rh.ray.id[j] = static_cast<unsigned>((py - y0) * kTileSize + (px - x0));
-        rh.ray.flags[j] = 0;
-        rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
-      }
-      alignas(64) int traced[16];
-      std::copy(valid, valid + 16, traced);
-      const bool any = !job.proxy ||
-                       job.proxy->prefilter(traced, rh.ray, s.boxMin, s.boxMax, s.method.step,
-                                            std::max(s.method.maxSteps, 1),
-                                            SkipProxy::Packet::Coherent, spans,
-                                            nSpans, kTilePixels, steps);
-      if (any) rtcIntersect16(traced, job.rtcScene, &tc.context, &rh);
-      for (int j = 0; j < 16; ++j) {
-        if (!valid[j]) continue;
-        const int px = bx + j % kPacketSide, py = by + j / kPacketSide;
-        const size_t pix = static_cast<size_t>(py) * w + px;
-        fr.steps[pix] = static_cast<float>(steps[rh.ray.id[j]]);
-        Vec3 d{rh.ray.dir_x[j], rh.ray.dir_y[j], rh.ray.dir_z[j]};
-        if (rh.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) {
-          Vec3 bg = backgroundColor(s, d);
-          fr.depth[pix] = INFINITY;
-          fr.hit[pix] = 0.0f;
-          for (int k = 0; k < 3; ++k) fr.normal[3 * pix + k] = 0.0f, fr.color[4 * pix + k] = bg[k];
-          fr.color[4 * pix + 3] = 1.0f;
-          continue;
-        }
-        const int q = hits.n++;
-        hits.pixel[q] = static_cast<int>(pix);
-        hits.ox[q] = rh.ray.org_x[j], hits.oy[q] = rh.ray.org_y[j], hits.oz[q] = rh.ray.org_z[j];
-        hits.dx[q] = d[0], hits.dy[q] = d[1], hits.dz[q] = d[2];
-        hits.t[q] = rh.ray.tfar[j];
-        hits.nx[q] = rh.hit.Ng_x[j], hits.ny[q] = rh.hit.Ng_y[j], hits.nz[q] = rh.hit.Ng_z[j];
-        if (defer) {
-          const PendingEntry& pe = pending[rh.ray.id[j]];
-          hits.a[q] = pe.a, hits.fa[q] = pe.fa, hits.b[q] = hits.t[q], hits.fb[q] = pe.fb;
-        }
-      }
+  for (int j = 0; j < 16; ++j) {
+    if (!valid[j]) continue;
+    const int px = bx + j % kPacketSide, py = by + j / kPacketSide;
+    const size_t pix = static_cast<size_t>(py) * s.width + px;
+    fr.steps[pix] = static_cast<float>(trace.steps[rh.ray.id[j]]);
+    Vec3 d{rh.ray.dir_x[j], rh.ray.dir_y[j], rh.ray.dir_z[j]};
+    if (rh.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) {
+      Vec3 bg = backgroundColor(s, d);
+      fr.depth[pix] = INFINITY;
+      fr.hit[pix] = 0.0f;
+      for (int k = 0; k < 3; ++k) fr.normal[3 * pix + k] = 0.0f, fr.color[4 * pix + k] = bg[k];
+      fr.color[4 * pix + 3] = 1.0f;
+      continue;
+    }
+    const int q = hits.n++;
+    hits.pixel[q] = static_cast<int>(pix);
+    hits.ox[q] = rh.ray.org_x[j], hits.oy[q] = rh.ray.org_y[j], hits.oz[q] = rh.ray.org_z[j];
+    hits.dx[q] = d[0], hits.dy[q] = d[1], hits.dz[q] = d[2];
+    hits.t[q] = rh.ray.tfar[j];
+    hits.nx[q] = rh.hit.Ng_x[j], hits.ny[q] = rh.hit.Ng_y[j], hits.nz[q] = rh.hit.Ng_z[j];
+    if (trace.defer) {
+      const PendingEntry& pe = trace.pending[rh.ray.id[j]];
+      hits.a[q] = pe.a, hits.fa[q] = pe.fa, hits.b[q] = hits.t[q], hits.fb[q] = pe.fb;
     }
   }
+}
 
-  if (hits.n == 0) return;
+// Refines the deferred hits (all at once), writes depth, hit flag and normal, and computes
+// the hit points.
+void finishHits(SurfaceKernel& kernel, bool defer, Frame& fr, TileHits& hits) {
   if (defer) {
-    EntrySet e{hits.n, hits.ox, hits.oy, hits.oz, hits.dx, hits.dy, hits.dz, hits.a, hits.fa,
-               hits.b,  hits.fb, hits.t,  hits.nx, hits.ny, hits.nz};
+    EntrySet e{hits.n,  hits.ox, hits.oy, hits.oz, hits.dx, hits.dy, hits.dz, hits.a,
+               hits.fa, hits.b,  hits.fb, hits.t,  hits.nx, hits.ny, hits.nz};
     kernel.refineEntries(e);
   }
   for (int q = 0; q < hits.n; ++q) {
@@ -129,10 +153,12 @@ void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
     hits.y[q] = hits.oy[q] + t * hits.dy[q];
     hits.z[q] = hits.oz[q] + t * hits.dz[q];
   }
-  if (!job.shadeHits) {
-    for (int q = 0; q < hits.n; ++q) fr.color[4 * static_cast<size_t>(hits.pixel[q]) + 3] = 1.0f;
-    return;
-  }
+}
+
+// The hits' local colour (Blinn-Phong; the model's colour batched through the kernel).
+void shadeHits(SurfaceKernel& kernel, const FrameJob& job, TileHits& hits) {
+  const Scene& s = *job.scene;
+  Frame& fr = *job.frame;
   if (job.modelColor) kernel.colors(hits.x, hits.y, hits.z, hits.r, hits.g, hits.bl, hits.n);
   for (int q = 0; q < hits.n; ++q) {
     Vec3 base = s.material.color;
@@ -145,6 +171,34 @@ void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
     const size_t pix = static_cast<size_t>(hits.pixel[q]);
     for (int k = 0; k < 3; ++k) fr.color[4 * pix + k] = c[k];
     fr.color[4 * pix + 3] = 1.0f;
+  }
+}
+
+}  // namespace
+
+void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
+  const Scene& s = *job.scene;
+  const int x0 = tx * kTileSize, y0 = ty * kTileSize;
+  const TileRect tile{x0, y0, std::min(x0 + kTileSize, s.width),
+                      std::min(y0 + kTileSize, s.height)};
+  TileTrace trace(kernel, job.proxy != nullptr);
+  TileHits hits;
+  for (int by = tile.y0; by < tile.y1; by += kPacketSide) {
+    for (int bx = tile.x0; bx < tile.x1; bx += kPacketSide) {
+      RTCRayHit16 rh;
+      alignas(64) int valid[16];
+      primaryPacket(job, tile, bx, by, rh, valid);
+      tracePacket(job, trace, rh, valid);
+      collectPacket(job, bx, by, rh, valid, trace, hits);
+    }
+  }
+  if (hits.n == 0) return;
+  finishHits(kernel, trace.defer, *job.frame, hits);
+  if (job.shadeHits) {
+    shadeHits(kernel, job, hits);
+  } else {  // the secondary pass colours them; alpha here
+    for (int q = 0; q < hits.n; ++q)
+      job.frame->color[4 * static_cast<size_t>(hits.pixel[q]) + 3] = 1.0f;
   }
 }
 

@@ -83,4 +83,4 @@ add_library(frep_gpu
   passes/environment_texture.cpp
   gpu_methods.cpp
   gpu_renderer.cpp)
-target_link_libraries(frep_gpu PUBLIC frep_gpu_context hfc_glsl hfc_methods frep_image)
+target_link_libraries(frep_gpu PUBLIC frep_gpu_context hfc_glsl hfc_methods frep_scene frep_image)

@@ -6,20 +6,12 @@
 #include <cmath>
 
 #include "frep/scene/scene.h"
+#include "frep/scene/vec.h"
 
 namespace frep {
 
-inline Vec3 sub(Vec3 a, Vec3 b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Vec3 addv(Vec3 a, Vec3 b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline Vec3 scale(Vec3 a, float s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-inline float dot(Vec3 a, Vec3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline Vec3 cross(Vec3 a, Vec3 b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline Vec3 normalize(Vec3 a) {
-  float l = std::sqrt(dot(a, a));
-  return l > 0 ? scale(a, 1.0f / l) : a;
-}
+// Half the vertical field of view in radians.
+inline float halfFovRadians(float fovDeg) { return 0.5f * fovDeg * 3.14159265f / 180.0f; }
 
 // The camera basis: forward, right, up (unit), and tan(fov/2).
 struct CameraFrame {
@@ -32,19 +24,19 @@ struct CameraFrame {
 inline CameraFrame cameraFrame(const Scene& s) {
   Camera c = s.camera;
   if (c.autoFrame) {
-    Vec3 centre = scale(addv(s.boxMin, s.boxMax), 0.5f);
-    float radius = 0.5f * std::sqrt(dot(sub(s.boxMax, s.boxMin), sub(s.boxMax, s.boxMin)));
-    float dist = radius / std::sin(0.5f * c.fovDeg * 3.14159265f / 180.0f) * 1.02f;
+    Vec3 centre = (s.boxMin + s.boxMax) * 0.5f;
+    float radius = 0.5f * glm::length(s.boxMax - s.boxMin);
+    float dist = radius / std::sin(halfFovRadians(c.fovDeg)) * 1.02f;
     c.target = centre;
-    c.eye = addv(centre, scale(normalize(Vec3{0.55f, 0.45f, 1.0f}), dist));
+    c.eye = centre + safeNormalize(Vec3{0.55f, 0.45f, 1.0f}) * dist;
     c.up = {0, 1, 0};
   }
   CameraFrame f;
   f.eye = c.eye;
-  f.forward = normalize(sub(c.target, c.eye));
-  f.right = normalize(cross(f.forward, c.up));
-  f.up = cross(f.right, f.forward);
-  f.tanHalfFov = std::tan(0.5f * c.fovDeg * 3.14159265f / 180.0f);
+  f.forward = safeNormalize(c.target - c.eye);
+  f.right = safeNormalize(glm::cross(f.forward, c.up));
+  f.up = glm::cross(f.right, f.forward);
+  f.tanHalfFov = std::tan(halfFovRadians(c.fovDeg));
   f.aspect = static_cast<float>(s.width) / static_cast<float>(s.height);
   return f;
 }
@@ -53,7 +45,7 @@ inline CameraFrame cameraFrame(const Scene& s) {
 inline Vec3 primaryDirection(const CameraFrame& f, int px, int py, int width, int height) {
   float u = (2.0f * (px + 0.5f) / width - 1.0f) * f.tanHalfFov * f.aspect;
   float v = (1.0f - 2.0f * (py + 0.5f) / height) * f.tanHalfFov;
-  return normalize(addv(f.forward, addv(scale(f.right, u), scale(f.up, v))));
+  return safeNormalize(f.forward + (f.right * u + f.up * v));
 }
 
 // primaryDirection for n pixels at once (structure of arrays): the same arithmetic lane by

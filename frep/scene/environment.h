@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "frep/scene/camera.h"
+#include "frep/scene/constants.h"
+#include "frep/scene/vec.h"
 
 namespace frep {
 
@@ -66,17 +67,16 @@ inline Vec3 sampleFace(const EnvironmentMap& env, int face, float u, float v) {
 
 // The procedural default: a sky gradient above the horizon and a checkered ground below.
 inline Vec3 proceduralEnvironment(Vec3 d) {
-  if (d[1] < -0.02f) {
-    float s = -1.0f / d[1];
-    float gx = d[0] * s * 0.5f, gz = d[2] * s * 0.5f;
+  if (d.y < kEnvHorizon) {
+    float s = -1.0f / d.y;
+    float gx = d.x * s * kEnvCheckerScale, gz = d.z * s * kEnvCheckerScale;
     int check = (static_cast<int>(std::floor(gx)) + static_cast<int>(std::floor(gz))) & 1;
-    float fade = std::clamp(-d[1] * 4.0f, 0.0f, 1.0f);
-    Vec3 tile = check ? Vec3{0.85f, 0.85f, 0.8f} : Vec3{0.2f, 0.25f, 0.3f};
-    Vec3 haze{0.6f, 0.65f, 0.7f};
-    return addv(scale(tile, fade), scale(haze, 1.0f - fade));
+    float fade = std::clamp(-d.y * kEnvGroundFade, 0.0f, 1.0f);
+    Vec3 tile = check ? kEnvTileLight : kEnvTileDark;
+    return tile * fade + kEnvHaze * (1.0f - fade);
   }
-  float t = std::clamp(d[1], 0.0f, 1.0f);
-  return addv(scale(Vec3{0.7f, 0.75f, 0.8f}, 1.0f - t), scale(Vec3{0.25f, 0.45f, 0.85f}, t));
+  float t = std::clamp(d.y, 0.0f, 1.0f);
+  return kEnvSkyLow * (1.0f - t) + kEnvSkyHigh * t;
 }
 
 inline Vec3 environmentColor(const EnvironmentMap& env, Vec3 d) {

@@ -3,15 +3,13 @@
 // small text file next to the model (scene_file.h).
 #pragma once
 
-#include <array>
 #include <string>
 #include <vector>
 
+#include "frep/scene/vec.h"
 #include "hfc/methods/ray_method.h"
 
 namespace frep {
-
-using Vec3 = std::array<float, 3>;
 
 // The ray-surface method: hfc's type, passed unchanged to both backends.
 using Method = hfc::RayMethod;

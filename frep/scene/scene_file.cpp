@@ -208,10 +208,10 @@ void checkScene(const Scene& s) {
   for (int k = 0; k < 3; ++k)
     if (!(s.boxMin[k] < s.boxMax[k])) throw Bad("box.min must be below box.max on every axis");
   if (!s.camera.autoFrame) {
-    Vec3 f = sub(s.camera.target, s.camera.eye);
-    if (dot(f, f) == 0) throw Bad("camera.eye and camera.target coincide");
-    Vec3 c = cross(normalize(f), normalize(s.camera.up));
-    if (dot(c, c) < 1e-8f) throw Bad("camera.up is parallel to the view direction");
+    Vec3 f = s.camera.target - s.camera.eye;
+    if (glm::dot(f, f) == 0) throw Bad("camera.eye and camera.target coincide");
+    Vec3 c = glm::cross(safeNormalize(f), safeNormalize(s.camera.up));
+    if (glm::dot(c, c) < 1e-8f) throw Bad("camera.up is parallel to the view direction");
   }
 }
 

@@ -16,9 +16,7 @@ int modelSDim(const hfc::GlslModel& model) {
 
 void setRootMethod(PassSpec& spec, Method method) {
   switch (method) {
-    case Method::Approx:
-      spec.aliases["root_method.glsl"] = "root_approx.glsl";
-      return;
+    case Method::Approx: spec.aliases["root_method.glsl"] = "root_approx.glsl"; return;
     case Method::Interval:
       spec.defines += "#define HF_METHOD_INTERVAL 1\n";
       spec.aliases["root_method.glsl"] = "root_interval.glsl";
@@ -27,8 +25,7 @@ void setRootMethod(PassSpec& spec, Method method) {
       spec.defines += "#define HF_METHOD_ANALYTIC 1\n";
       spec.aliases["root_method.glsl"] = "root_analytic.glsl";
       return;
-    case Method::Auto:
-      break;
+    case Method::Auto: break;
   }
   assert(false && "resolve Auto (gpu::chooseMethod) before building a chain");
 }

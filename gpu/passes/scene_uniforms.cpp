@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "frep/scene/camera.h"
+#include "frep/scene/constants.h"
 
 namespace frep::gpu {
 
@@ -12,14 +13,14 @@ void setSceneUniforms(const ShaderProgram& p, const Scene& s) {
   CameraFrame f = cameraFrame(s);
   GLint size = p.location("u_size");
   if (size >= 0) glProgramUniform2i(p.id(), size, s.width, s.height);
-  p.set("u_eye", f.eye.data());
-  p.set("u_forward", f.forward.data());
-  p.set("u_right", f.right.data());
-  p.set("u_up", f.up.data());
+  p.set("u_eye", f.eye);
+  p.set("u_forward", f.forward);
+  p.set("u_right", f.right);
+  p.set("u_up", f.up);
   p.set("u_tanHalfFov", f.tanHalfFov);
   p.set("u_aspect", f.aspect);
-  p.set("u_boxMin", s.boxMin.data());
-  p.set("u_boxMax", s.boxMax.data());
+  p.set("u_boxMin", s.boxMin);
+  p.set("u_boxMax", s.boxMax);
 
   p.set("u_step", s.method.step);
   p.set("u_tol", s.method.tolerance);
@@ -28,22 +29,22 @@ void setSceneUniforms(const ShaderProgram& p, const Scene& s) {
   p.set("u_normalMode", s.method.normals == NormalMode::CentralDifference ? 1 : 0);
 
   const Material& m = s.material;
-  p.set("u_matColor", m.color.data());
+  p.set("u_matColor", m.color);
   p.set("u_ambient", m.ambient);
   p.set("u_diffuse", m.diffuse);
   p.set("u_specular", m.specular);
   p.set("u_shininess", m.shininess);
   int nl = std::min<int>(static_cast<int>(s.lights.size()), kMaxLights);
-  std::vector<float> pos, col;
+  std::vector<Vec3> pos, col;
   for (int i = 0; i < nl; ++i) {
-    pos.insert(pos.end(), s.lights[i].position.begin(), s.lights[i].position.end());
-    col.insert(col.end(), s.lights[i].color.begin(), s.lights[i].color.end());
+    pos.push_back(s.lights[i].position);
+    col.push_back(s.lights[i].color);
   }
   p.set("u_lightCount", nl);
   p.setArray3("u_lightPos", pos.data(), nl);
   p.setArray3("u_lightColor", col.data(), nl);
-  p.set("u_background", s.background.data());
-  p.set("u_backgroundTop", s.backgroundTop.data());
+  p.set("u_background", s.background);
+  p.set("u_backgroundTop", s.backgroundTop);
 
   GLint a = p.location("hf_a");
   if (a < 0) a = p.location("hf_a[0]");

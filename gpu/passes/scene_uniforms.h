@@ -8,8 +8,6 @@
 
 namespace frep::gpu {
 
-constexpr int kMaxLights = 8;  // HF_MAX_LIGHTS in shading.glsl
-
 void setSceneUniforms(const ShaderProgram& p, const Scene& scene);
 
 }  // namespace frep::gpu

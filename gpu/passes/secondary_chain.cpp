@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "frep/scene/constants.h"
+
 namespace frep::gpu {
 
 namespace {
@@ -44,7 +46,7 @@ PassChain secondaryChain(const hfc::GlslModel& model, Method method, const Secon
 }
 
 void setSecondaryUniforms(PassChain& chain, const Scene& s, int envUnit, int envSize) {
-  const float eps = std::max(10.0f * s.method.tolerance, 1e-3f);
+  const float eps = secondaryRayOffset(s.method.tolerance);
   for (size_t i = 0; i < chain.size(); ++i) {
     const ShaderProgram& p = chain.pass(i).program();
     p.set("u_eps", eps);

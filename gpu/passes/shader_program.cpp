@@ -58,7 +58,7 @@ std::string shaderFailureMessage(const std::string& pass, const hfc::GlslModel& 
 
 ShaderProgram::ShaderProgram(const std::string& pass, const hfc::GlslModel& model,
                              const std::string& defines, const IncludeAliases& aliases) {
-  std::string preamble = "#version 450 core\n" + defines;
+  std::string preamble = "#version 450 core\n" + constantsPrelude() + defines;
   if (!preamble.empty() && preamble.back() != '\n') preamble += '\n';
   int firstLine = countLines(preamble) + 1;
   std::string code = model.code;
@@ -102,17 +102,17 @@ void ShaderProgram::set(const char* name, float v) const {
   GLint l = location(name);
   if (l >= 0) glProgramUniform1f(id_, l, v);
 }
-void ShaderProgram::set(const char* name, const float* v3) const {
+void ShaderProgram::set(const char* name, const Vec3& v) const {
   GLint l = location(name);
-  if (l >= 0) glProgramUniform3fv(id_, l, 1, v3);
+  if (l >= 0) glProgramUniform3fv(id_, l, 1, glm::value_ptr(v));
 }
 void ShaderProgram::setArray1(const char* name, const float* v, int count) const {
   GLint l = location(name);
   if (l >= 0 && count > 0) glProgramUniform1fv(id_, l, count, v);
 }
-void ShaderProgram::setArray3(const char* name, const float* v, int count) const {
+void ShaderProgram::setArray3(const char* name, const Vec3* v, int count) const {
   GLint l = location(name);
-  if (l >= 0 && count > 0) glProgramUniform3fv(id_, l, count, v);
+  if (l >= 0 && count > 0) glProgramUniform3fv(id_, l, count, glm::value_ptr(*v));
 }
 
 }  // namespace frep::gpu

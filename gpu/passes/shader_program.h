@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "frep/scene/vec.h"
 #include "gpu/gl.h"
 #include "gpu/shader_sources.h"
 #include "hfc/glsl/glsl_emitter.h"
@@ -25,9 +26,9 @@ class ShaderProgram {
   // Setters that ignore uniforms the compiler removed (location -1).
   void set(const char* name, int v) const;
   void set(const char* name, float v) const;
-  void set(const char* name, const float* v3) const;  // vec3
+  void set(const char* name, const Vec3& v) const;
   void setArray1(const char* name, const float* v, int count) const;
-  void setArray3(const char* name, const float* v, int count) const;
+  void setArray3(const char* name, const Vec3* v, int count) const;
 
  private:
   GLuint id_ = 0;

@@ -13,7 +13,7 @@ ivec2 pixelCoord() {
   return ivec2(g.x, u_size.y - 1 - g.y);
 }
 
-// frep::normalize: unchanged when the length is zero.
+// frep::safeNormalize: unchanged when the length is zero.
 vec3 safeNormalize(vec3 a) {
   float l = sqrt(dot(a, a));
   return l > 0.0 ? a * (1.0 / l) : a;

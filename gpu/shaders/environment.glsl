@@ -2,6 +2,7 @@
 // line. u_envSize == 0: the procedural default (sky gradient over a checkered ground); else a
 // cube map, six faces +X -X +Y -Y +Z -Z as the layers of a 2D array texture (row 0 = the image's
 // top row), sampled with texelFetch and the same manual bilinear filter as frep::sampleFace.
+// HF_ENV_*: frep/scene/constants.h (the constants prelude, gpu/shader_sources.h).
 uniform int u_envSize;
 uniform sampler2DArray u_envTex;
 
@@ -50,17 +51,16 @@ vec3 sampleFace(int face, float u, float v) {
 
 // frep::proceduralEnvironment.
 vec3 proceduralEnvironment(vec3 d) {
-  if (d.y < -0.02) {
+  if (d.y < HF_ENV_HORIZON) {
     float s = -1.0 / d.y;
-    float gx = d.x * s * 0.5, gz = d.z * s * 0.5;
+    float gx = d.x * s * HF_ENV_CHECKER_SCALE, gz = d.z * s * HF_ENV_CHECKER_SCALE;
     int check = (int(floor(gx)) + int(floor(gz))) & 1;
-    float fade = clamp(-d.y * 4.0, 0.0, 1.0);
-    vec3 tile = check != 0 ? vec3(0.85, 0.85, 0.8) : vec3(0.2, 0.25, 0.3);
-    vec3 haze = vec3(0.6, 0.65, 0.7);
-    return tile * fade + haze * (1.0 - fade);
+    float fade = clamp(-d.y * HF_ENV_GROUND_FADE, 0.0, 1.0);
+    vec3 tile = check != 0 ? HF_ENV_TILE_LIGHT : HF_ENV_TILE_DARK;
+    return tile * fade + HF_ENV_HAZE * (1.0 - fade);
   }
   float t = clamp(d.y, 0.0, 1.0);
-  return vec3(0.7, 0.75, 0.8) * (1.0 - t) + vec3(0.25, 0.45, 0.85) * t;
+  return HF_ENV_SKY_LOW * (1.0 - t) + HF_ENV_SKY_HIGH * t;
 }
 
 vec3 environmentColor(vec3 d) {

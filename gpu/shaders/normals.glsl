@@ -1,11 +1,12 @@
 // Outward unit normal n = -normalize(grad f): the exact gradient form by default, central
-// differences (h = 1e-3 world units per axis, the paper's way) when u_normalMode == 1.
+// differences (h = HF_CENTRAL_H = frep::kCentralStep, 1e-3 world units per axis, the paper's
+// way) when u_normalMode == 1.
 uniform int u_normalMode;
 
 vec3 surfaceNormal(vec3 p) {
   vec3 g;
   if (u_normalMode == 1) {
-    const float h = 1e-3;
+    const float h = HF_CENTRAL_H;
     float v[6];
     for (int i = 0; i < 6; ++i) {  // one call site: +x, -x, +y, -y, +z, -z
       vec3 e = vec3(0.0);

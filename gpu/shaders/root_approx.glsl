@@ -11,15 +11,15 @@ float hfAlong(vec3 o, vec3 d, float t) { return hf_value(o + t * d); }
 // inside the solid). Newton's candidate and the regula falsi point do not depend on sgn.
 float refineRootDir(vec3 o, vec3 d, float a, float fa, float b, float fb, float sgn) {
   float ratio = (b - a) / u_tol;
-  int n = ratio > 1.0 ? clamp(int(ceil(log2(ratio))), 1, 50) : 1;
+  int n = ratio > 1.0 ? clamp(int(ceil(log2(ratio))), 1, HF_NEWTON_MAX_ITERATIONS) : 1;
   float t = a;  // Newton from the near end finds the first root of a multi-root bracket
   for (int i = 0; i < n; ++i) {
     vec4 g = hf_gradient(o + t * d);
     float gp = dot(g.xyz, d);
     float c = (gp != 0.0) ? t - g.w / gp : a;
-    // a Newton step below tol/16 has converged: take it and stop (the bracket test would
-    // otherwise reject it at an end point and bisect away from the root)
-    bool converged = gp != 0.0 && abs(g.w / gp) < u_tol * (1.0 / 16.0) && c >= a && c <= b;
+    // a Newton step below tol/16 (HF_NEWTON_CONVERGED) has converged: take it and stop (the
+    // bracket test would otherwise reject it at an end point and bisect away from the root)
+    bool converged = gp != 0.0 && abs(g.w / gp) < u_tol * HF_NEWTON_CONVERGED && c >= a && c <= b;
     if (!converged && (gp == 0.0 || !(c > a && c < b))) {
       float den = fb - fa;
       c = (den != 0.0) ? a - fa * (b - a) / den : 0.5 * (a + b);

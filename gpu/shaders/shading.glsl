@@ -1,5 +1,5 @@
-// Blinn-Phong and the background: frep/scene/shading.h line by line.
-#define HF_MAX_LIGHTS 8
+// Blinn-Phong and the background: frep/scene/shading.h line by line. HF_MAX_LIGHTS:
+// frep::kMaxLights (the constants prelude, gpu/shader_sources.h).
 uniform vec3 u_matColor;
 uniform float u_ambient, u_diffuse, u_specular, u_shininess;
 uniform int u_lightCount;

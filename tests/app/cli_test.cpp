@@ -273,7 +273,7 @@ void checkSphere(const fs::path& exr, int w) {
   double b = dot(cam.eye, d), cc = dot(cam.eye, cam.eye) - 25;
   double t = -b - std::sqrt(b * b - cc);
   EXPECT_NEAR(f.depth[c], t, 1e-3 * t);
-  Vec3 p = addv(cam.eye, scale(d, static_cast<float>(t)));
+  Vec3 p = cam.eye + d * static_cast<float>(t);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(f.normal[3 * c + k], p[k] / 5, 1e-2);
   EXPECT_EQ(f.hit[0], 0.0f);
   for (size_t i = 0; i < f.pixels(); ++i) {

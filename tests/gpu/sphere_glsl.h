@@ -36,7 +36,7 @@ inline hfc::GlslModel sphereGlsl(bool coloured = false) {
 inline bool sphereHit(const Scene& s, float r, float cy, int px, int py, float* t, Vec3* n, float* disc) {
   CameraFrame f = cameraFrame(s);
   Vec3 d = primaryDirection(f, px, py, s.width, s.height);
-  Vec3 o = sub(f.eye, Vec3{0, cy, 0});
+  Vec3 o = f.eye - Vec3{0, cy, 0};
   // In double: the eye is far from the sphere and b^2 - c cancels.
   double od = 0, oo = 0, dd = 0;
   for (int k = 0; k < 3; ++k) {
