@@ -36,6 +36,8 @@ void expectAgree(const std::string& name, Method method, const char* expectUsed)
   EXPECT_EQ(ci.methodUsed, expectUsed) << ci.methodReason;
   CompareThresholds t;
   CompareResult r = compareFrames(g, c, t);
+  // The size is chosen so that the share of depths allowed past their bound is pixels, not none.
+  EXPECT_GE((1 - t.depthFrac) * r.bothHit, 2.0) << r.bothHit << " pixels hit in both";
   std::printf("[%s/%s] GPU vs CPU 128x128:\n%s", name.c_str(), expectUsed, formatReport(r, t).c_str());
   EXPECT_TRUE(r.maskOk) << r.maskDiff << " mask disagreements, " << r.maskDiffSilhouette << " on silhouettes";
   EXPECT_TRUE(r.depthOk) << r.depthOver << " pixels over the depth bound (worst " << r.depth.value << ")";

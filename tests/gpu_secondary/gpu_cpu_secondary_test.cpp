@@ -55,6 +55,8 @@ TEST_P(GpuVsCpuSecondary, Agree) {
     t.maxColor = 0.1;
     t.colorFrac = 0.97;
     CompareResult r = compareFrames(g, c, t);
+    // The size is chosen so that the share of depths allowed past their bound is pixels, not none.
+    EXPECT_GE((1 - t.depthFrac) * r.bothHit, 2.0) << r.bothHit << " pixels hit in both";
     std::printf("[%s] GPU vs CPU with secondary rays 128x128, refraction depth %d:\n%s",
                 name.c_str(), depth, formatReport(r, t).c_str());
     EXPECT_TRUE(r.maskOk) << r.maskDiff << " mask disagreements";

@@ -64,6 +64,8 @@ TEST_P(GpuVsCpu, LayersAgree) {
   Frame cpu = renderCpu(m, false);
   CompareThresholds t;  // the defaults are frep validate's thresholds
   CompareResult r = compareFrames(gpu, cpu, t);
+  // The size is chosen so that the share of depths allowed past their bound is pixels, not none.
+  EXPECT_GE((1 - t.depthFrac) * r.bothHit, 2.0) << r.bothHit << " pixels hit in both";
   std::printf("[%s] GPU vs CPU 128x128:\n%s", GetParam(), formatReport(r, t).c_str());
   EXPECT_TRUE(r.maskOk) << "hit masks: " << r.maskDiff << " disagreements, "
                         << r.maskDiffSilhouette << " on silhouettes";
