@@ -1,6 +1,7 @@
 # frep: interactive ray shading of HyperFun (FRep) models.
-# Modules (one folder = one CMake target family): hfc (compiler, no GL/Embree), gpu (OpenGL
-# renderer), cpu (Embree renderer), frep (scene, images, the frep command), tests, bench.
+# Modules, one folder each, in layer order: hfc (the compiler; no GL, no Embree), render (the
+# scene and renderer interfaces), image (image files), gpu (OpenGL renderer), cpu (Embree
+# renderer), app (the frep command), then tests and bench.
 cmake_minimum_required(VERSION 3.25)
 project(frep VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -17,12 +18,9 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Werror=switch)
 
-# Includes are rooted at the repository (#include "hfc/ir/ir.h"), each target offering only
+# Includes are rooted at the repository (#include "hfc/ir/ir.h"), but each target offers only
 # its own headers (frep_headers), so a missing target_link_libraries is a build error.
 include(cmake/frep_headers.cmake)
-if(NOT FREP_STRICT_INCLUDES)
-  include_directories(${CMAKE_SOURCE_DIR})
-endif()
 
 # Where the shared reference material lives (tests skip when it is absent).
 set(FREP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "shared/ reference folder")
@@ -30,8 +28,7 @@ set(FREP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "shared/ referenc
 enable_testing()
 
 add_subdirectory(hfc)
-foreach(mod frep/scene frep/image gpu cpu frep/app tests bench)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/${mod}/CMakeLists.txt)
-    add_subdirectory(${mod})
-  endif()
+# In layer order: each folder uses only those before it.
+foreach(mod render image gpu cpu app tests bench)
+  add_subdirectory(${mod})
 endforeach()

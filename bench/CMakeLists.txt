@@ -1,7 +1,6 @@
-# Benchmarks (not tests): one sub-folder per area.
-file(GLOB bench_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(d ${bench_dirs})
-  if(IS_DIRECTORY ${d} AND EXISTS ${d}/CMakeLists.txt)
-    add_subdirectory(${d})
-  endif()
+# Benchmarks (not tests): one sub-folder per area; their own helpers are included as
+# "bench/<area>/x.h".
+frep_directory_headers(frep_bench bench)
+foreach(area eval methods render)
+  add_subdirectory(${area})
 endforeach()

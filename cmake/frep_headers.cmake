@@ -26,3 +26,16 @@ function(frep_headers target)
     target_include_directories(${target} PUBLIC ${stage})
   endif()
 endfunction()
+
+# frep_directory_headers(NAME PATH...): the same links for every target of the calling
+# folder and those below it (tests and benchmarks reach their own helpers this way; the
+# project's headers still come only through the targets they link).
+function(frep_directory_headers name)
+  set(stage ${PROJECT_BINARY_DIR}/include/${name})
+  foreach(path ${ARGN})
+    get_filename_component(parent ${stage}/${path} DIRECTORY)
+    file(MAKE_DIRECTORY ${parent})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${path} ${stage}/${path} SYMBOLIC)
+  endforeach()
+  include_directories(${stage})
+endfunction()

@@ -1,13 +1,5 @@
-# cpu: the Embree CPU renderer (frep_cpu). Needs the batch evaluator (fast mode) and the point
-# and gradient evaluators (reference mode) from hfc; until those targets exist the module is
-# skipped (configuration stays valid).
-if(NOT TARGET hfc_batch AND EXISTS ${PROJECT_SOURCE_DIR}/hfc/batch/CMakeLists.txt)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/hfc/batch ${PROJECT_BINARY_DIR}/hfc/batch)  # not in hfc/ (yet)
-endif()
-if(NOT TARGET hfc_batch OR NOT TARGET hfc_eval)
-  message(STATUS "cpu: hfc_batch or hfc_eval not there yet; frep_cpu not built")
-  return()
-endif()
+# cpu: the Embree CPU renderer (frep_cpu): the batch evaluator in Embree user-geometry
+# callbacks (fast mode), the point and gradient evaluators in double (reference mode).
 find_package(embree 3 REQUIRED)
 find_package(Threads REQUIRED)
 add_library(frep_cpu
@@ -28,8 +20,7 @@ add_library(frep_cpu
 # enable floating-point exceptions): a square root is then one instruction, and loops with
 # selects over rays (primary directions) vectorise. Neither changes a result.
 target_compile_options(frep_cpu PRIVATE -ffp-contract=off -fno-math-errno -fno-trapping-math)
-target_link_libraries(frep_cpu PUBLIC hfc_ir frep_scene
-  PRIVATE hfc_batch hfc_eval hfc_methods embree Threads::Threads)
-if(TARGET frep_image)  # loadEnvironmentMap (cube maps for secondary rays)
-  target_link_libraries(frep_cpu PRIVATE frep_image)
-endif()
+frep_headers(frep_cpu cpu)
+# frep_image: loadEnvironmentMap (cube maps for secondary rays)
+target_link_libraries(frep_cpu PUBLIC hfc_ir frep_render
+  PRIVATE hfc_batch hfc_eval hfc_methods frep_image embree Threads::Threads)

@@ -6,8 +6,8 @@
 #include <cfloat>
 #include <cmath>
 
-#include "frep/scene/camera.h"
-#include "frep/scene/constants.h"
+#include "render/camera.h"
+#include "render/constants.h"
 
 namespace frep::cpu {
 

@@ -22,8 +22,9 @@
 #include "cpu/skip_proxy.h"
 #include "cpu/tile_renderer.h"
 #include "cpu/user_geometry.h"
-#include "frep/scene/camera.h"
-#include "frep/scene/environment.h"
+#include "render/camera.h"
+#include "image/environment_loader.h"
+#include "render/environment.h"
 #include "hfc/methods/sign_grid.h"
 
 namespace frep::cpu {

@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "frep/scene/renderer.h"
+#include "render/renderer.h"
 #include "hfc/ir/ir.h"
 
 namespace frep::cpu {

@@ -1,7 +1,7 @@
 // Embree device creation and error translation (see embree_device.h).
 #include "cpu/embree_device.h"
 
-#include "frep/scene/renderer.h"
+#include "render/renderer.h"
 
 namespace frep::cpu {
 

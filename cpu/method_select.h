@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cpu/ray_search.h"
-#include "frep/scene/scene.h"
+#include "render/scene.h"
 #include "hfc/ir/ir.h"
 #include "hfc/methods/analytic.h"
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "frep/scene/scene.h"
+#include "render/scene.h"
 
 namespace frep::cpu {
 

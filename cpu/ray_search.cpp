@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "cpu/reference_kernel.h"
-#include "frep/scene/camera.h"
-#include "frep/scene/constants.h"
+#include "render/camera.h"
+#include "render/constants.h"
 #include "hfc/methods/interval_ray.h"
 
 namespace frep::cpu {

@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include "frep/scene/scene.h"
+#include "render/scene.h"
 #include "hfc/batch/batch_evaluator.h"
 #include "hfc/eval/evaluators.h"
 #include "hfc/ir/ir.h"

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "frep/scene/constants.h"
+#include "render/constants.h"
 
 namespace frep::cpu {
 

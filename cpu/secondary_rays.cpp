@@ -27,8 +27,8 @@
 
 #include "cpu/skip_proxy.h"
 #include "cpu/user_geometry.h"
-#include "frep/scene/constants.h"
-#include "frep/scene/shading.h"
+#include "render/constants.h"
+#include "render/shading.h"
 
 namespace frep::cpu {
 

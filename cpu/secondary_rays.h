@@ -12,10 +12,10 @@
 
 #include "cpu/ray_batch.h"
 #include "cpu/ray_search.h"
-#include "frep/scene/camera.h"
-#include "frep/scene/environment.h"
-#include "frep/scene/frame.h"
-#include "frep/scene/scene.h"
+#include "render/camera.h"
+#include "render/environment.h"
+#include "render/frame.h"
+#include "render/scene.h"
 
 namespace frep::cpu {
 

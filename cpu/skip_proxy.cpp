@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "frep/scene/camera.h"
-#include "frep/scene/scene.h"
+#include "render/camera.h"
+#include "render/scene.h"
 
 namespace frep::cpu {
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "cpu/ray_batch.h"
-#include "frep/scene/scene.h"
+#include "render/scene.h"
 #include "hfc/methods/sign_grid.h"
 #include "hfc/methods/span_walk.h"
 

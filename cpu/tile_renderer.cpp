@@ -16,7 +16,7 @@
 
 #include "cpu/skip_proxy.h"
 #include "cpu/user_geometry.h"
-#include "frep/scene/shading.h"
+#include "render/shading.h"
 
 namespace frep::cpu {
 

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "cpu/ray_batch.h"
-#include "frep/scene/camera.h"
-#include "frep/scene/frame.h"
-#include "frep/scene/scene.h"
+#include "render/camera.h"
+#include "render/frame.h"
+#include "render/scene.h"
 
 namespace frep::cpu {
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "frep/scene/camera.h"
+#include "render/camera.h"
 
 namespace frep::cpu {
 

@@ -8,7 +8,7 @@
 
 #include "cpu/embree_device.h"
 #include "cpu/ray_batch.h"
-#include "frep/scene/scene.h"
+#include "render/scene.h"
 
 namespace frep::cpu {
 

@@ -25,6 +25,7 @@ target_compile_options(frep_glad PRIVATE -w)
 # --- the OSMesa module ---
 if(OSMesa_FOUND)
   add_library(frep_gpu_osmesa MODULE osmesa/osmesa_module.cpp)
+  frep_headers(frep_gpu_osmesa gpu/osmesa)
   target_link_libraries(frep_gpu_osmesa PRIVATE PkgConfig::OSMesa)
   set_target_properties(frep_gpu_osmesa PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
 endif()
@@ -36,7 +37,8 @@ add_library(frep_gpu_context
   context/osmesa_context.cpp
   context/glfw_context.cpp
   context/gl_util.cpp)
-target_link_libraries(frep_gpu_context PUBLIC frep_glad PRIVATE OpenGL::EGL glfw ${CMAKE_DL_LIBS})
+frep_headers(frep_gpu_context gpu/context gpu/context.h gpu/gl.h gpu/osmesa/osmesa_api.h)
+target_link_libraries(frep_gpu_context PUBLIC frep_glad PRIVATE frep_render OpenGL::EGL glfw ${CMAKE_DL_LIBS})
 if(OSMesa_FOUND)
   add_dependencies(frep_gpu_context frep_gpu_osmesa)
   target_compile_definitions(frep_gpu_context PRIVATE
@@ -83,4 +85,5 @@ add_library(frep_gpu
   passes/environment_texture.cpp
   gpu_methods.cpp
   gpu_renderer.cpp)
-target_link_libraries(frep_gpu PUBLIC frep_gpu_context hfc_glsl hfc_methods frep_scene frep_image)
+frep_headers(frep_gpu gpu/passes gpu/gpu_renderer.h gpu/gpu_methods.h gpu/shader_sources.h)
+target_link_libraries(frep_gpu PUBLIC frep_gpu_context hfc_glsl hfc_methods frep_render frep_image)

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "frep/scene/renderer.h"
+#include "render/renderer.h"
 #include "hfc/methods/analytic.h"
 #include "hfc/methods/analytic_glsl.h"
 #include "hfc/methods/method_choice.h"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "frep/scene/scene.h"
+#include "render/scene.h"
 #include "gpu/passes/pass_chain.h"
 #include "hfc/glsl/glsl_emitter.h"
 #include "hfc/ir/ir.h"

@@ -12,6 +12,7 @@
 #include "gpu/passes/environment_texture.h"
 #include "gpu/passes/pass_chain.h"
 #include "gpu/passes/secondary_chain.h"
+#include "image/environment_loader.h"
 
 namespace frep {
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "frep/scene/renderer.h"
+#include "render/renderer.h"
 #include "gpu/context.h"
 #include "hfc/glsl/glsl_emitter.h"
 #include "hfc/ir/ir.h"

@@ -7,8 +7,8 @@
 #include <set>
 #include <sstream>
 
-#include "frep/scene/constants.h"
-#include "frep/scene/renderer.h"
+#include "render/constants.h"
+#include "render/renderer.h"
 
 namespace frep::gpu {
 

@@ -1,6 +1,6 @@
 // The pass sources embedded at build time (gpu/shaders/*.glsl, see cmake/embed_files.cmake),
 // with `#include "x.glsl"` lines expanded from the same set, and the constants they share with
-// the C++ renderers (frep/scene/constants.h) as #define lines.
+// the C++ renderers (render/constants.h) as #define lines.
 #pragma once
 
 #include <map>
@@ -19,7 +19,7 @@ using IncludeAliases = std::map<std::string, std::string>;
 // unknown name.
 std::string shaderSource(const std::string& name, const IncludeAliases& aliases = {});
 
-// "#define HF_NAME value" lines for frep/scene/constants.h (HF_MAX_LIGHTS, HF_CENTRAL_H,
+// "#define HF_NAME value" lines for render/constants.h (HF_MAX_LIGHTS, HF_CENTRAL_H,
 // HF_NEWTON_*, HF_ENV_*), floats printed so that GLSL reads back the same float; every
 // fragment pass gets them after its #version line.
 std::string constantsPrelude();

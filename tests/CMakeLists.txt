@@ -20,6 +20,10 @@ function(frep_add_isa_tests name target)
   set_tests_properties(${name}.generic PROPERTIES DEPENDS ${name}.avx2)
 endfunction()
 
+# Test helpers are included as "tests/<area>/x.h"; everything else comes from the targets a
+# test links.
+frep_directory_headers(frep_tests tests)
+
 # Every sub-folder is an area with its own CMakeLists.txt.
 file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(d ${test_dirs})

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "cpu/cpu_renderer.h"
-#include "frep/scene/scene_file.h"
+#include "render/scene_file.h"
 #include "hfc/compile.h"
 
 namespace {

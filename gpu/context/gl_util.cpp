@@ -1,7 +1,7 @@
 // GL error names and the one checking helper (foreign errors translated at the boundary).
 #include "gpu/gl.h"
 
-#include "frep/scene/renderer.h"
+#include "render/renderer.h"
 
 namespace frep::gpu {
 

@@ -4,7 +4,7 @@
 // its type bound.
 #pragma once
 
-#include "frep/scene/environment.h"
+#include "render/environment.h"
 #include "gpu/gl.h"
 
 namespace frep::gpu {

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "frep/scene/renderer.h"
+#include "render/renderer.h"
 
 namespace frep::gpu {
 

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "frep/scene/scene.h"
+#include "render/scene.h"
 #include "gpu/passes/fullscreen_pass.h"
 #include "gpu/passes/ray_textures.h"
 

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "frep/scene/camera.h"
-#include "frep/scene/constants.h"
+#include "render/camera.h"
+#include "render/constants.h"
 
 namespace frep::gpu {
 

@@ -3,7 +3,7 @@
 // Every pass gets all of them; a pass that does not use one simply lacks the uniform.
 #pragma once
 
-#include "frep/scene/scene.h"
+#include "render/scene.h"
 #include "gpu/passes/shader_program.h"
 
 namespace frep::gpu {

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "frep/scene/constants.h"
+#include "render/constants.h"
 
 namespace frep::gpu {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "frep/scene/scene.h"
+#include "render/scene.h"
 #include "gpu/passes/pass_chain.h"
 
 namespace frep::gpu {

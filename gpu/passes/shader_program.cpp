@@ -1,7 +1,7 @@
 // Compiling and linking a pass with the model prepended; logs mapped back to the .hf lines.
 #include "gpu/passes/shader_program.h"
 
-#include "frep/scene/renderer.h"
+#include "render/renderer.h"
 #include "gpu/shader_sources.h"
 
 namespace frep::gpu {

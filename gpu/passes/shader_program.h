@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "frep/scene/vec.h"
+#include "render/vec.h"
 #include "gpu/gl.h"
 #include "gpu/shader_sources.h"
 #include "hfc/glsl/glsl_emitter.h"

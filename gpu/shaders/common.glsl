@@ -1,5 +1,5 @@
 // Shared by every pass: pixel addressing (rows top-down as frep::Frame, GL rows bottom-up),
-// primary rays and box clipping with exactly the formulas of frep/scene/camera.h.
+// primary rays and box clipping with exactly the formulas of render/camera.h.
 uniform ivec2 u_size;                  // image width, height
 uniform vec3 u_eye, u_forward, u_right, u_up;
 uniform float u_tanHalfFov, u_aspect;

@@ -1,8 +1,8 @@
-// The environment seen by secondary rays that leave the scene: frep/scene/environment.h line by
+// The environment seen by secondary rays that leave the scene: render/environment.h line by
 // line. u_envSize == 0: the procedural default (sky gradient over a checkered ground); else a
 // cube map, six faces +X -X +Y -Y +Z -Z as the layers of a 2D array texture (row 0 = the image's
 // top row), sampled with texelFetch and the same manual bilinear filter as frep::sampleFace.
-// HF_ENV_*: frep/scene/constants.h (the constants prelude, gpu/shader_sources.h).
+// HF_ENV_*: render/constants.h (the constants prelude, gpu/shader_sources.h).
 uniform int u_envSize;
 uniform sampler2DArray u_envTex;
 

@@ -1,4 +1,4 @@
-// Blinn-Phong and the background: frep/scene/shading.h line by line. HF_MAX_LIGHTS:
+// Blinn-Phong and the background: render/shading.h line by line. HF_MAX_LIGHTS:
 // frep::kMaxLights (the constants prelude, gpu/shader_sources.h).
 uniform vec3 u_matColor;
 uniform float u_ambient, u_diffuse, u_specular, u_shininess;

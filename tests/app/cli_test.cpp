@@ -1,6 +1,5 @@
 // End-to-end tests of build/bin/frep (and of hfc's command line): exit codes, messages, help,
-// versions and output files. The render tests run only for the backends this build has
-// (FREP_TEST_GPU / FREP_TEST_CPU).
+// versions and output files.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -14,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "frep/image/image_io.h"
-#include "frep/scene/camera.h"
+#include "image/image_io.h"
+#include "render/camera.h"
 
 namespace frep {
 namespace {
@@ -231,7 +230,6 @@ TEST(Cli, CompareExitCodesAndDiff) {
   EXPECT_EQ(frep("compare " + q(d / "a.exr") + " " + q(d / "a.exr") + " --depth-frac 2").rc, 2);
 }
 
-#if defined(FREP_TEST_HFC)
 TEST(Cli, ModelErrorsAreReportedWithPosition) {
   fs::path d = tempDir("broken");
   write(d / "broken.hf", "my_model(x[3], a[1])\n{\n  my_model = 25 - ;\n}\n");
@@ -250,9 +248,7 @@ TEST(Cli, AnalyticRefusalNamesTheCulpritOnceWithoutFallback) {
   EXPECT_EQ(r.out.find("falling back"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(d / "out.png"));
 }
-#endif
 
-#if defined(FREP_TEST_HFC) && (defined(FREP_TEST_CPU) || defined(FREP_TEST_GPU))
 // The sphere of radius 5 under the default auto-framed camera: hit share, the centre pixel's
 // depth (distance to the box centre minus the radius) and its outward normal.
 void checkSphere(const fs::path& exr, int w) {
@@ -283,12 +279,7 @@ void checkSphere(const fs::path& exr, int w) {
   }
 }
 
-const char* kBackend =
-#if defined(FREP_TEST_GPU)
-    "gpu";
-#else
-    "cpu";
-#endif
+const char* kBackend = "gpu";
 
 TEST(Cli, RendersTheSphereToExrAndPng) {
   fs::path d = tempDir("sphere");
@@ -320,18 +311,14 @@ TEST(Cli, DefaultBackendRenders) {
   ASSERT_EQ(r.rc, 0) << r.out;
   checkSphere(d / "s.exr", 32);
 }
-#endif
 
-#if defined(FREP_TEST_HFC) && defined(FREP_TEST_CPU)
 TEST(Cli, CpuBackendRendersTheSphere) {
   fs::path d = tempDir("cpu");
   CmdResult r = frep("render " + q(kSphere) + " --size 64x64 --backend cpu -o " + q(d / "s.exr"));
   ASSERT_EQ(r.rc, 0) << r.out;
   checkSphere(d / "s.exr", 64);
 }
-#endif
 
-#if defined(FREP_TEST_HFC) && defined(FREP_TEST_GPU) && defined(FREP_TEST_CPU)
 // No EGL vendor library (glvnd finds none): the default backend warns and falls back to the
 // CPU; an explicit --backend gpu fails and writes nothing.
 TEST(Cli, GpuFailureFallsBackUnlessGpuWasExplicit) {
@@ -355,7 +342,6 @@ TEST(Cli, ValidateSphereGpuAgainstCpu) {
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
 }
-#endif
 
 }  // namespace
 }  // namespace frep

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "frep/app/compare.h"
+#include "app/compare.h"
 
 namespace frep {
 namespace {

@@ -9,7 +9,8 @@
 #include <string>
 #include <unistd.h>
 
-#include "frep/scene/environment.h"
+#include "image/environment_loader.h"
+#include "render/environment.h"
 
 namespace frep {
 namespace {

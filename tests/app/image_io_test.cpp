@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "frep/image/image_io.h"
+#include "image/image_io.h"
 
 namespace frep {
 namespace {

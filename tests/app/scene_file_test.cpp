@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "frep/scene/scene_file.h"
+#include "render/scene_file.h"
 
 namespace frep {
 namespace {

@@ -13,7 +13,7 @@ target_link_libraries(cpu_tests PRIVATE frep_cpu hfc_batch hfc_eval embree GTest
 gtest_discover_tests(cpu_tests PROPERTIES LABELS "unit;render")
 
 add_executable(cpu_model_tests sign_grid_render_test.cpp)
-target_link_libraries(cpu_model_tests PRIVATE frep_cpu hfc_lower frep_scene GTest::gtest_main)
+target_link_libraries(cpu_model_tests PRIVATE frep_cpu hfc_lower frep_render GTest::gtest_main)
 target_compile_definitions(cpu_model_tests PRIVATE
   FREP_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
 gtest_discover_tests(cpu_model_tests PROPERTIES LABELS render)

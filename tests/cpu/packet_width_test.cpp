@@ -9,8 +9,8 @@
 #include "cpu/approx_kernel.h"
 #include "cpu/embree_device.h"
 #include "cpu/user_geometry.h"
-#include "frep/scene/renderer.h"
-#include "frep/scene/camera.h"
+#include "render/renderer.h"
+#include "render/camera.h"
 #include "tests/renderer/sphere_fixtures.h"
 
 namespace frep::cpu::test {

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "frep/scene/camera.h"
+#include "render/camera.h"
 
 namespace frep {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "cpu/cpu_renderer.h"
-#include "frep/scene/scene_file.h"
+#include "render/scene_file.h"
 #include "hfc/compile.h"
 
 namespace frep::cpu::test {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "cpu/cpu_renderer.h"
-#include "frep/scene/camera.h"
+#include "render/camera.h"
 #include "tests/renderer/sphere_fixtures.h"
 
 namespace frep::cpu::test {

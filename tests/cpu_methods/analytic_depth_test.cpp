@@ -7,7 +7,7 @@
 #include <array>
 #include <cmath>
 
-#include "frep/scene/camera.h"
+#include "render/camera.h"
 #include "tests/cpu_methods/render_helpers.h"
 #include "tests/renderer/closed_forms.h"
 

@@ -20,7 +20,7 @@ endif()
 
 # Compiled models: the compiler front end and the scene files.
 add_executable(gpu_model_tests model_render_test.cpp)
-target_link_libraries(gpu_model_tests PRIVATE frep_gpu hfc_lower frep_scene GTest::gtest_main)
+target_link_libraries(gpu_model_tests PRIVATE frep_gpu hfc_lower frep_render GTest::gtest_main)
 target_compile_definitions(gpu_model_tests PRIVATE
   FREP_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets/models")
 gtest_discover_tests(gpu_model_tests PROPERTIES LABELS render ENVIRONMENT "LP_NUM_THREADS=2")

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "frep/scene/scene_file.h"
+#include "render/scene_file.h"
 #include "gpu/gpu_renderer.h"
 #include "hfc/compile.h"
 

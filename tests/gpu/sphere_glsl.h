@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "frep/scene/camera.h"
+#include "render/camera.h"
 #include "hfc/glsl/glsl_emitter.h"
 
 namespace frep::gpu::test {

@@ -1,5 +1,5 @@
 // GPU against CPU per root-search method with frep validate's thresholds
-// (frep/app/compare.h defaults): the analytic method on the cup and the torus, the interval
+// (app/compare.h defaults): the analytic method on the cup and the torus, the interval
 // method on noise_csg and the cup, at 128x128, where the models cover 4000 pixels or more, so
 // the 0.1% of depths allowed past their bound are 4 pixels or more, not none.
 #include <gtest/gtest.h>
@@ -8,8 +8,8 @@
 #include <filesystem>
 
 #include "cpu/cpu_renderer.h"
-#include "frep/app/compare.h"
-#include "frep/scene/scene_file.h"
+#include "app/compare.h"
+#include "render/scene_file.h"
 #include "hfc/compile.h"
 #include "tests/renderer/backend.h"
 

@@ -3,7 +3,7 @@
 # backend are in tests/renderer.
 add_executable(gpu_cpu_secondary_tests gpu_cpu_secondary_test.cpp)
 target_link_libraries(gpu_cpu_secondary_tests PRIVATE frep_test_backends frep_compare hfc_lower
-                      frep_scene GTest::gtest_main)
+                      frep_render GTest::gtest_main)
 target_compile_definitions(gpu_cpu_secondary_tests PRIVATE
   FREP_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
 gtest_discover_tests(gpu_cpu_secondary_tests PROPERTIES LABELS render ENVIRONMENT "LP_NUM_THREADS=2")

@@ -11,8 +11,8 @@
 #include <filesystem>
 
 #include "cpu/cpu_renderer.h"
-#include "frep/app/compare.h"
-#include "frep/scene/scene_file.h"
+#include "app/compare.h"
+#include "render/scene_file.h"
 #include "hfc/compile.h"
 #include "tests/renderer/backend.h"
 

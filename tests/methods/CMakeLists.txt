@@ -10,7 +10,7 @@ target_compile_definitions(methods_model_tests PRIVATE FREP_ASSETS_DIR="${PROJEC
 gtest_discover_tests(methods_model_tests PROPERTIES LABELS unit)
 
 add_executable(sign_grid_tests sign_grid_test.cpp)
-target_link_libraries(sign_grid_tests PRIVATE hfc_methods hfc_lower hfc_eval hfc_batch frep_scene
+target_link_libraries(sign_grid_tests PRIVATE hfc_methods hfc_lower hfc_eval hfc_batch frep_render
   GTest::gtest_main)
 target_compile_definitions(sign_grid_tests PRIVATE FREP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(sign_grid_tests PROPERTIES LABELS unit)

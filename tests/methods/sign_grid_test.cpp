@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "frep/scene/scene_file.h"
+#include "render/scene_file.h"
 #include "hfc/batch/batch_evaluator.h"
 #include "hfc/compile.h"
 #include "hfc/eval/evaluators.h"

@@ -15,7 +15,7 @@ add_executable(renderer_tests
   sphere_render_test.cpp
   thin_shell_test.cpp)
 target_link_libraries(renderer_tests PRIVATE frep_test_backends hfc_lower hfc_methods frep_image
-                      frep_scene GTest::gtest_main)
+                      frep_render GTest::gtest_main)
 target_compile_definitions(renderer_tests PRIVATE
   FREP_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
 gtest_discover_tests(renderer_tests PROPERTIES LABELS render ENVIRONMENT "LP_NUM_THREADS=2"

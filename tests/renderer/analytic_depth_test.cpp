@@ -9,7 +9,7 @@
 #include <cmath>
 #include <memory>
 
-#include "frep/scene/camera.h"
+#include "render/camera.h"
 #include "hfc/methods/analytic.h"
 #include "tests/renderer/assets.h"
 #include "tests/renderer/backend.h"

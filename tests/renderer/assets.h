@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "frep/scene/scene.h"
-#include "frep/scene/scene_file.h"
+#include "render/scene.h"
+#include "render/scene_file.h"
 #include "hfc/compile.h"
 
 namespace frep::test {

@@ -13,7 +13,7 @@
 #include <tuple>
 #include <vector>
 
-#include "frep/scene/renderer.h"
+#include "render/renderer.h"
 #include "hfc/ir/ir.h"
 
 namespace frep::test {

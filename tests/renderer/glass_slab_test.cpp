@@ -2,14 +2,14 @@
 // scene file's slab 2 <= z <= 4 (ior 1.5) over a plane red for x < 0 and blue for x > 0, each
 // centre-row pixel showing the side where the refracted ray lands; and, with every root-search
 // method, a slab |z| <= 0.5 in front of a wall that exists only for x >= 0, every slab pixel's
-// colour recomputed from the refracted path with frep/scene's shading and environment.
+// colour recomputed from the refracted path with render/'s shading and environment.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "frep/scene/camera.h"
-#include "frep/scene/environment.h"
-#include "frep/scene/shading.h"
+#include "render/camera.h"
+#include "render/environment.h"
+#include "render/shading.h"
 #include "tests/renderer/assets.h"
 #include "tests/renderer/backend.h"
 #include "tests/renderer/optics.h"

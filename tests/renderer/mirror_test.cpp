@@ -9,8 +9,9 @@
 #include <filesystem>
 #include <set>
 
-#include "frep/scene/camera.h"
-#include "frep/scene/environment.h"
+#include "render/camera.h"
+#include "image/environment_loader.h"
+#include "render/environment.h"
 #include "tests/renderer/assets.h"
 #include "tests/renderer/backend.h"
 #include "tests/renderer/optics.h"
@@ -127,7 +128,7 @@ TEST_P(MirrorPerMethod, SphereShowsTheEnvironment) {
 }
 
 // In the textured box (assets/env/box): every hit pixel is frep::environmentColor of the loaded
-// cube map in the reflected direction (face choice and bilinear filter as in frep/scene).
+// cube map in the reflected direction (face choice and bilinear filter as in render/).
 TEST_P(MirrorPerMethod, SphereShowsTheCubeMap) {
   const std::string env = assetPath("env/box");
   ASSERT_TRUE(std::filesystem::exists(env + "/px.png")) << env << "/px.png is missing";

@@ -8,11 +8,11 @@
 #include <functional>
 #include <string>
 
-#include "frep/scene/camera.h"
-#include "frep/scene/frame.h"
-#include "frep/scene/scene.h"
-#include "frep/scene/scene_file.h"
-#include "frep/scene/vec.h"
+#include "render/camera.h"
+#include "render/frame.h"
+#include "render/scene.h"
+#include "render/scene_file.h"
+#include "render/vec.h"
 
 namespace frep::test {
 

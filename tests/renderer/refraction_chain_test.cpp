@@ -7,9 +7,9 @@
 
 #include <cmath>
 
-#include "frep/scene/camera.h"
-#include "frep/scene/environment.h"
-#include "frep/scene/shading.h"
+#include "render/camera.h"
+#include "render/environment.h"
+#include "render/shading.h"
 #include "tests/renderer/assets.h"
 #include "tests/renderer/backend.h"
 #include "tests/renderer/optics.h"

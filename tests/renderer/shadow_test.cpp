@@ -2,13 +2,13 @@
 // light projects the sphere's centre to a point P of the plane that is in shadow (ambient only)
 // around it and lit well away from it (and lit everywhere without `shadows`); and, with every
 // root-search method, a sphere over a floor lit from straight above, every floor pixel's colour
-// recomputed from the closed-form geometry with frep/scene's shading.
+// recomputed from the closed-form geometry with render/'s shading.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "frep/scene/camera.h"
-#include "frep/scene/shading.h"
+#include "render/camera.h"
+#include "render/shading.h"
 #include "tests/renderer/assets.h"
 #include "tests/renderer/backend.h"
 #include "tests/renderer/optics.h"

@@ -9,10 +9,10 @@
 
 #include <cmath>
 
-#include "frep/scene/camera.h"
-#include "frep/scene/frame.h"
-#include "frep/scene/scene.h"
-#include "frep/scene/vec.h"
+#include "render/camera.h"
+#include "render/frame.h"
+#include "render/scene.h"
+#include "render/vec.h"
 #include "hfc/ir/ir.h"
 
 namespace frep::test {

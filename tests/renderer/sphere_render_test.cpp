@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "frep/scene/camera.h"
-#include "frep/scene/shading.h"
+#include "render/camera.h"
+#include "render/shading.h"
 #include "tests/renderer/backend.h"
 #include "tests/renderer/sphere_fixtures.h"
 

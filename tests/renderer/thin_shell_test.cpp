@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "frep/scene/camera.h"
+#include "render/camera.h"
 #include "tests/renderer/assets.h"
 #include "tests/renderer/backend.h"
 

@@ -2,7 +2,7 @@
 # the CPU reference mode (reported); the gated comparison also once per instruction set of the
 # CPU kernels (the avx2 and generic variants).
 add_executable(validation_tests gpu_cpu_validation_test.cpp)
-target_link_libraries(validation_tests PRIVATE frep_test_backends frep_compare hfc_lower frep_scene
+target_link_libraries(validation_tests PRIVATE frep_test_backends frep_compare hfc_lower frep_render
                       GTest::gtest_main)
 target_compile_definitions(validation_tests PRIVATE
   FREP_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")

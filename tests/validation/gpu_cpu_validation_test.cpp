@@ -1,5 +1,5 @@
 // GPU (here llvmpipe) against CPU (Embree) on the five benchmark models at 128x128, through
-// the layers of frep::Frame (frep/app/compare.h), with frep validate's thresholds: hit-mask
+// the layers of frep::Frame (app/compare.h), with frep validate's thresholds: hit-mask
 // disagreements at most 0.1% of pixels and only on silhouettes; depth relative error at most
 // 1e-4 on 99.9% of the pixels both hit; normals within 1 degree on 99%. Each backend's error
 // against the CPU reference mode is reported (not gated) on a small image.
@@ -10,8 +10,8 @@
 #include <string>
 
 #include "cpu/cpu_renderer.h"
-#include "frep/app/compare.h"
-#include "frep/scene/scene_file.h"
+#include "app/compare.h"
+#include "render/scene_file.h"
 #include "hfc/compile.h"
 #include "tests/renderer/backend.h"
 

@@ -1,0 +1,31 @@
+# app: the `frep` command (build/bin/frep) and frep_compare, the layer comparison that
+# tests call directly.
+find_package(CLI11 CONFIG REQUIRED)
+
+add_library(frep_compare compare.cpp)
+frep_headers(frep_compare app/compare.h)
+target_link_libraries(frep_compare PUBLIC frep_render)
+
+add_executable(frep
+  main.cpp
+  options.cpp
+  render_job.cpp
+  backend.cpp
+  render_command.cpp
+  compare_options.cpp
+  compare_command.cpp
+  validate_command.cpp)
+frep_headers(frep app)
+target_link_libraries(frep PRIVATE frep_compare frep_render frep_image hfc_lower hfc_methods
+  frep_gpu frep_cpu CLI11::CLI11)
+
+# `frep --version`: the project version and the commit this build was configured at.
+execute_process(COMMAND git rev-parse --short HEAD
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE frep_git_commit OUTPUT_STRIP_TRAILING_WHITESPACE
+  RESULT_VARIABLE frep_git_result ERROR_QUIET)
+if(NOT frep_git_result EQUAL 0 OR frep_git_commit STREQUAL "")
+  set(frep_git_commit unknown)
+endif()
+set_source_files_properties(main.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FREP_VERSION=\"${PROJECT_VERSION}\";FREP_GIT_COMMIT=\"${frep_git_commit}\"")

@@ -1,0 +1,45 @@
+// Choosing and making a renderer: the GPU backend (frep_gpu) or the CPU backend (frep_cpu).
+// The default tries the GPU and falls back to the CPU with a warning.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "app/render_job.h"
+#include "render/renderer.h"
+#include "gpu/context.h"
+
+namespace frep {
+
+enum class Backend { Auto, Gpu, Cpu };  // Auto: the GPU, falling back to the CPU
+
+const char* backendName(Backend b);  // "auto", "gpu", "cpu"
+
+struct BackendChoice {
+  Backend backend = Backend::Auto;
+  gpu::ContextKind context = gpu::ContextKind::Auto;  // the GPU backend's GL context path
+  bool reference = false;  // CPU reference mode (double precision, fine step)
+};
+
+// Adds --context (the headless kinds only: auto, egl, egl-device, osmesa).
+void addContextOption(CLI::App& cmd, gpu::ContextKind& context);
+// Adds --backend, --context and --reference.
+void addBackendOptions(CLI::App& cmd, BackendChoice& c);
+// What --backend and --reference say together: --reference selects the CPU backend; with
+// --backend gpu it is a UsageError.
+BackendChoice resolveBackendChoice(BackendChoice c);
+
+// A renderer that has rendered its first frame (so shader or context failures are behind it).
+struct ActiveRenderer {
+  std::unique_ptr<Renderer> renderer;
+  Backend backend = Backend::Gpu;  // Gpu or Cpu: the one that rendered
+  Frame first;
+  RenderInfo info;
+};
+
+// Makes the chosen backend and renders the first frame. With Backend::Auto a GPU failure
+// prints a warning and the CPU backend is used. Throws AppError with the complete message.
+ActiveRenderer startRenderer(const RenderJob& job, const BackendChoice& choice);
+
+}  // namespace frep

@@ -1,0 +1,87 @@
+// The frep command: `frep render | compare | validate` (docs/frep_command.md), parsed by CLI11
+// with its exit codes mapped onto frep's: help and --version 0, a usage mistake kUsageExit.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/options.h"
+
+namespace {
+
+// FREP_VERSION and FREP_GIT_COMMIT come from CMake (the commit is the one configured).
+const char* const kVersion = "frep " FREP_VERSION " (git " FREP_GIT_COMMIT ")";
+
+int usageError(const std::string& where, const std::string& message) {
+  std::cerr << where << ": " << message << "\nRun '" << where << " --help' for the options.\n";
+  return frep::kUsageExit;
+}
+
+// CLI11's words for an argument nobody takes, in frep's.
+std::string extrasMessage(const std::vector<std::string>& extras) {
+  for (const std::string& a : extras)
+    if (a.size() > 1 && a[0] == '-') return "unknown option " + a.substr(0, a.find('='));
+  return extras.empty() ? "unexpected argument" : "unexpected argument '" + extras.front() + "'";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("frep: ray casting of HyperFun (FRep) models", "frep");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.set_help_flag("-h,--help", "print this help (every option with its default), then exit");
+  app.set_version_flag("--version", kVersion, "print the version and the git commit, then exit");
+  app.require_subcommand(1);
+  app.footer("Exit codes: 0 success; 1 failure (model, scene or render error, comparison over its\n"
+             "thresholds); 2 usage mistake, or an input compare/validate cannot compare.\n"
+             "Each command's options: frep COMMAND --help. See docs/frep_command.md.");
+
+  frep::RenderOptions render;
+  frep::CompareCommandOptions compare;
+  frep::ValidateOptions validate;
+  std::vector<CLI::App*> commands{frep::addRenderCommand(app, render),
+                                  frep::addCompareCommand(app, compare),
+                                  frep::addValidateCommand(app, validate)};
+
+  if (argc < 2) {
+    std::cerr << app.help();
+    return frep::kUsageExit;
+  }
+  std::string cmd = argv[1];
+  if (cmd == "help") {
+    std::cout << app.help();
+    return 0;
+  }
+  CLI::App* chosen = nullptr;
+  for (CLI::App* c : commands)
+    if (c->get_name() == cmd) chosen = c;
+  if (!chosen && cmd[0] != '-') {
+    std::cerr << "frep: unknown command '" << cmd << "'\n" << app.help();
+    return frep::kUsageExit;
+  }
+  std::string where = chosen ? "frep " + cmd : "frep";
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ExtrasError&) {
+    return usageError(where, extrasMessage(app.remaining(true)));
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    // `frep --bogus`: the missing command is reported before the stray option; name the option.
+    if (!chosen && !app.remaining().empty()) return usageError(where, extrasMessage(app.remaining()));
+    return usageError(where, e.what());
+  }
+
+  try {
+    if (chosen == commands[0]) return frep::runRender(render);
+    if (chosen == commands[1]) return frep::runCompare(compare);
+    return frep::runValidate(validate);
+  } catch (const frep::UsageError& e) {
+    return usageError(where, e.what());
+  } catch (const std::exception& e) {
+    std::cerr << "frep: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,107 @@
+// `frep render`: compile, pick a backend, render (N frames with --frames), write PNG or EXR.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/options.h"
+#include "image/image_io.h"
+#include "render/scene_file.h"
+
+namespace frep {
+
+namespace {
+
+double hitShare(const Frame& f) {
+  double n = 0;
+  for (float h : f.hit) n += h > 0.5f;
+  return f.pixels() ? n / f.pixels() : 0;
+}
+
+double milliseconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+}  // namespace
+
+CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
+  CLI::App* cmd = app.add_subcommand("render", "compile MODEL.hf and render it to a PNG or EXR image");
+  addJobOptions(*cmd, o.job);
+  cmd->add_option("-o", o.outPath,
+                  "output image, .png or .exr (docs/image_format.md); default: MODEL.png in "
+                  "the current folder, nothing with --frames")
+      ->type_name("out.png|out.exr")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return isSupportedOutput(v) ? std::string()
+                                        : "the output must end in .png or .exr, got '" + v + "'";
+          },
+          ""));
+  addInteger(*cmd, "--frames", o.frames, 1, 100000,
+             "render N frames of the scene and end with one line frames=N median_ms=M fps=F "
+             "device=D; default: one frame, no timing line");
+  addBackendOptions(*cmd, o.backend);
+  return cmd;
+}
+
+int runRender(const RenderOptions& o) {
+  BackendChoice choice = resolveBackendChoice(o.backend);
+  int frames = o.frames;
+  std::string out = o.outPath;
+  if (out.empty() && frames == 0)
+    out = std::filesystem::path(o.job.modelPath).stem().string() + ".png";
+
+  RenderJob job = prepareJob(o.job);
+  std::cout << "scene: " << (job.scenePath.empty() ? "defaults (no scene file)" : job.scenePath)
+            << ", " << job.scene.width << "x" << job.scene.height << "\n";
+
+  auto t0 = std::chrono::steady_clock::now();
+  ActiveRenderer active = startRenderer(job, choice);
+  auto t1 = std::chrono::steady_clock::now();
+  std::vector<double> times{active.info.milliseconds > 0 ? active.info.milliseconds : milliseconds(t0, t1)};
+  Frame frame = std::move(active.first);
+  RenderInfo info = active.info;
+  for (int i = 1; i < frames; ++i) {
+    auto a = std::chrono::steady_clock::now();
+    try {
+      frame = active.renderer->render(job.scene, info);
+    } catch (const std::exception& e) {
+      throw AppError(std::string(backendName(active.backend)) + " backend, frame " + std::to_string(i + 1) + ": " + e.what());
+    }
+    auto b = std::chrono::steady_clock::now();
+    times.push_back(info.milliseconds > 0 ? info.milliseconds : milliseconds(a, b));
+  }
+
+  std::cout << "backend: " << backendName(active.backend) << " (" << info.device << ")\n";
+  std::cout << "method: " << info.methodUsed;
+  if (!info.methodReason.empty()) std::cout << " (" << info.methodReason << ")";
+  std::cout << "\n";
+  if (info.loopCapHits) std::cerr << "frep: warning: " << info.loopCapHits << " evaluations stopped at the loop cap\n";
+  if (info.stackOverflows) std::cerr << "frep: warning: " << info.stackOverflows << " interval stack overflows\n";
+  std::printf("hit pixels: %.2f%%\n", 100.0 * hitShare(frame));
+
+  if (!out.empty()) {
+    try {
+      writeFrame(frame, out);
+    } catch (const ImageError& e) {
+      throw AppError(e.what());
+    }
+    std::cout << "wrote " << out << "\n";
+  }
+  if (frames > 0) {
+    std::vector<double> sorted = times;
+    std::sort(sorted.begin(), sorted.end());
+    size_t n = sorted.size();
+    double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    std::printf("frames=%d median_ms=%.3f fps=%.2f device=%s\n", frames, median,
+                median > 0 ? 1000.0 / median : 0.0, info.device.c_str());
+  }
+  std::cout.flush();
+  return 0;
+}
+
+}  // namespace frep

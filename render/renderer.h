@@ -1,0 +1,36 @@
+// What every backend offers the frep command: render a Scene of a compiled model to a Frame.
+// gpu/ and cpu/ each provide a factory (gpu/gpu_renderer.h, cpu/cpu_renderer.h).
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "render/frame.h"
+#include "render/scene.h"
+
+namespace frep {
+
+struct RenderInfo {
+  std::string device;        // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)" or "CPU Embree 3.13.5, 2 threads"
+  std::string methodUsed;    // approx | analytic | interval
+  std::string methodReason;  // why (for --method auto, and refusals)
+  double milliseconds = 0;   // wall time of the last render call
+  long loopCapHits = 0;      // evaluations that stopped at the loop cap
+  long stackOverflows = 0;   // interval method: full-stack events
+};
+
+// Thrown for failures a user should see (no GL context, shader compile error mapped to the
+// .hf line, method not applicable): the message is complete and printable as is.
+struct RenderError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Renderer {
+ public:
+  virtual ~Renderer() = default;
+  // Renders one frame; may be called repeatedly (for --frames) with the same scene.
+  virtual Frame render(const Scene& scene, RenderInfo& info) = 0;
+};
+
+}  // namespace frep
