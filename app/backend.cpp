@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "cpu/cpu_renderer.h"
 #include "app/app_error.h"
 #include "app/options.h"
+#include "cpu/cpu_renderer.h"
 #include "gpu/gpu_renderer.h"
 #include "hfc/methods/method_choice.h"
 
@@ -26,7 +26,8 @@ const char* backendName(Backend b) {
 void addContextOption(CLI::App& cmd, gpu::ContextKind& context) {
   using gpu::ContextKind;
   std::vector<std::pair<std::string, ContextKind>> kinds;
-  for (ContextKind k : {ContextKind::Auto, ContextKind::Egl, ContextKind::EglDevice, ContextKind::Osmesa})
+  for (ContextKind k :
+       {ContextKind::Auto, ContextKind::Egl, ContextKind::EglDevice, ContextKind::Osmesa})
     kinds.emplace_back(gpu::contextKindName(k), k);
   addChoice(cmd, "--context", context, kinds, "auto|egl|egl-device|osmesa",
             "OpenGL context of the GPU backend: egl (surfaceless), egl-device, osmesa; "

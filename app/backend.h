@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "app/render_job.h"
-#include "render/renderer.h"
 #include "gpu/context.h"
+#include "render/renderer.h"
 
 namespace frep {
 

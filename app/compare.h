@@ -9,14 +9,14 @@
 namespace frep {
 
 struct CompareThresholds {
-  double maxMaskFrac = 0.001;     // hit-mask disagreements: share of all pixels
-  bool maskOnlySilhouette = true; // ... and every one of them on a silhouette
-  double maxDepthRel = 1e-4;      // depth relative error bound ...
-  double depthFrac = 0.999;       // ... met on this share of pixels both images hit
-  double maxNormalDeg = 1.0;      // normal angle bound (degrees) ...
-  double normalFrac = 0.99;       // ... met on this share of pixels both images hit
-  double maxColor = 0.05;         // colour: largest |difference| of R, G or B ...
-  double colorFrac = 0.99;        // ... met on this share of all pixels
+  double maxMaskFrac = 0.001;      // hit-mask disagreements: share of all pixels
+  bool maskOnlySilhouette = true;  // ... and every one of them on a silhouette
+  double maxDepthRel = 1e-4;       // depth relative error bound ...
+  double depthFrac = 0.999;        // ... met on this share of pixels both images hit
+  double maxNormalDeg = 1.0;       // normal angle bound (degrees) ...
+  double normalFrac = 0.99;        // ... met on this share of pixels both images hit
+  double maxColor = 0.05;          // colour: largest |difference| of R, G or B ...
+  double colorFrac = 0.99;         // ... met on this share of all pixels
 };
 
 // The worst pixel of one measure.

@@ -12,7 +12,9 @@ CLI::App* addCompareCommand(CLI::App& app, CompareCommandOptions& o) {
   cmd->add_option("A", o.pathA, "the first EXR image (the reference of the diff image)")
       ->required()
       ->type_name("A.exr");
-  cmd->add_option("B", o.pathB, "the second EXR image, of the same size")->required()->type_name("B.exr");
+  cmd->add_option("B", o.pathB, "the second EXR image, of the same size")
+      ->required()
+      ->type_name("B.exr");
   addCompareOptions(*cmd, o.compare);
   return cmd;
 }

@@ -31,19 +31,23 @@ void addCompareOptions(CLI::App& cmd, CompareOptions& o) {
       ->type_name("out.png");
   addNumber(cmd, "--max-mask", t.maxMaskFrac, 0, 1,
             withDefault("largest share of all pixels whose hit mask may differ (all on "
-                        "silhouettes)", t.maxMaskFrac))
+                        "silhouettes)",
+                        t.maxMaskFrac))
       ->type_name("FRAC");
-  addNumber(cmd, "--max-depth-rel", t.maxDepthRel, 0, kNoLimit,
-            withDefault("depth bound, relative to the larger depth (pixels both hit)", t.maxDepthRel))
+  addNumber(
+      cmd, "--max-depth-rel", t.maxDepthRel, 0, kNoLimit,
+      withDefault("depth bound, relative to the larger depth (pixels both hit)", t.maxDepthRel))
       ->type_name("X");
-  addNumber(cmd, "--depth-frac", t.depthFrac, 0, 1,
-            withDefault("share of pixels both hit that must be within the depth bound", t.depthFrac))
+  addNumber(
+      cmd, "--depth-frac", t.depthFrac, 0, 1,
+      withDefault("share of pixels both hit that must be within the depth bound", t.depthFrac))
       ->type_name("F");
   addNumber(cmd, "--max-normal-deg", t.maxNormalDeg, 0, kNoLimit,
             withDefault("normal angle bound in degrees (pixels both hit)", t.maxNormalDeg))
       ->type_name("D");
-  addNumber(cmd, "--normal-frac", t.normalFrac, 0, 1,
-            withDefault("share of pixels both hit that must be within the normal bound", t.normalFrac))
+  addNumber(
+      cmd, "--normal-frac", t.normalFrac, 0, 1,
+      withDefault("share of pixels both hit that must be within the normal bound", t.normalFrac))
       ->type_name("F");
   addNumber(cmd, "--max-color", t.maxColor, 0, kNoLimit,
             withDefault("colour bound: largest |difference| of R, G or B", t.maxColor))

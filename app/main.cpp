@@ -34,9 +34,10 @@ int main(int argc, char** argv) {
   app.set_help_flag("-h,--help", "print this help (every option with its default), then exit");
   app.set_version_flag("--version", kVersion, "print the version and the git commit, then exit");
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 success; 1 failure (model, scene or render error, comparison over its\n"
-             "thresholds); 2 usage mistake, or an input compare/validate cannot compare.\n"
-             "Each command's options: frep COMMAND --help. See docs/frep_command.md.");
+  app.footer(
+      "Exit codes: 0 success; 1 failure (model, scene or render error, comparison over its\n"
+      "thresholds); 2 usage mistake, or an input compare/validate cannot compare.\n"
+      "Each command's options: frep COMMAND --help. See docs/frep_command.md.");
 
   frep::RenderOptions render;
   frep::CompareCommandOptions compare;
@@ -70,7 +71,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
     // `frep --bogus`: the missing command is reported before the stray option; name the option.
-    if (!chosen && !app.remaining().empty()) return usageError(where, extrasMessage(app.remaining()));
+    if (!chosen && !app.remaining().empty())
+      return usageError(where, extrasMessage(app.remaining()));
     return usageError(where, e.what());
   }
 

@@ -20,8 +20,8 @@ std::string rangeText(double lo, double hi) {
 
 }  // namespace
 
-CLI::Option* addNumber(CLI::App& cmd, const std::string& name, double& target, double lo,
-                       double hi, const std::string& description) {
+CLI::Option* addNumber(CLI::App& cmd, const std::string& name, double& target, double lo, double hi,
+                       const std::string& description) {
   auto parse = [lo, hi](const std::string& v) {
     double d = 0;
     auto r = std::from_chars(v.data(), v.data() + v.size(), d);

@@ -20,8 +20,8 @@ struct UsageError : std::runtime_error {
 };
 
 // A finite number in [lo, hi] (hi may be infinite), the whole value read as one number.
-CLI::Option* addNumber(CLI::App& cmd, const std::string& name, double& target, double lo,
-                       double hi, const std::string& description);
+CLI::Option* addNumber(CLI::App& cmd, const std::string& name, double& target, double lo, double hi,
+                       const std::string& description);
 
 // An integer in [lo, hi].
 CLI::Option* addInteger(CLI::App& cmd, const std::string& name, int& target, int lo, int hi,

@@ -22,14 +22,16 @@ double hitShare(const Frame& f) {
   return f.pixels() ? n / f.pixels() : 0;
 }
 
-double milliseconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+double milliseconds(std::chrono::steady_clock::time_point a,
+                    std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
 }  // namespace
 
 CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
-  CLI::App* cmd = app.add_subcommand("render", "compile MODEL.hf and render it to a PNG or EXR image");
+  CLI::App* cmd =
+      app.add_subcommand("render", "compile MODEL.hf and render it to a PNG or EXR image");
   addJobOptions(*cmd, o.job);
   cmd->add_option("-o", o.outPath,
                   "output image, .png or .exr (docs/image_format.md); default: MODEL.png in "
@@ -62,7 +64,8 @@ int runRender(const RenderOptions& o) {
   auto t0 = std::chrono::steady_clock::now();
   ActiveRenderer active = startRenderer(job, choice);
   auto t1 = std::chrono::steady_clock::now();
-  std::vector<double> times{active.info.milliseconds > 0 ? active.info.milliseconds : milliseconds(t0, t1)};
+  std::vector<double> times{active.info.milliseconds > 0 ? active.info.milliseconds
+                                                         : milliseconds(t0, t1)};
   Frame frame = std::move(active.first);
   RenderInfo info = active.info;
   for (int i = 1; i < frames; ++i) {
@@ -70,7 +73,8 @@ int runRender(const RenderOptions& o) {
     try {
       frame = active.renderer->render(job.scene, info);
     } catch (const std::exception& e) {
-      throw AppError(std::string(backendName(active.backend)) + " backend, frame " + std::to_string(i + 1) + ": " + e.what());
+      throw AppError(std::string(backendName(active.backend)) + " backend, frame " +
+                     std::to_string(i + 1) + ": " + e.what());
     }
     auto b = std::chrono::steady_clock::now();
     times.push_back(info.milliseconds > 0 ? info.milliseconds : milliseconds(a, b));
@@ -80,8 +84,10 @@ int runRender(const RenderOptions& o) {
   std::cout << "method: " << info.methodUsed;
   if (!info.methodReason.empty()) std::cout << " (" << info.methodReason << ")";
   std::cout << "\n";
-  if (info.loopCapHits) std::cerr << "frep: warning: " << info.loopCapHits << " evaluations stopped at the loop cap\n";
-  if (info.stackOverflows) std::cerr << "frep: warning: " << info.stackOverflows << " interval stack overflows\n";
+  if (info.loopCapHits)
+    std::cerr << "frep: warning: " << info.loopCapHits << " evaluations stopped at the loop cap\n";
+  if (info.stackOverflows)
+    std::cerr << "frep: warning: " << info.stackOverflows << " interval stack overflows\n";
   std::printf("hit pixels: %.2f%%\n", 100.0 * hitShare(frame));
 
   if (!out.empty()) {

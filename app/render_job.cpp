@@ -11,8 +11,8 @@
 
 #include "app/app_error.h"
 #include "app/options.h"
-#include "render/scene_file.h"
 #include "hfc/compile.h"
+#include "render/scene_file.h"
 
 namespace frep {
 
@@ -24,26 +24,28 @@ void addJobOptions(CLI::App& cmd, JobOptions& o) {
                  "scene file (docs/scene_format.md); default: MODEL.scene beside the model or "
                  "in ../scenes/, else the built-in defaults")
       ->type_name("FILE");
-  addParsed(cmd, "--size", o.size,
-            [](const std::string& v) {
-              std::pair<int, int> wh;
-              parseSize(v, wh.first, wh.second);
-              return wh;
-            },
-            "image size in pixels, e.g. 640x480; default: the scene's (256x256 without one)")
+  addParsed(
+      cmd, "--size", o.size,
+      [](const std::string& v) {
+        std::pair<int, int> wh;
+        parseSize(v, wh.first, wh.second);
+        return wh;
+      },
+      "image size in pixels, e.g. 640x480; default: the scene's (256x256 without one)")
       ->type_name("WxH");
   addParsed(cmd, "--method", o.method, parseMethodName,
             "ray method: approx (sign search), analytic (polynomial roots), interval or auto; "
             "default: the scene's (approx without one)")
       ->type_name("NAME");
-  addParsed(cmd, "--param", o.params,
-            [](const std::string& v) {
-              Scene s;  // read with the scene file's own `param` setter
-              applySceneSetting(s, "param", v);
-              return s.params;
-            },
-            "values of a[1],a[2],... (missing ones are 0); default: the scene's (all 0 "
-            "without one)")
+  addParsed(
+      cmd, "--param", o.params,
+      [](const std::string& v) {
+        Scene s;  // read with the scene file's own `param` setter
+        applySceneSetting(s, "param", v);
+        return s.params;
+      },
+      "values of a[1],a[2],... (missing ones are 0); default: the scene's (all 0 "
+      "without one)")
       ->type_name("a1,a2,...");
   cmd.add_option("--object", o.object,
                  "object of the model file to compile; default: my_model if present, else the "
@@ -63,7 +65,8 @@ hfc::Program compileModel(const std::string& path, const std::string& object) {
     if (d.severity == hfc::Diagnostic::Severity::Error) ++errors;
   }
   if (!m.ok)
-    throw AppError(path + ": " + std::to_string(errors ? errors : 1) + " error(s); nothing rendered");
+    throw AppError(path + ": " + std::to_string(errors ? errors : 1) +
+                   " error(s); nothing rendered");
   return std::move(m.program);
 }
 
@@ -74,7 +77,8 @@ RenderJob prepareJob(const JobOptions& o) {
   job.modelPath = o.modelPath;
   {
     std::ifstream probe(job.modelPath);
-    if (!probe) throw AppError("cannot read model '" + job.modelPath + "': " + std::strerror(errno));
+    if (!probe)
+      throw AppError("cannot read model '" + job.modelPath + "': " + std::strerror(errno));
     if (std::filesystem::is_directory(job.modelPath))
       throw AppError("cannot read model '" + job.modelPath + "': it is a directory");
   }
@@ -90,8 +94,9 @@ RenderJob prepareJob(const JobOptions& o) {
   job.scene.modelPath = job.modelPath;
   job.program = compileModel(job.modelPath, o.object);
   if (static_cast<int>(job.scene.params.size()) > job.program.aDim)
-    std::cerr << "frep: warning: " << job.scene.params.size() << " parameters given, the model uses "
-              << job.program.aDim << " (a[" << job.program.aDim << "]); the rest are ignored\n";
+    std::cerr << "frep: warning: " << job.scene.params.size()
+              << " parameters given, the model uses " << job.program.aDim << " (a["
+              << job.program.aDim << "]); the rest are ignored\n";
   return job;
 }
 

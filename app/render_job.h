@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "render/scene.h"
 #include "hfc/ir/ir.h"
+#include "render/scene.h"
 
 namespace frep {
 

@@ -27,8 +27,8 @@ enum class LaneState : unsigned char { Searching, Bracketed, HitAtStart, Miss };
 
 struct ApproxKernel::Lane {
   LaneState state = LaneState::Searching;
-  int k = -1;               // last sign-search index evaluated
-  float fPrev = 0;          // f at t_k
+  int k = -1;                          // last sign-search index evaluated
+  float fPrev = 0;                     // f at t_k
   float a = 0, b = 0, fa = 0, fb = 0;  // bracket, f(a) < 0 <= f(b)
   // The sample ranges still to search, [ranges[2r], ranges[2r + 1]] for r in [range, nRanges):
   // [0, last] without a sign grid; with one, the samples it cannot prove to be outside.
@@ -77,8 +77,8 @@ void ApproxKernel::evalGrad(int n) {
   stats_.points += n;
   stats_.paddedPoints += paddedLanes(n);
   ++stats_.calls;
-  eval_.evalGrad(px_.data(), py_.data(), pz_.data(), f_.data(), gx_.data(), gy_.data(),
-                 gz_.data(), n);
+  eval_.evalGrad(px_.data(), py_.data(), pz_.data(), f_.data(), gx_.data(), gy_.data(), gz_.data(),
+                 n);
   noteLoopCap();
 }
 
@@ -108,8 +108,8 @@ namespace {
 // Cloned per ISA (the renderer itself is built for the baseline): this loop and the scan
 // below are most of the bookkeeping per evaluated point.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void stepPoints(
-    float t0, float t1, float step, int k0, int c, float ox, float oy, float oz, float dx,
-    float dy, float dz, float* __restrict px, float* __restrict py, float* __restrict pz) {
+    float t0, float t1, float step, int k0, int c, float ox, float oy, float oz, float dx, float dy,
+    float dz, float* __restrict px, float* __restrict py, float* __restrict pz) {
   for (int j = 0; j < c; ++j) {
     const float t = std::min(t0 + static_cast<float>(k0 + j) * step, t1);
     px[j] = ox + t * dx;
@@ -120,8 +120,8 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void stepPoints(
 
 // Index of the first f[j] >= 0 (NaN counts as outside), or c; with `exit`, of the first
 // f[j] that is not >= 0.
-__attribute__((target_clones("avx512f", "avx2", "default"))) int firstFound(const float* f,
-                                                                           int c, bool exit) {
+__attribute__((target_clones("avx512f", "avx2", "default"))) int firstFound(const float* f, int c,
+                                                                            bool exit) {
   for (int b = 0; b < c; b += 16) {
     const int e = std::min(16, c - b);
     unsigned mask = 0;
@@ -142,7 +142,9 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
   const int maxSteps = std::max(method_.maxSteps, 1);
   int active[kMaxLanes], start[kMaxLanes], count[kMaxLanes], last[kMaxLanes];
   int nActive = 0;
-  auto tAt = [&](int i, int k) { return std::min(rays.t0[i] + static_cast<float>(k) * step, rays.t1[i]); };
+  auto tAt = [&](int i, int k) {
+    return std::min(rays.t0[i] + static_cast<float>(k) * step, rays.t1[i]);
+  };
   auto miss = [&](int i) {
     lanes[i].state = LaneState::Miss;
     rays.steps[i] = std::max(last[i], 1);
@@ -155,8 +157,8 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
     last[i] = hfc::lastSampleIndex(t0, t1, step, maxSteps);
     Lane& L = lanes[i];
     if (rays.haveSpans && rays.nSpans[i] >= 0) {
-      L.nRanges = hfc::rangesFromSpans(rays.spans[i], rays.nSpans[i], t0, step, last[i],
-                                       L.ranges, kMaxRanges);
+      L.nRanges = hfc::rangesFromSpans(rays.spans[i], rays.nSpans[i], t0, step, last[i], L.ranges,
+                                       kMaxRanges);
     } else if (grid_) {
       const float o[3] = {rays.ox[i], rays.oy[i], rays.oz[i]};
       const float d[3] = {rays.dx[i], rays.dy[i], rays.dz[i]};

@@ -43,7 +43,7 @@ class ApproxKernel : public SurfaceKernel {
   hfc::BatchEvaluator eval_;
   std::vector<float> px_, py_, pz_, f_, gx_, gy_, gz_;
   std::vector<float> attrs_;
-  std::vector<int> iters_, live_;                 // refinement state per entry
+  std::vector<int> iters_, live_;  // refinement state per entry
   std::vector<float> g_, egx_, egy_, egz_;
   std::vector<float*> attrPtrs_;  // attrs_ rows, one per s[k]
 };

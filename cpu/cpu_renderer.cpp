@@ -22,10 +22,10 @@
 #include "cpu/skip_proxy.h"
 #include "cpu/tile_renderer.h"
 #include "cpu/user_geometry.h"
-#include "render/camera.h"
-#include "image/environment_loader.h"
-#include "render/environment.h"
 #include "hfc/methods/sign_grid.h"
+#include "image/environment_loader.h"
+#include "render/camera.h"
+#include "render/environment.h"
 
 namespace frep::cpu {
 
@@ -114,7 +114,8 @@ class CpuRenderer : public Renderer {
       sj.exitProxy = useProxy ? exitProxy_.get() : nullptr;
       sj.entryProxy = job.proxy;
       std::vector<SecondaryWorker> workers;
-      for (size_t i = 0; i < kernels.size(); ++i) workers.push_back({kernels[i], searches_[i].get()});
+      for (size_t i = 0; i < kernels.size(); ++i)
+        workers.push_back({kernels[i], searches_[i].get()});
       shadeSecondary(workers, sj);
       device_->check("tracing secondary rays");
     }
@@ -140,8 +141,7 @@ class CpuRenderer : public Renderer {
       std::fprintf(stderr,
                    "frep cpu: %ld points (%ld with chunk padding) in %ld evaluator calls, %ld "
                    "sign-search steps needed, %ld rays stopped at maxSteps\n",
-                   sum.points, sum.paddedPoints, sum.calls,
-                   sum.searchSteps, sum.maxStepMisses);
+                   sum.points, sum.paddedPoints, sum.calls, sum.searchSteps, sum.maxStepMisses);
     info.stackOverflows = stackOverflows;
     info.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -186,7 +186,8 @@ class CpuRenderer : public Renderer {
       hfc::SignGridOptions opt;
       opt.resolution = res;
       opt.threads = static_cast<int>(kernels_.size());
-      grid_ = std::make_unique<hfc::SignGrid>(hfc::SignGrid::build(program_, scene.params, lo, hi, opt));
+      grid_ = std::make_unique<hfc::SignGrid>(
+          hfc::SignGrid::build(program_, scene.params, lo, hi, opt));
       gridBoxMin_ = scene.boxMin, gridBoxMax_ = scene.boxMax;
       gridParams_ = scene.params, gridRes_ = res;
       proxy_.reset();

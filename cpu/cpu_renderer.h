@@ -6,8 +6,8 @@
 
 #include <memory>
 
-#include "render/renderer.h"
 #include "hfc/ir/ir.h"
+#include "render/renderer.h"
 
 namespace frep::cpu {
 

@@ -7,8 +7,8 @@ void MethodKernel::intersect(RayBatch& rays) {
   float px[kMaxLanes], py[kMaxLanes], pz[kMaxLanes], dx[kMaxLanes], dy[kMaxLanes], dz[kMaxLanes];
   float nx[kMaxLanes], ny[kMaxLanes], nz[kMaxLanes];
   int idx[kMaxLanes], m = 0;
-  search_.findMany(rays.n, rays.ox, rays.oy, rays.oz, rays.dx, rays.dy, rays.dz, rays.t0,
-                   rays.t1, false, rays.hit, rays.t, rays.steps);
+  search_.findMany(rays.n, rays.ox, rays.oy, rays.oz, rays.dx, rays.dy, rays.dz, rays.t0, rays.t1,
+                   false, rays.hit, rays.t, rays.steps);
   for (int i = 0; i < rays.n; ++i) {
     rays.nx[i] = rays.ny[i] = rays.nz[i] = 0.0f;
     stats_.searchSteps += rays.steps[i];

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 
-#include "render/renderer.h"
 #include "hfc/methods/method_choice.h"
+#include "render/renderer.h"
 
 namespace frep::cpu {
 
@@ -27,8 +27,9 @@ ResolvedMethod resolveMethod(const hfc::Program& program, Method requested,
     }
     case Method::Interval:
       if (reference) {
-        r.reason = "reference mode: the yardstick for interval is approx in double, step/8, "
-                   "tolerance 1e-7";
+        r.reason =
+            "reference mode: the yardstick for interval is approx in double, step/8, "
+            "tolerance 1e-7";
         return r;
       }
       r.method = Method::Interval;

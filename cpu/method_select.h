@@ -10,15 +10,15 @@
 #include <vector>
 
 #include "cpu/ray_search.h"
-#include "render/scene.h"
 #include "hfc/ir/ir.h"
 #include "hfc/methods/analytic.h"
+#include "render/scene.h"
 
 namespace frep::cpu {
 
 struct ResolvedMethod {
-  Method method = Method::Approx;  // never Auto
-  std::string reason;              // for RenderInfo::methodReason
+  Method method = Method::Approx;           // never Auto
+  std::string reason;                       // for RenderInfo::methodReason
   std::optional<hfc::AnalyticModel> model;  // Method::Analytic only
 };
 

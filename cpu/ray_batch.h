@@ -56,7 +56,7 @@ struct EntrySet {
 
 // Counters a kernel accumulates; the renderer sums them over threads.
 struct KernelStats {
-  long loopCapHits = 0;  // evaluator calls in which a while loop stopped at its cap
+  long loopCapHits = 0;    // evaluator calls in which a while loop stopped at its cap
   long maxStepMisses = 0;  // rays that gave up at MethodParams::maxSteps
   long points = 0;         // points evaluated (all evaluator calls)
   long paddedPoints = 0;   // the same rounded up to the evaluator's chunk sizes

@@ -8,9 +8,9 @@
 #include <cmath>
 
 #include "cpu/reference_kernel.h"
+#include "hfc/methods/interval_ray.h"
 #include "render/camera.h"
 #include "render/constants.h"
-#include "hfc/methods/interval_ray.h"
 
 namespace frep::cpu {
 
@@ -70,7 +70,8 @@ RaySearch::RaySearch(const hfc::Program& program)
       interval_(program) {
   for (auto* v : {&bx_, &by_, &bz_, &bf_, &bgx_, &bgy_, &bgz_}) v->resize(6 * kChunk);
   battrs_.resize(static_cast<size_t>(std::max(sDim_, 1)) * 6 * kChunk);
-  for (int k = 0; k < sDim_; ++k) attrPtrs_.push_back(&battrs_[static_cast<size_t>(k) * 6 * kChunk]);
+  for (int k = 0; k < sDim_; ++k)
+    attrPtrs_.push_back(&battrs_[static_cast<size_t>(k) * 6 * kChunk]);
   pattrs_.resize(std::max(sDim_, 1));
   prepare(Method::Approx, false, MethodParams{}, {}, nullptr);
 }
@@ -116,8 +117,8 @@ SearchHit RaySearch::find(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, boo
       hfc::AnalyticHit a;
       if (reference_) {
         const DVec3 od(o), dd(d);
-        a = hfc::analyticIntersect<double>(*model_, glm::value_ptr(od), glm::value_ptr(dd), t0,
-                                           t1, seekExit);
+        a = hfc::analyticIntersect<double>(*model_, glm::value_ptr(od), glm::value_ptr(dd), t0, t1,
+                                           seekExit);
       } else {
         a = hfc::analyticIntersect<float>(*model_, glm::value_ptr(o), glm::value_ptr(d), t0, t1,
                                           seekExit);
@@ -127,9 +128,7 @@ SearchHit RaySearch::find(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, boo
       h.steps = a.roots;
       break;
     }
-    case Method::Interval:
-      h = findInterval(o, d, t0, t1, seekExit);
-      break;
+    case Method::Interval: h = findInterval(o, d, t0, t1, seekExit); break;
     case Method::Auto:  // resolved before prepare(): no search
       break;
   }
@@ -137,21 +136,21 @@ SearchHit RaySearch::find(Vec3 o, Vec3 d, float t0, float t1, bool seekExit, boo
   return h;
 }
 
-void RaySearch::findMany(int n, const float* ox, const float* oy, const float* oz,
-                         const float* dx, const float* dy, const float* dz, const float* t0,
-                         const float* t1, bool seekExit, bool* hit, float* t, int* steps) {
+void RaySearch::findMany(int n, const float* ox, const float* oy, const float* oz, const float* dx,
+                         const float* dy, const float* dz, const float* t0, const float* t1,
+                         bool seekExit, bool* hit, float* t, int* steps) {
   if (!packet_) {
     for (int i = 0; i < n; ++i) {
-      const SearchHit h = find({ox[i], oy[i], oz[i]}, {dx[i], dy[i], dz[i]}, t0[i], t1[i],
-                               seekExit, false);
+      const SearchHit h =
+          find({ox[i], oy[i], oz[i]}, {dx[i], dy[i], dz[i]}, t0[i], t1[i], seekExit, false);
       hit[i] = h.hit, t[i] = h.t, steps[i] = h.steps;
     }
     return;
   }
   constexpr int kLanes = hfc::AnalyticPacket::kLanes;
   for (int b = 0; b < n; b += kLanes) {
-    const hfc::AnalyticPacket::Rays rays{std::min(kLanes, n - b), ox + b, oy + b, oz + b,
-                                         dx + b, dy + b, dz + b, t0 + b, t1 + b};
+    const hfc::AnalyticPacket::Rays rays{
+        std::min(kLanes, n - b), ox + b, oy + b, oz + b, dx + b, dy + b, dz + b, t0 + b, t1 + b};
     packet_->intersect(rays, seekExit, hit + b, t + b, steps + b);
     for (int j = 0; j < rays.n; ++j)
       if (!hit[b + j]) t[b + j] = INFINITY;
@@ -297,9 +296,8 @@ SearchHit RaySearch::findInterval(Vec3 o3, Vec3 d3, float t0, float t1, bool see
   return h;
 }
 
-void RaySearch::refineMany(int n, const Vec3* o, const Vec3* d, const float* a0,
-                           const float* fa0, const float* b0, const float* fb0, bool seekExit,
-                           float* t) {
+void RaySearch::refineMany(int n, const Vec3* o, const Vec3* d, const float* a0, const float* fa0,
+                           const float* b0, const float* fb0, bool seekExit, float* t) {
   const float tol = mp_.tolerance, sgn = seekExit ? -1.0f : 1.0f;
   // Up to 6 kChunk entries per slice (the size of the evaluator buffers): one evaluator call
   // per Newton iteration for the whole slice, so the calls stay full as entries converge.
@@ -374,9 +372,8 @@ Vec3 RaySearch::normalAt(Vec3 p, Vec3 d) {
   return {nx, ny, nz};
 }
 
-void RaySearch::normals(int n, const float* px, const float* py, const float* pz,
-                        const float* dx, const float* dy, const float* dz, float* nx, float* ny,
-                        float* nz) {
+void RaySearch::normals(int n, const float* px, const float* py, const float* pz, const float* dx,
+                        const float* dy, const float* dz, float* nx, float* ny, float* nz) {
   const bool central = mp_.normals == NormalMode::CentralDifference;
   auto finish = [&](int i, double gx, double gy, double gz) {
     const double len = std::sqrt(gx * gx + gy * gy + gz * gz);

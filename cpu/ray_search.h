@@ -10,12 +10,12 @@
 #include <memory>
 #include <vector>
 
-#include "render/scene.h"
 #include "hfc/batch/batch_evaluator.h"
 #include "hfc/eval/evaluators.h"
 #include "hfc/ir/ir.h"
 #include "hfc/methods/analytic.h"
 #include "hfc/methods/analytic_packet.h"
+#include "render/scene.h"
 
 namespace frep::cpu {
 
@@ -47,8 +47,8 @@ class RaySearch {
   // on a miss) and steps[i]. The fast analytic search takes 16 rays per AnalyticPacket call
   // (the same hits); the other methods search ray by ray.
   void findMany(int n, const float* ox, const float* oy, const float* oz, const float* dx,
-                const float* dy, const float* dz, const float* t0, const float* t1,
-                bool seekExit, bool* hit, float* t, int* steps);
+                const float* dy, const float* dz, const float* t0, const float* t1, bool seekExit,
+                bool* hit, float* t, int* steps);
   // Outward unit normals at n points (gradient or central differences, per MethodParams);
   // a degenerate gradient gives -d.
   void normals(int n, const float* px, const float* py, const float* pz, const float* dx,

@@ -122,11 +122,13 @@ void ReferenceKernel::intersect(RayBatch& rays) {
   for (int i = 0; i < rays.n; ++i) intersectOne(rays, i);
 }
 
-void ReferenceKernel::colors(const float* xs, const float* ys, const float* zs, float* r,
-                             float* g, float* b, int n) {
+void ReferenceKernel::colors(const float* xs, const float* ys, const float* zs, float* r, float* g,
+                             float* b, int n) {
   for (int i = 0; i < n; ++i) {
     hfc::PointResult res = point_.eval(coords(DVec3(xs[i], ys[i], zs[i])), params_);
-    auto at = [&](size_t k) { return k < res.attrs.size() ? static_cast<float>(res.attrs[k]) : 0.f; };
+    auto at = [&](size_t k) {
+      return k < res.attrs.size() ? static_cast<float>(res.attrs[k]) : 0.f;
+    };
     r[i] = at(0), g[i] = at(1), b[i] = at(2);
   }
 }

@@ -54,9 +54,7 @@ struct RaySet {
   std::vector<char> hit;
   std::vector<float> t;
   std::vector<Vec3> n;
-  void clear() {
-    o.clear(), d.clear(), tnear.clear(), tfar.clear(), owner.clear();
-  }
+  void clear() { o.clear(), d.clear(), tnear.clear(), tfar.clear(), owner.clear(); }
   void add(Vec3 oo, Vec3 dd, float tn, float tf, int who) {
     o.push_back(oo), d.push_back(dd), tnear.push_back(tn), tfar.push_back(tf), owner.push_back(who);
   }
@@ -66,7 +64,10 @@ struct RaySet {
 class BlockShader {
  public:
   BlockShader(const SecondaryWorker& w, const SecondaryJob& job)
-      : w_(w), job_(job), s_(*job.scene), m_(job.scene->material),
+      : w_(w),
+        job_(job),
+        s_(*job.scene),
+        m_(job.scene->material),
         eps_(secondaryRayOffset(job.scene->method.tolerance)) {}
 
   void shadeRows(int y0, int y1) {
@@ -129,7 +130,8 @@ class BlockShader {
 
     reflected_ = local_;
     refracted_ = local_;
-    if (s_.reflectionDepth >= 1 && (m_.reflectivity > 0 || m_.transparency > 0)) reflectionChain(np);
+    if (s_.reflectionDepth >= 1 && (m_.reflectivity > 0 || m_.transparency > 0))
+      reflectionChain(np);
     if (s_.refractionDepth >= 1 && m_.transparency > 0) refraction(np);
 
     const float F0 = std::pow((m_.ior - 1.0f) / (m_.ior + 1.0f), 2.0f);
@@ -187,11 +189,10 @@ class BlockShader {
   // the lanes that cannot hit taken out of the trace. False: nothing left to trace.
   bool prefilter(int* valid, const RTCRay16& ray) {
     if (!job_.entryProxy) return true;
-    return job_.entryProxy->prefilter(
-        valid, ray, s_.boxMin, s_.boxMax, s_.method.step, std::max(s_.method.maxSteps, 1),
-        SkipProxy::Packet::Divergent,
-        reinterpret_cast<float(*)[2 * kMaxSpans]>(spans_.data()), nSpans_.data(),
-        static_cast<int>(spans_.size()));
+    return job_.entryProxy->prefilter(valid, ray, s_.boxMin, s_.boxMax, s_.method.step,
+                                      std::max(s_.method.maxSteps, 1), SkipProxy::Packet::Divergent,
+                                      reinterpret_cast<float(*)[2 * kMaxSpans]>(spans_.data()),
+                                      nSpans_.data(), static_cast<int>(spans_.size()));
   }
 
   // Sizes the span arrays for n rays and hands them to the context.
@@ -217,8 +218,10 @@ class BlockShader {
       for (int j = 0; j < 16; ++j) {
         const int r = base + j;
         valid[j] = r < n ? -1 : 0;
-        if (r < n) fillRay(ray, j, rs.o[r], rs.d[r], rs.tnear[r], rs.tfar[r], r);
-        else fillRay(ray, j, {0, 0, 0}, {0, 0, 1}, 0, -1, 0);
+        if (r < n)
+          fillRay(ray, j, rs.o[r], rs.d[r], rs.tnear[r], rs.tfar[r], r);
+        else
+          fillRay(ray, j, {0, 0, 0}, {0, 0, 1}, 0, -1, 0);
       }
       if (!prefilter(valid, ray)) continue;
       rtcOccluded16(valid, job_.rtcScene, &tc.context, &ray);
@@ -245,8 +248,10 @@ class BlockShader {
       for (int j = 0; j < 16; ++j) {
         const int r = base + j;
         valid[j] = r < n ? -1 : 0;
-        if (r < n) fillRay(rh.ray, j, rs.o[r], rs.d[r], rs.tnear[r], rs.tfar[r], r);
-        else fillRay(rh.ray, j, {0, 0, 0}, {0, 0, 1}, 0, -1, 0);
+        if (r < n)
+          fillRay(rh.ray, j, rs.o[r], rs.d[r], rs.tnear[r], rs.tfar[r], r);
+        else
+          fillRay(rh.ray, j, {0, 0, 0}, {0, 0, 1}, 0, -1, 0);
         rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
       }
@@ -262,8 +267,8 @@ class BlockShader {
     }
     if (deferred.empty()) return;
     const int m = static_cast<int>(deferred.size());
-    for (auto* v : {&eox_, &eoy_, &eoz_, &edx_, &edy_, &edz_, &ea_, &efa_, &eb_, &efb_, &et_,
-                    &enx_, &eny_, &enz_})
+    for (auto* v : {&eox_, &eoy_, &eoz_, &edx_, &edy_, &edz_, &ea_, &efa_, &eb_, &efb_, &et_, &enx_,
+                    &eny_, &enz_})
       v->resize(m);
     for (int q = 0; q < m; ++q) {
       const int r = deferred[q];
@@ -271,9 +276,9 @@ class BlockShader {
       edx_[q] = rs.d[r][0], edy_[q] = rs.d[r][1], edz_[q] = rs.d[r][2];
       ea_[q] = pending_[r].a, efa_[q] = pending_[r].fa, eb_[q] = rs.t[r], efb_[q] = pending_[r].fb;
     }
-    EntrySet e{m, eox_.data(), eoy_.data(), eoz_.data(), edx_.data(), edy_.data(), edz_.data(),
-               ea_.data(), efa_.data(), eb_.data(), efb_.data(), et_.data(), enx_.data(),
-               eny_.data(), enz_.data()};
+    EntrySet e{m,           eox_.data(), eoy_.data(), eoz_.data(), edx_.data(),
+               edy_.data(), edz_.data(), ea_.data(),  efa_.data(), eb_.data(),
+               efb_.data(), et_.data(),  enx_.data(), eny_.data(), enz_.data()};
     w_.kernel->refineEntries(e);
     for (int q = 0; q < m; ++q) {
       const int r = deferred[q];
@@ -420,8 +425,8 @@ class BlockShader {
     // (batched Newton); the other methods go to RaySearch::findMany
     std::vector<int> exitOwner;
     std::vector<Vec3> exitO, exitD;
-    const bool batchExit = w_.search->method() == Method::Approx &&
-                           !w_.search->reference() && w_.kernel->canDefer();
+    const bool batchExit =
+        w_.search->method() == Method::Approx && !w_.search->reference() && w_.kernel->canDefer();
     if (batchExit) {
       exitBrackets(inO, inD, inA, inB);
       std::vector<float> ea, efa, eb, efb;

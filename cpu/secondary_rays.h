@@ -26,8 +26,8 @@ struct SecondaryJob {
   CameraFrame camera;
   RTCScene rtcScene = nullptr;
   Frame* frame = nullptr;
-  bool modelColor = false;               // program sDim >= 3: colour from s[1..3]
-  const EnvironmentMap* env = nullptr;   // empty: the procedural default
+  bool modelColor = false;                // program sDim >= 3: colour from s[1..3]
+  const EnvironmentMap* env = nullptr;    // empty: the procedural default
   const SkipProxy* entryProxy = nullptr;  // sign-grid proxies (fast approx): entry searches
   const SkipProxy* exitProxy = nullptr;   // and exit searches
 };

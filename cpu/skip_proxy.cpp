@@ -42,8 +42,8 @@ SkipProxy::SkipProxy(RTCDevice device, const hfc::SignGrid& grid, hfc::CellSign 
             c[axis] = plane, c[u] = a, c[v] = b;
             int o[3] = {c[0], c[1], c[2]};
             o[axis] += side ? 1 : -1;
-            mask[static_cast<size_t>(b) * n[u] + a] =
-                searchable(grid, skip, c[0], c[1], c[2]) && !searchable(grid, skip, o[0], o[1], o[2]);
+            mask[static_cast<size_t>(b) * n[u] + a] = searchable(grid, skip, c[0], c[1], c[2]) &&
+                                                      !searchable(grid, skip, o[0], o[1], o[2]);
           }
         for (int b = 0; b < n[v]; ++b)
           for (int a = 0; a < n[u]; ++a) {
@@ -51,7 +51,8 @@ SkipProxy::SkipProxy(RTCDevice device, const hfc::SignGrid& grid, hfc::CellSign 
             int wa = 1, hb = 1;
             while (a + wa < n[u] && mask[static_cast<size_t>(b) * n[u] + a + wa]) ++wa;
             for (bool grow = true; grow && b + hb < n[v];) {
-              for (int x = a; x < a + wa; ++x) grow = grow && mask[static_cast<size_t>(b + hb) * n[u] + x];
+              for (int x = a; x < a + wa; ++x)
+                grow = grow && mask[static_cast<size_t>(b + hb) * n[u] + x];
               if (grow) ++hb;
             }
             for (int y = b; y < b + hb; ++y)
@@ -73,9 +74,8 @@ SkipProxy::SkipProxy(RTCDevice device, const hfc::SignGrid& grid, hfc::CellSign 
   const size_t nq = outward_.size();
   if (nq > 0) {
     RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_QUAD);
-    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                           RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                           4 * nq));
+    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 4 * nq));
     std::copy(verts.begin(), verts.end(), vb);
     auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
         geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, 4 * sizeof(unsigned), nq));
@@ -124,7 +124,9 @@ void SkipProxy::spans(const RayBatch& rays, float (*spans)[2 * kMaxSpans], int* 
   // Whether lane i's hit is an entry face (its outward normal against the ray).
   auto entering = [&](int i) {
     const int o = outward_[rh.hit.primID[i]];
-    const float d = (o == 1 || o == -1) ? rays.dx[i] : (o == 2 || o == -2) ? rays.dy[i] : rays.dz[i];
+    const float d = (o == 1 || o == -1)   ? rays.dx[i]
+                    : (o == 2 || o == -2) ? rays.dy[i]
+                                          : rays.dz[i];
     return (o > 0 ? d : -d) < 0;
   };
   // the cell just after t0 of every lane (SignGrid::at, its index arithmetic in one loop)
@@ -185,8 +187,8 @@ bool SkipProxy::prefilter(int* valid, const RTCRay16& ray, Vec3 boxMin, Vec3 box
   rays.n = 0;
   // every lane clipped as the model geometry clips it (user_geometry.cpp), in one loop
   float c0[16], c1[16];
-  clipToBoxes(16, ray.org_x, ray.org_y, ray.org_z, ray.dir_x, ray.dir_y, ray.dir_z, boxMin,
-              boxMax, c0, c1);
+  clipToBoxes(16, ray.org_x, ray.org_y, ray.org_z, ray.dir_x, ray.dir_y, ray.dir_z, boxMin, boxMax,
+              c0, c1);
   for (int j = 0; j < 16; ++j) {
     if (valid[j] != -1) continue;
     const unsigned id = ray.id[j];

@@ -21,8 +21,8 @@ struct FrameJob {
   const Scene* scene = nullptr;
   CameraFrame camera;
   RTCScene rtcScene = nullptr;
-  Frame* frame = nullptr;      // already sized to scene->width x scene->height
-  bool modelColor = false;     // program sDim >= 3: colour from s[1..3]
+  Frame* frame = nullptr;                  // already sized to scene->width x scene->height
+  bool modelColor = false;                 // program sDim >= 3: colour from s[1..3]
   const class SkipProxy* proxy = nullptr;  // sign-grid proxy: packets are prefiltered with it
   // Whether hits get their local colour here; false when the secondary pass shades them
   // (it sets colour channels 0-2 of every hit pixel; the hit pixels' alpha is set here).

@@ -109,8 +109,8 @@ void occludedFunc(const RTCOccludedFunctionNArguments* args) {
 void initTraceContext(TraceContext& tc, SurfaceKernel& kernel, int* steps, int stepsSize,
                       bool coherent) {
   rtcInitIntersectContext(&tc.context);
-  tc.context.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT
-                              : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  tc.context.flags =
+      coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   tc.kernel = &kernel;
   tc.steps = steps;
   tc.stepsSize = stepsSize;

@@ -22,8 +22,8 @@ struct PendingEntry {
 struct TraceContext {
   RTCIntersectContext context;  // first member: Embree hands the callbacks this address
   SurfaceKernel* kernel = nullptr;
-  int* steps = nullptr;   // optional: steps[ray.id] = sign-search steps, hit or miss
-  int stepsSize = 0;      // entries in steps and pending (ids outside are ignored)
+  int* steps = nullptr;  // optional: steps[ray.id] = sign-search steps, hit or miss
+  int stepsSize = 0;     // entries in steps and pending (ids outside are ignored)
   // Optional (kernels that canDefer): hits come back at the end of their bracket, with the
   // bracket in pending[ray.id] and no normal, for SurfaceKernel::refineEntries.
   PendingEntry* pending = nullptr;

@@ -3,10 +3,10 @@
 
 #include <algorithm>
 
-#include "render/renderer.h"
 #include "hfc/methods/analytic.h"
 #include "hfc/methods/analytic_glsl.h"
 #include "hfc/methods/method_choice.h"
+#include "render/renderer.h"
 
 namespace frep::gpu {
 
@@ -22,7 +22,9 @@ MethodChoice chooseMethod(const Scene& scene, const hfc::Program* program,
         c.method = Method::Interval;
         c.reason = "requested";
         return c;
-      case Method::Auto: c.reason = "auto: approximate (no compiled model for the analytic test)"; return c;
+      case Method::Auto:
+        c.reason = "auto: approximate (no compiled model for the analytic test)";
+        return c;
       case Method::Approx: c.reason = "requested"; return c;
     }
   }
@@ -37,7 +39,8 @@ MethodChoice chooseMethod(const Scene& scene, const hfc::Program* program,
   if (h.method == Method::Interval) c.method = Method::Interval;
   if (h.method == Method::Analytic) {
     hfc::AnalyticRecognition r = hfc::recogniseAnalytic(*program, params);
-    if (!r.model) throw RenderError("the analytic method does not apply to this model: " + r.reason);
+    if (!r.model)
+      throw RenderError("the analytic method does not apply to this model: " + r.reason);
     c.method = Method::Analytic;
     c.analyticCode = hfc::emitAnalyticGlsl(*r.model);
     c.analyticPoly = hfc::analyticUniforms(*r.model);

@@ -5,17 +5,17 @@
 #include <string>
 #include <vector>
 
-#include "render/scene.h"
 #include "gpu/passes/pass_chain.h"
 #include "hfc/glsl/glsl_emitter.h"
 #include "hfc/ir/ir.h"
+#include "render/scene.h"
 
 namespace frep::gpu {
 
 struct MethodChoice {
   Method method = Method::Approx;  // never Auto
   std::string reason;
-  std::string analyticCode;        // hfc::emitAnalyticGlsl (analytic only)
+  std::string analyticCode;         // hfc::emitAnalyticGlsl (analytic only)
   std::vector<float> analyticPoly;  // the hf_poly uniform (analytic only)
 };
 

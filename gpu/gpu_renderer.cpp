@@ -64,7 +64,8 @@ class GpuRenderer : public Renderer {
     Frame f = readBack(scene.width, scene.height, info);
     if (secondary.any()) info.stackOverflows += secondaryStackFull(secondary);
     auto end = std::chrono::steady_clock::now();
-    info.device = context_->glRenderer() + " (" + context_->kind() + ", " + context_->glVersion() + ")";
+    info.device =
+        context_->glRenderer() + " (" + context_->kind() + ", " + context_->glVersion() + ")";
     info.milliseconds = std::chrono::duration<double, std::milli>(end - start).count();
     return f;
   }

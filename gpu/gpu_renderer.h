@@ -6,10 +6,10 @@
 #include <memory>
 #include <string>
 
-#include "render/renderer.h"
 #include "gpu/context.h"
 #include "hfc/glsl/glsl_emitter.h"
 #include "hfc/ir/ir.h"
+#include "render/renderer.h"
 
 namespace frep {
 

@@ -12,13 +12,13 @@
 namespace hfc {
 
 struct CompileOptions {
-  std::string objectName;        // --object; empty = "my_model", else the first object
+  std::string objectName;         // --object; empty = "my_model", else the first object
   int loopCap = kDefaultLoopCap;  // while-loop iteration cap
-  bool optimize = true;          // run the passes of passes.h
+  bool optimize = true;           // run the passes of passes.h
 };
 
 struct CompiledModel {
-  Program program;                     // optimised IR of the selected object
+  Program program;                      // optimised IR of the selected object
   std::vector<Diagnostic> diagnostics;  // warnings (and errors when !ok)
   bool ok = false;
 };

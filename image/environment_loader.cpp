@@ -68,7 +68,8 @@ EnvironmentMap loadEnvironmentImage(const std::string& path) {
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {
         const size_t src = static_cast<size_t>(cell[f][1] * n + y) * w + (cell[f][0] * n + x);
-        for (int k = 0; k < 3; ++k) out[3 * (static_cast<size_t>(y) * n + x) + k] = rgb[3 * src + k];
+        for (int k = 0; k < 3; ++k)
+          out[3 * (static_cast<size_t>(y) * n + x) + k] = rgb[3 * src + k];
       }
   }
   return env;

@@ -24,11 +24,11 @@ struct ChannelRef {
 };
 
 constexpr ChannelRef kChannels[] = {
-    {"R", &Frame::color, 4, 0},      {"G", &Frame::color, 4, 1},
-    {"B", &Frame::color, 4, 2},      {"A", &Frame::color, 4, 3},
-    {"Z", &Frame::depth, 1, 0},      {"normal.X", &Frame::normal, 3, 0},
+    {"R", &Frame::color, 4, 0},         {"G", &Frame::color, 4, 1},
+    {"B", &Frame::color, 4, 2},         {"A", &Frame::color, 4, 3},
+    {"Z", &Frame::depth, 1, 0},         {"normal.X", &Frame::normal, 3, 0},
     {"normal.Y", &Frame::normal, 3, 1}, {"normal.Z", &Frame::normal, 3, 2},
-    {"hit.Y", &Frame::hit, 1, 0},    {"steps.Y", &Frame::steps, 1, 0},
+    {"hit.Y", &Frame::hit, 1, 0},       {"steps.Y", &Frame::steps, 1, 0},
 };
 
 Imf::Slice sliceFor(std::vector<float>& v, int stride, int offset, int width, double fill,

@@ -34,7 +34,8 @@ void writePng(const Frame& frame, const std::string& path) {
   auto file = OIIO::ImageOutput::create("png");
   if (!file) throw ImageError(path + ": OpenImageIO has no PNG writer: " + OIIO::geterror());
   OIIO::ImageSpec spec(frame.width, frame.height, 3, OIIO::TypeDesc::UINT8);
-  bool ok = file->open(out.tempPath(), spec) && file->write_image(OIIO::TypeDesc::UINT8, rgb.data());
+  bool ok =
+      file->open(out.tempPath(), spec) && file->write_image(OIIO::TypeDesc::UINT8, rgb.data());
   std::string err = ok ? "" : file->geterror();
   ok = file->close() && ok;
   if (!ok) throw ImageError(path + ": cannot write PNG: " + (err.empty() ? file->geterror() : err));

@@ -52,8 +52,8 @@ inline Vec3 primaryDirection(const CameraFrame& f, int px, int py, int width, in
 // lane, written so that the compiler vectorises it (the divisions and square roots then
 // overlap instead of waiting on each other). Bit-identical to primaryDirection wherever
 // floating-point contraction is off, as in the renderers.
-inline void primaryDirections(const CameraFrame& f, const int* px, const int* py, int n,
-                              int width, int height, float* dx, float* dy, float* dz) {
+inline void primaryDirections(const CameraFrame& f, const int* px, const int* py, int n, int width,
+                              int height, float* dx, float* dy, float* dz) {
   for (int i = 0; i < n; ++i) {
     const float u = (2.0f * (px[i] + 0.5f) / width - 1.0f) * f.tanHalfFov * f.aspect;
     const float v = (1.0f - 2.0f * (py[i] + 0.5f) / height) * f.tanHalfFov;
@@ -84,9 +84,9 @@ inline bool clipToBox(Vec3 o, Vec3 d, Vec3 bmin, Vec3 bmax, float& t0, float& t1
 
 // clipToBox for n rays at once (structure of arrays): the same arithmetic lane by lane,
 // written so that the compiler vectorises it. A ray misses the box where t0 > t1.
-inline void clipToBoxes(int n, const float* ox, const float* oy, const float* oz,
-                        const float* dx, const float* dy, const float* dz, Vec3 bmin,
-                        Vec3 bmax, float* t0, float* t1) {
+inline void clipToBoxes(int n, const float* ox, const float* oy, const float* oz, const float* dx,
+                        const float* dy, const float* dz, Vec3 bmin, Vec3 bmax, float* t0,
+                        float* t1) {
   for (int i = 0; i < n; ++i) {
     const float o[3] = {ox[i], oy[i], oz[i]}, d[3] = {dx[i], dy[i], dz[i]};
     float a = 0.0f, b = INFINITY;
@@ -94,8 +94,8 @@ inline void clipToBoxes(int n, const float* ox, const float* oy, const float* oz
       const float inv = 1.0f / d[k];
       const float ta = (bmin[k] - o[k]) * inv, tb = (bmax[k] - o[k]) * inv;
       const float lo = ta > tb ? tb : ta, hi = ta > tb ? ta : tb;  // the swap
-      a = a < lo ? lo : a;  // std::max(a, lo)
-      b = hi < b ? hi : b;  // std::min(b, hi)
+      a = a < lo ? lo : a;                                         // std::max(a, lo)
+      b = hi < b ? hi : b;                                         // std::min(b, hi)
     }
     t0[i] = a, t1[i] = b;
   }

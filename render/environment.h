@@ -1,8 +1,8 @@
 // The environment seen by reflected and refracted rays that leave the scene: a textured box
-// (cube map: six square faces from a folder of images or from one strip or cross image) or, when none is given, a procedural
-// default (sky gradient over a checkered ground) so a bare scene still has something to
-// reflect. The lookup is written out here (face choice, bilinear filter) and mirrored exactly
-// in gpu/shaders/environment.glsl, so both backends see the same colours.
+// (cube map: six square faces from a folder of images or from one strip or cross image) or, when
+// none is given, a procedural default (sky gradient over a checkered ground) so a bare scene still
+// has something to reflect. The lookup is written out here (face choice, bilinear filter) and
+// mirrored exactly in gpu/shaders/environment.glsl, so both backends see the same colours.
 #pragma once
 
 #include <algorithm>

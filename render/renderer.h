@@ -12,7 +12,7 @@
 namespace frep {
 
 struct RenderInfo {
-  std::string device;        // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)" or "CPU Embree 3.13.5, 2 threads"
+  std::string device;  // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)" or "CPU Embree 3.13.5, 2 threads"
   std::string methodUsed;    // approx | analytic | interval
   std::string methodReason;  // why (for --method auto, and refusals)
   double milliseconds = 0;   // wall time of the last render call

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "render/vec.h"
 #include "hfc/methods/ray_method.h"
+#include "render/vec.h"
 
 namespace frep {
 
@@ -21,8 +21,8 @@ struct Camera {
   Vec3 eye{0, 0, 30};
   Vec3 target{0, 0, 0};
   Vec3 up{0, 1, 0};
-  float fovDeg = 40.0f;  // vertical field of view
-  bool autoFrame = true; // true: eye/target derived from the bounding box (no camera given)
+  float fovDeg = 40.0f;   // vertical field of view
+  bool autoFrame = true;  // true: eye/target derived from the bounding box (no camera given)
 };
 
 struct Light {
@@ -43,17 +43,17 @@ struct Material {
 
 struct MethodParams {
   Method method = Method::Approx;
-  float step = 0.05f;         // uniform sign-search step, in world units along the ray
-  float tolerance = 1e-4f;    // root tolerance in t (world units)
-  int maxSteps = 4096;        // cap on sign-search steps per ray
-  int intervalStack = 32;     // interval bisection stack depth
-  int signGrid = 64;          // CPU sign search: sign-grid cells on the box's long side (0 = off)
+  float step = 0.05f;       // uniform sign-search step, in world units along the ray
+  float tolerance = 1e-4f;  // root tolerance in t (world units)
+  int maxSteps = 4096;      // cap on sign-search steps per ray
+  int intervalStack = 32;   // interval bisection stack depth
+  int signGrid = 64;        // CPU sign search: sign-grid cells on the box's long side (0 = off)
   NormalMode normals = NormalMode::Gradient;
 };
 
 struct Scene {
   std::string modelPath;
-  std::vector<double> params;           // a[1..M]; missing entries are 0
+  std::vector<double> params;  // a[1..M]; missing entries are 0
   Vec3 boxMin{-10, -10, -10}, boxMax{10, 10, 10};
   Camera camera;
   std::vector<Light> lights{Light{}};

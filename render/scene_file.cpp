@@ -122,15 +122,19 @@ using Setter = std::function<void(Scene&, const std::string&, const std::string&
 
 const std::map<std::string, Setter>& setters() {
   static const std::map<std::string, Setter> table = {
-      {"camera.eye", [](Scene& s, auto& v, auto&) { s.camera.eye = vec3(v), s.camera.autoFrame = false; }},
-      {"camera.target", [](Scene& s, auto& v, auto&) { s.camera.target = vec3(v), s.camera.autoFrame = false; }},
+      {"camera.eye",
+       [](Scene& s, auto& v, auto&) { s.camera.eye = vec3(v), s.camera.autoFrame = false; }},
+      {"camera.target",
+       [](Scene& s, auto& v, auto&) { s.camera.target = vec3(v), s.camera.autoFrame = false; }},
       {"camera.up", [](Scene& s, auto& v, auto&) { s.camera.up = vec3(v); }},
       {"camera.fov", [](Scene& s, auto& v, auto&) { s.camera.fovDeg = real(v, 0, 179, true); }},
-      {"camera", [](Scene& s, auto& v, auto&) {
+      {"camera",
+       [](Scene& s, auto& v, auto&) {
          if (v != "auto") throw Bad("expected 'auto', got '" + v + "'");
          s.camera.autoFrame = true;
        }},
-      {"light", [](Scene& s, auto& v, auto&) {
+      {"light",
+       [](Scene& s, auto& v, auto&) {
          std::vector<double> n = numbers(v);
          if (n.size() != 3 && n.size() != 6) throw Bad("expected x y z [r g b], got '" + v + "'");
          Light l;
@@ -144,32 +148,44 @@ const std::map<std::string, Setter>& setters() {
       {"material.ambient", [](Scene& s, auto& v, auto&) { s.material.ambient = real(v, 0, 1); }},
       {"material.diffuse", [](Scene& s, auto& v, auto&) { s.material.diffuse = real(v, 0, 1); }},
       {"material.specular", [](Scene& s, auto& v, auto&) { s.material.specular = real(v, 0, 1); }},
-      {"material.shininess", [](Scene& s, auto& v, auto&) { s.material.shininess = real(v, 0, 10000); }},
-      {"material.reflectivity", [](Scene& s, auto& v, auto&) { s.material.reflectivity = real(v, 0, 1); }},
-      {"material.transparency", [](Scene& s, auto& v, auto&) { s.material.transparency = real(v, 0, 1); }},
+      {"material.shininess",
+       [](Scene& s, auto& v, auto&) { s.material.shininess = real(v, 0, 10000); }},
+      {"material.reflectivity",
+       [](Scene& s, auto& v, auto&) { s.material.reflectivity = real(v, 0, 1); }},
+      {"material.transparency",
+       [](Scene& s, auto& v, auto&) { s.material.transparency = real(v, 0, 1); }},
       {"material.ior", [](Scene& s, auto& v, auto&) { s.material.ior = real(v, 1e-3, 10); }},
       {"method", [](Scene& s, auto& v, auto&) { s.method.method = parseMethodName(v); }},
       {"method.step", [](Scene& s, auto& v, auto&) { s.method.step = real(v, 0, 1e6, true); }},
-      {"method.tolerance", [](Scene& s, auto& v, auto&) { s.method.tolerance = real(v, 0, 1e6, true); }},
-      {"method.max_steps", [](Scene& s, auto& v, auto&) { s.method.maxSteps = integer(v, 1, 100000000); }},
+      {"method.tolerance",
+       [](Scene& s, auto& v, auto&) { s.method.tolerance = real(v, 0, 1e6, true); }},
+      {"method.max_steps",
+       [](Scene& s, auto& v, auto&) { s.method.maxSteps = integer(v, 1, 100000000); }},
       {"method.grid", [](Scene& s, auto& v, auto&) { s.method.signGrid = integer(v, 0, 1024); }},
-      {"method.interval_stack", [](Scene& s, auto& v, auto&) { s.method.intervalStack = integer(v, 1, 1024); }},
-      {"normals", [](Scene& s, auto& v, auto&) {
-         if (v == "gradient") s.method.normals = NormalMode::Gradient;
-         else if (v == "central") s.method.normals = NormalMode::CentralDifference;
-         else throw Bad("expected gradient|central, got '" + v + "'");
+      {"method.interval_stack",
+       [](Scene& s, auto& v, auto&) { s.method.intervalStack = integer(v, 1, 1024); }},
+      {"normals",
+       [](Scene& s, auto& v, auto&) {
+         if (v == "gradient")
+           s.method.normals = NormalMode::Gradient;
+         else if (v == "central")
+           s.method.normals = NormalMode::CentralDifference;
+         else
+           throw Bad("expected gradient|central, got '" + v + "'");
        }},
       {"size", [](Scene& s, auto& v, auto&) { parseSize(v, s.width, s.height); }},
       {"param", [](Scene& s, auto& v, auto&) { s.params = numbers(v); }},
       {"shadows", [](Scene& s, auto& v, auto&) { s.shadows = flag(v); }},
       {"reflection_depth", [](Scene& s, auto& v, auto&) { s.reflectionDepth = integer(v, 0, 16); }},
       {"refraction_depth", [](Scene& s, auto& v, auto&) { s.refractionDepth = integer(v, 0, 16); }},
-      {"environment", [](Scene& s, auto& v, auto& dir) {
+      {"environment",
+       [](Scene& s, auto& v, auto& dir) {
          fs::path p(v);
          if (p.is_relative() && !dir.empty()) p = fs::path(dir) / p;
          s.environment = p.lexically_normal().string();
        }},
-      {"background", [](Scene& s, auto& v, auto&) {
+      {"background",
+       [](Scene& s, auto& v, auto&) {
          std::vector<double> n = numbers(v);
          if (n.size() != 3 && n.size() != 6)
            throw Bad("expected r g b [r g b] (bottom, top), got '" + v + "'");

@@ -115,7 +115,8 @@ void evalBench(benchmark::State& state, const Workload& w, Kind kind, int points
   // on several (they run with UseRealTime).
   const bool wall = state.threads() > 1;
   auto seconds = [wall] {
-    return wall ? std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count()
+    return wall ? std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+                      .count()
                 : threadSeconds();
   };
   const double t0 = seconds();
@@ -156,7 +157,8 @@ void registerWorkload(const Workload& w, const Options& o, int threads, double c
     if (threads > 1) reg(name, kind, 0)->Threads(threads)->UseRealTime();
   }
   if (o.chunkSweep)  // lanes per register A/B in one process, one thread, value tape
-    for (int c : hfc::batch::kChunkSizes) reg(w.name + "/value/chunk:" + std::to_string(c), Kind::Value, c);
+    for (int c : hfc::batch::kChunkSizes)
+      reg(w.name + "/value/chunk:" + std::to_string(c), Kind::Value, c);
 }
 
 // IR size, tape sizes and the lanes per register picked for this call size.
@@ -178,9 +180,10 @@ void describe(Workload& w, const Options& o) {
 }
 
 int usage() {
-  std::fprintf(stderr,
-               "usage: bench_eval [--model FILE.hf]... [--ops N] [--points N] [--runs N] [--seconds S] "
-               "[--threads N] [--no-grad] [--chunk-sweep] [--benchmark_...]\n");
+  std::fprintf(
+      stderr,
+      "usage: bench_eval [--model FILE.hf]... [--ops N] [--points N] [--runs N] [--seconds S] "
+      "[--threads N] [--no-grad] [--chunk-sweep] [--benchmark_...]\n");
   return 2;
 }
 
@@ -191,29 +194,42 @@ int main(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     auto next = [&] { return i + 1 < argc ? argv[++i] : ""; };
-    if (!std::strcmp(argv[i], "--model")) o.models.push_back(next());
-    else if (!std::strcmp(argv[i], "--ops")) o.ops = std::atoi(next());
-    else if (!std::strcmp(argv[i], "--points")) o.points = std::max(1, std::atoi(next()));
-    else if (!std::strcmp(argv[i], "--runs")) o.runs = std::max(1, std::atoi(next()));
-    else if (!std::strcmp(argv[i], "--seconds")) o.seconds = std::atof(next());
-    else if (!std::strcmp(argv[i], "--threads")) o.threads = std::atoi(next());
-    else if (!std::strcmp(argv[i], "--no-grad")) o.grad = false;
-    else if (!std::strcmp(argv[i], "--chunk-sweep")) o.chunkSweep = true;
-    else return usage();
+    if (!std::strcmp(argv[i], "--model"))
+      o.models.push_back(next());
+    else if (!std::strcmp(argv[i], "--ops"))
+      o.ops = std::atoi(next());
+    else if (!std::strcmp(argv[i], "--points"))
+      o.points = std::max(1, std::atoi(next()));
+    else if (!std::strcmp(argv[i], "--runs"))
+      o.runs = std::max(1, std::atoi(next()));
+    else if (!std::strcmp(argv[i], "--seconds"))
+      o.seconds = std::atof(next());
+    else if (!std::strcmp(argv[i], "--threads"))
+      o.threads = std::atoi(next());
+    else if (!std::strcmp(argv[i], "--no-grad"))
+      o.grad = false;
+    else if (!std::strcmp(argv[i], "--chunk-sweep"))
+      o.chunkSweep = true;
+    else
+      return usage();
   }
-  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = o.threads > 0
+                          ? o.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const double mhz = cpuinfoMHz();
   const double measured = measuredMHz();
   const double clk = mhz > 0 ? mhz : measured;
   char buf[200];
   benchmark::AddCustomContext("isa", hfc::batch::selectedIsaName());
   benchmark::AddCustomContext("points_per_call", std::to_string(o.points));
-  std::snprintf(buf, sizeof buf, "%.0f MHz from %s (measured with a dependent imul chain: %.0f MHz)",
-                clk, mhz > 0 ? "/proc/cpuinfo" : "the measurement", measured);
+  std::snprintf(buf, sizeof buf,
+                "%.0f MHz from %s (measured with a dependent imul chain: %.0f MHz)", clk,
+                mhz > 0 ? "/proc/cpuinfo" : "the measurement", measured);
   benchmark::AddCustomContext("clock", buf);
 
   std::vector<Workload> work;
-  if (o.models.empty()) o.models.push_back(std::string(FREP_BENCH_SOURCE_DIR) + "/assets/models/shikki.hf");
+  if (o.models.empty())
+    o.models.push_back(std::string(FREP_BENCH_SOURCE_DIR) + "/assets/models/shikki.hf");
   for (const std::string& m : o.models) {
     if (!std::ifstream(m)) {
       std::fprintf(stderr, "model %s is missing: skipped\n", m.c_str());
@@ -222,7 +238,8 @@ int main(int argc, char** argv) {
     hfc::CompiledModel cm = hfc::compileFile(m);
     if (!cm.ok) {
       std::fprintf(stderr, "model %s does not compile: skipped\n", m.c_str());
-      for (const auto& d : cm.diagnostics) std::fprintf(stderr, "%s", hfc::formatDiagnostic(d).c_str());
+      for (const auto& d : cm.diagnostics)
+        std::fprintf(stderr, "%s", hfc::formatDiagnostic(d).c_str());
       continue;
     }
     work.push_back({m.substr(m.find_last_of('/') + 1), std::move(cm.program)});

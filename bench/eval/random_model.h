@@ -47,14 +47,15 @@ class RandomModel {
     int left = 1 + pick(n - 1);
     hfc::ValueId l = tree(b, left);
     hfc::ValueId r = tree(b, n - left);
-    static const hfc::Op joins[] = {hfc::Op::ROr, hfc::Op::ROr, hfc::Op::RAnd, hfc::Op::RSub,
-                                    hfc::Op::Min, hfc::Op::Max};
+    static const hfc::Op joins[] = {hfc::Op::ROr,  hfc::Op::ROr, hfc::Op::RAnd,
+                                    hfc::Op::RSub, hfc::Op::Min, hfc::Op::Max};
     return b.binary(joins[pick(6)], l, r);
   }
 
   hfc::ValueId primitive(hfc::Builder& b) {
     auto C = [&](double v) { return b.constant(v); };
-    hfc::ValueId dx = b.sub(x_, C(u(-1, 1))), dy = b.sub(y_, C(u(-1, 1))), dz = b.sub(z_, C(u(-1, 1)));
+    hfc::ValueId dx = b.sub(x_, C(u(-1, 1))), dy = b.sub(y_, C(u(-1, 1))),
+                 dz = b.sub(z_, C(u(-1, 1)));
     switch (pick(3)) {
       case 0: {  // sphere: r - |d|
         hfc::ValueId d2 = b.add(b.add(b.mul(dx, dx), b.mul(dy, dy)), b.sq(dz));

@@ -69,8 +69,14 @@ void tracePackets(const hfc::AnalyticPacket& packet, const Rays& r, bool seekExi
   const int n = r.size();
   for (int b = 0; b < n; b += hfc::AnalyticPacket::kLanes) {
     const hfc::AnalyticPacket::Rays rays{std::min(hfc::AnalyticPacket::kLanes, n - b),
-                                         &r.ox[b], &r.oy[b], &r.oz[b], &r.dx[b], &r.dy[b],
-                                         &r.dz[b], &r.t0[b], &r.t1[b]};
+                                         &r.ox[b],
+                                         &r.oy[b],
+                                         &r.oz[b],
+                                         &r.dx[b],
+                                         &r.dy[b],
+                                         &r.dz[b],
+                                         &r.t0[b],
+                                         &r.t1[b]};
     packet.intersect(rays, seekExit, hit, &t[b], &roots[b]);
   }
 }
@@ -91,10 +97,11 @@ class SpeedUpReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
-      const bool use = run.run_type == Run::RT_Iteration ? run.repetitions <= 1
-                                                         : run.aggregate_name == "median";
+      const bool use =
+          run.run_type == Run::RT_Iteration ? run.repetitions <= 1 : run.aggregate_name == "median";
       auto c = run.counters.find("per_ray");
-      if (use && c != run.counters.end()) perRay_.push_back({run.run_name.function_name, c->second.value});
+      if (use && c != run.counters.end())
+        perRay_.push_back({run.run_name.function_name, c->second.value});
     }
   }
   void Finalize() override {
@@ -111,9 +118,10 @@ class SpeedUpReporter : public benchmark::ConsoleReporter {
 };
 
 int usage() {
-  std::fprintf(stderr,
-               "usage: bench_analytic [--model FILE.hf] [--rays N] [--runs N] [--seconds S] [--box B] "
-               "[--exit] [--benchmark_...]\n");
+  std::fprintf(
+      stderr,
+      "usage: bench_analytic [--model FILE.hf] [--rays N] [--runs N] [--seconds S] [--box B] "
+      "[--exit] [--benchmark_...]\n");
   return 2;
 }
 
@@ -135,13 +143,20 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--model") model = next();
-    else if (a == "--rays") n = std::max(16, std::atoi(next()));
-    else if (a == "--runs") runs = std::max(1, std::atoi(next()));
-    else if (a == "--seconds") seconds = std::atof(next());
-    else if (a == "--box") box = static_cast<float>(std::atof(next()));
-    else if (a == "--exit") seekExit = true;
-    else return usage();
+    if (a == "--model")
+      model = next();
+    else if (a == "--rays")
+      n = std::max(16, std::atoi(next()));
+    else if (a == "--runs")
+      runs = std::max(1, std::atoi(next()));
+    else if (a == "--seconds")
+      seconds = std::atof(next());
+    else if (a == "--box")
+      box = static_cast<float>(std::atof(next()));
+    else if (a == "--exit")
+      seekExit = true;
+    else
+      return usage();
   }
   auto compiled = hfc::compileFile(model);
   if (!compiled.ok) {
@@ -150,7 +165,8 @@ int main(int argc, char** argv) {
   }
   auto rec = hfc::recogniseAnalytic(compiled.program, {});
   if (!rec.model) {
-    std::fprintf(stderr, "bench_analytic: %s: not analytic: %s\n", model.c_str(), rec.reason.c_str());
+    std::fprintf(stderr, "bench_analytic: %s: not analytic: %s\n", model.c_str(),
+                 rec.reason.c_str());
     return 1;
   }
   const hfc::AnalyticModel& m = *rec.model;
@@ -181,13 +197,14 @@ int main(int argc, char** argv) {
     if (std::strcmp(packet->isa(), isa) != 0) continue;
     const hfc::AnalyticPacket& p = *packet;
     packets.push_back(std::move(packet));
-    configure(benchmark::RegisterBenchmark((std::string("packet_") + isa).c_str(), [&, &p = p](benchmark::State& s) {
-      for (auto _ : s) {
-        tracePackets(p, r, seekExit, t, roots);
-        benchmark::ClobberMemory();
-      }
-      setRayCounters(s, n);
-    }));
+    configure(benchmark::RegisterBenchmark((std::string("packet_") + isa).c_str(),
+                                           [&, &p = p](benchmark::State& s) {
+                                             for (auto _ : s) {
+                                               tracePackets(p, r, seekExit, t, roots);
+                                               benchmark::ClobberMemory();
+                                             }
+                                             setRayCounters(s, n);
+                                           }));
   }
   unsetenv("FREP_ANALYTIC_ISA");
   SpeedUpReporter reporter;

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "cpu/cpu_renderer.h"
-#include "render/scene_file.h"
 #include "hfc/compile.h"
+#include "render/scene_file.h"
 
 namespace {
 
@@ -52,12 +52,18 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> int { return i + 1 < argc ? std::atoi(argv[++i]) : -1; };
-    if (a == "--size") size = next();
-    else if (a == "--frames") frames = next();
-    else if (a == "--threads") opts.threads = next();
-    else if (a == "--reference") opts.reference = true;
-    else if (a.rfind("--", 0) == 0) return usage();
-    else models.push_back(a);
+    if (a == "--size")
+      size = next();
+    else if (a == "--frames")
+      frames = next();
+    else if (a == "--threads")
+      opts.threads = next();
+    else if (a == "--reference")
+      opts.reference = true;
+    else if (a.rfind("--", 0) == 0)
+      return usage();
+    else
+      models.push_back(a);
   }
   if (size <= 0 || frames <= 0 || opts.threads < 0) return usage();
   if (models.empty()) models = {"cup", "metamorphosis", "fractal", "noise_csg", "shikki"};

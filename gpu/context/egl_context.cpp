@@ -53,9 +53,13 @@ class EglContext : public Context {
     EGLint major = 0, minor = 0;
     if (!eglInitialize(display_, &major, &minor)) fail("eglInitialize");
     if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API)");
-    const EGLint ctxAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
+    const EGLint ctxAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                 4,
+                                 EGL_CONTEXT_MINOR_VERSION,
+                                 5,
                                  EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                 EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+                                 EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                 EGL_NONE};
     EGLConfig config = nullptr;
     const char* exts = eglQueryString(display_, EGL_EXTENSIONS);
     if (!hasExtension(exts, "EGL_KHR_no_config_context")) {
@@ -146,9 +150,10 @@ std::unique_ptr<Context> createEglSurfaceless() {
   const char* exts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!hasExtension(exts, "EGL_MESA_platform_surfaceless"))
     throw ContextError("egl: EGL_MESA_platform_surfaceless is not supported");
-  EGLDisplay d = platformDisplayFn("egl")(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                           nullptr);
-  if (d == EGL_NO_DISPLAY) throw ContextError("egl: no surfaceless display (" + eglErrorText() + ")");
+  EGLDisplay d =
+      platformDisplayFn("egl")(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (d == EGL_NO_DISPLAY)
+    throw ContextError("egl: no surfaceless display (" + eglErrorText() + ")");
   return std::make_unique<EglContext>("egl", d, "Mesa surfaceless platform");
 }
 

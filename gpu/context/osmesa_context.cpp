@@ -50,8 +50,7 @@ const FrepOsmesaApi* loadModule() {
 
 class OsmesaContext : public Context {
  public:
-  explicit OsmesaContext(const FrepOsmesaApi* api)
-      : Context("osmesa", &forwardGetProc), api_(api) {
+  explicit OsmesaContext(const FrepOsmesaApi* api) : Context("osmesa", &forwardGetProc), api_(api) {
     char err[256] = "";
     handle_ = api_->create(err, sizeof err);
     if (!handle_) throw ContextError(std::string("osmesa: ") + err);

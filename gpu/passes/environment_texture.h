@@ -4,8 +4,8 @@
 // its type bound.
 #pragma once
 
-#include "render/environment.h"
 #include "gpu/gl.h"
+#include "render/environment.h"
 
 namespace frep::gpu {
 

@@ -29,7 +29,8 @@ void FullScreenPass::run(const std::vector<PassInput>& inputs, const std::vector
   glNamedFramebufferDrawBuffers(fbo_, static_cast<GLsizei>(buffers.size()), buffers.data());
   GLenum status = glCheckNamedFramebufferStatus(fbo_, GL_DRAW_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw RenderError("GPU pass '" + name_ + "': framebuffer incomplete (" + std::to_string(status) + ")");
+    throw RenderError("GPU pass '" + name_ + "': framebuffer incomplete (" +
+                      std::to_string(status) + ")");
 
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
   glUseProgram(program_.id());

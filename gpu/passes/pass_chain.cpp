@@ -32,11 +32,13 @@ void setRootMethod(PassSpec& spec, Method method) {
 
 void PassChain::add(const PassSpec& spec, const hfc::GlslModel& model) {
   if (spec.needsModel) {
-    passes_.push_back(std::make_unique<FullScreenPass>(spec.name, model, spec.defines, spec.aliases));
+    passes_.push_back(
+        std::make_unique<FullScreenPass>(spec.name, model, spec.defines, spec.aliases));
   } else {
     hfc::GlslModel none;
     none.file = model.file;
-    passes_.push_back(std::make_unique<FullScreenPass>(spec.name, none, spec.defines + "#define HF_S_DIM 1\n", spec.aliases));
+    passes_.push_back(std::make_unique<FullScreenPass>(
+        spec.name, none, spec.defines + "#define HF_S_DIM 1\n", spec.aliases));
   }
   specs_.push_back(spec);
 }
@@ -46,7 +48,8 @@ void PassChain::run(const Scene& scene, RayTextures& textures, int tile) {
   for (size_t i = 0; i < passes_.size(); ++i) {
     const PassSpec& spec = specs_[i];
     std::vector<PassInput> inputs;
-    for (const auto& [sampler, tex] : spec.inputs) inputs.push_back({sampler.c_str(), textures.get(tex)});
+    for (const auto& [sampler, tex] : spec.inputs)
+      inputs.push_back({sampler.c_str(), textures.get(tex)});
     std::vector<GLuint> outputs;
     for (const auto& tex : spec.outputs) outputs.push_back(textures.get(tex));
     setSceneUniforms(passes_[i]->program(), scene);
@@ -61,7 +64,8 @@ PassChain primaryChain(const hfc::GlslModel& model, Method method) {
   chain.add(first, model);
   // The shade pass calls the model only for its colour s[1..3].
   bool colour = modelSDim(model) >= 3;
-  chain.add({"shade", {{"u_hitTex", "hit"}, {"u_normalTex", "normal"}}, {"color"}, "", colour, {}}, model);
+  chain.add({"shade", {{"u_hitTex", "hit"}, {"u_normalTex", "normal"}}, {"color"}, "", colour, {}},
+            model);
   return chain;
 }
 

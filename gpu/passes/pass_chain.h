@@ -8,17 +8,17 @@
 #include <utility>
 #include <vector>
 
-#include "render/scene.h"
 #include "gpu/passes/fullscreen_pass.h"
 #include "gpu/passes/ray_textures.h"
+#include "render/scene.h"
 
 namespace frep::gpu {
 
 struct PassSpec {
-  std::string name;                                        // gpu/shaders/<name>.frag.glsl
+  std::string name;                                         // gpu/shaders/<name>.frag.glsl
   std::vector<std::pair<std::string, std::string>> inputs;  // (sampler uniform, texture name)
-  std::vector<std::string> outputs;                        // texture names, by location
-  std::string defines;                                     // extra #define lines
+  std::vector<std::string> outputs;                         // texture names, by location
+  std::string defines;                                      // extra #define lines
   bool needsModel = true;  // false: the model's code is left out (faster compiles)
   IncludeAliases aliases;  // e.g. root_method.glsl -> root_interval.glsl
 };

@@ -54,7 +54,8 @@ void setSceneUniforms(const ShaderProgram& p, const Scene& s) {
     GLuint index = GL_INVALID_INDEX;
     const char* name = "hf_a[0]";
     glGetUniformIndices(p.id(), 1, &name, &index);
-    if (index != GL_INVALID_INDEX) glGetActiveUniformsiv(p.id(), 1, &index, GL_UNIFORM_SIZE, &count);
+    if (index != GL_INVALID_INDEX)
+      glGetActiveUniformsiv(p.id(), 1, &index, GL_UNIFORM_SIZE, &count);
     std::vector<float> values(std::max(count, 1), 0.0f);
     for (size_t i = 0; i < values.size() && i < s.params.size(); ++i)
       values[i] = static_cast<float>(s.params[i]);

@@ -3,8 +3,8 @@
 // Every pass gets all of them; a pass that does not use one simply lacks the uniform.
 #pragma once
 
-#include "render/scene.h"
 #include "gpu/passes/shader_program.h"
+#include "render/scene.h"
 
 namespace frep::gpu {
 

@@ -16,7 +16,8 @@ const std::pair<std::string, std::string> kHit{"u_hitTex", "hit"}, kNormal{"u_no
 SecondaryPasses secondaryPasses(const Scene& s) {
   SecondaryPasses p;
   p.shadow = s.shadows && !s.lights.empty();
-  p.reflect = s.reflectionDepth >= 1 && (s.material.reflectivity > 0 || s.material.transparency > 0);
+  p.reflect =
+      s.reflectionDepth >= 1 && (s.material.reflectivity > 0 || s.material.transparency > 0);
   p.refract = s.refractionDepth >= 1 && s.material.transparency > 0;
   return p;
 }
@@ -25,7 +26,8 @@ int secondaryTextureCount(const SecondaryPasses& p) {
   return 3 + int(p.shadow) + int(p.reflect) + int(p.refract);
 }
 
-PassChain secondaryChain(const hfc::GlslModel& model, Method method, const SecondaryPasses& passes) {
+PassChain secondaryChain(const hfc::GlslModel& model, Method method,
+                         const SecondaryPasses& passes) {
   PassChain chain;
   PassSpec first{"first_hit", {}, {"hit", "normal"}, "", true, {}};
   setRootMethod(first, method);

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "render/scene.h"
 #include "gpu/passes/pass_chain.h"
+#include "render/scene.h"
 
 namespace frep::gpu {
 

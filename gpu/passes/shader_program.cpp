@@ -1,8 +1,8 @@
 // Compiling and linking a pass with the model prepended; logs mapped back to the .hf lines.
 #include "gpu/passes/shader_program.h"
 
-#include "render/renderer.h"
 #include "gpu/shader_sources.h"
+#include "render/renderer.h"
 
 namespace frep::gpu {
 
@@ -28,7 +28,6 @@ std::string infoLog(GLuint object, bool program) {
   while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
   return log;
 }
-
 
 GLuint compile(GLenum type, const std::string& src, const std::string& pass,
                const hfc::GlslModel& model, int firstLine) {

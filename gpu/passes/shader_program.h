@@ -5,10 +5,10 @@
 
 #include <string>
 
-#include "render/vec.h"
 #include "gpu/gl.h"
 #include "gpu/shader_sources.h"
 #include "hfc/glsl/glsl_emitter.h"
+#include "render/vec.h"
 
 namespace frep::gpu {
 

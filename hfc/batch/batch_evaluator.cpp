@@ -55,7 +55,8 @@ struct BatchEvaluator::Impl {
     }
   }
 
-  void exec(LirMode m, const float* xs, const float* ys, const float* zs, float* const* outs, int n) {
+  void exec(LirMode m, const float* xs, const float* ys, const float* zs, float* const* outs,
+            int n) {
     if (n <= 0) return;
     const Tape& t = tape(m);
     RunArgs a;

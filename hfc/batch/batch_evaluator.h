@@ -21,10 +21,11 @@ class BatchEvaluator {
   void evalWithAttrs(const float* xs, const float* ys, const float* zs, float* out,
                      float* const* attrs, int n);
   // Value and gradient: gx/gy/gz = df/dx etc.
-  void evalGrad(const float* xs, const float* ys, const float* zs, float* out, float* gx,
-                float* gy, float* gz, int n);
+  void evalGrad(const float* xs, const float* ys, const float* zs, float* out, float* gx, float* gy,
+                float* gz, int n);
   bool loopCapHit() const;  // since the last reset
   void resetLoopCap();
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

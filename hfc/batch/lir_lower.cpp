@@ -29,19 +29,61 @@ double foldOp(LOp op, double a, double b, double c) {
       double r = hfPow(a, b, err);
       return err == DomainErr::None ? r : std::numeric_limits<double>::quiet_NaN();
     }
-    case LOp::Neg: case LOp::Add: case LOp::Sub: case LOp::Mul: case LOp::Div: case LOp::Square:
-    case LOp::Sqrt: case LOp::Exp: case LOp::Log: case LOp::Log10: case LOp::Sin: case LOp::Cos:
-    case LOp::Tan: case LOp::Asin: case LOp::Acos: case LOp::Atan: case LOp::Atan2: case LOp::Sinh:
-    case LOp::Cosh: case LOp::Tanh: case LOp::Abs: case LOp::Min: case LOp::Max: case LOp::Floor:
-    case LOp::Ceil: case LOp::Trunc: case LOp::Frac: case LOp::Round: case LOp::Fmod:
-    case LOp::ROr: case LOp::RAnd: case LOp::RSub:
-    case LOp::Lt: case LOp::Le: case LOp::Gt: case LOp::Ge: case LOp::EqEps: case LOp::NeEps:
-    case LOp::And: case LOp::Or: case LOp::Not: case LOp::Select:
-    case LOp::ZeroSetHint:
-      return hfPureOp(static_cast<Op>(op), a, b, c, err);
-    case LOp::Const: case LOp::Input: case LOp::Param:
-    case LOp::LoadVar: case LOp::StoreVar: case LOp::LoadIdx: case LOp::StoreIdx:
-    case LOp::If: case LOp::Else: case LOp::EndIf: case LOp::Loop: case LOp::LoopTest:
+    case LOp::Neg:
+    case LOp::Add:
+    case LOp::Sub:
+    case LOp::Mul:
+    case LOp::Div:
+    case LOp::Square:
+    case LOp::Sqrt:
+    case LOp::Exp:
+    case LOp::Log:
+    case LOp::Log10:
+    case LOp::Sin:
+    case LOp::Cos:
+    case LOp::Tan:
+    case LOp::Asin:
+    case LOp::Acos:
+    case LOp::Atan:
+    case LOp::Atan2:
+    case LOp::Sinh:
+    case LOp::Cosh:
+    case LOp::Tanh:
+    case LOp::Abs:
+    case LOp::Min:
+    case LOp::Max:
+    case LOp::Floor:
+    case LOp::Ceil:
+    case LOp::Trunc:
+    case LOp::Frac:
+    case LOp::Round:
+    case LOp::Fmod:
+    case LOp::ROr:
+    case LOp::RAnd:
+    case LOp::RSub:
+    case LOp::Lt:
+    case LOp::Le:
+    case LOp::Gt:
+    case LOp::Ge:
+    case LOp::EqEps:
+    case LOp::NeEps:
+    case LOp::And:
+    case LOp::Or:
+    case LOp::Not:
+    case LOp::Select:
+    case LOp::ZeroSetHint: return hfPureOp(static_cast<Op>(op), a, b, c, err);
+    case LOp::Const:
+    case LOp::Input:
+    case LOp::Param:
+    case LOp::LoadVar:
+    case LOp::StoreVar:
+    case LOp::LoadIdx:
+    case LOp::StoreIdx:
+    case LOp::If:
+    case LOp::Else:
+    case LOp::EndIf:
+    case LOp::Loop:
+    case LOp::LoopTest:
     case LOp::EndLoop:
     case LOp::Count: break;
   }
@@ -52,22 +94,68 @@ namespace {
 
 bool commutative(LOp op) {
   switch (op) {
-    case LOp::Add: case LOp::Mul: case LOp::Min: case LOp::Max: case LOp::ROr: case LOp::RAnd:
-    case LOp::EqEps: case LOp::NeEps: case LOp::And: case LOp::Or: return true;
-    case LOp::Const: case LOp::Input: case LOp::Param:
-    case LOp::LoadVar: case LOp::StoreVar: case LOp::LoadIdx: case LOp::StoreIdx:
-    case LOp::Neg: case LOp::Sub: case LOp::Div: case LOp::Pow: case LOp::Square: case LOp::Sqrt:
-    case LOp::Exp: case LOp::Log: case LOp::Log10: case LOp::Sin: case LOp::Cos: case LOp::Tan:
-    case LOp::Asin: case LOp::Acos: case LOp::Atan: case LOp::Atan2: case LOp::Sinh:
-    case LOp::Cosh: case LOp::Tanh: case LOp::Abs: case LOp::Floor: case LOp::Ceil:
-    case LOp::Trunc: case LOp::Frac: case LOp::Round: case LOp::Fmod:
+    case LOp::Add:
+    case LOp::Mul:
+    case LOp::Min:
+    case LOp::Max:
+    case LOp::ROr:
+    case LOp::RAnd:
+    case LOp::EqEps:
+    case LOp::NeEps:
+    case LOp::And:
+    case LOp::Or: return true;
+    case LOp::Const:
+    case LOp::Input:
+    case LOp::Param:
+    case LOp::LoadVar:
+    case LOp::StoreVar:
+    case LOp::LoadIdx:
+    case LOp::StoreIdx:
+    case LOp::Neg:
+    case LOp::Sub:
+    case LOp::Div:
+    case LOp::Pow:
+    case LOp::Square:
+    case LOp::Sqrt:
+    case LOp::Exp:
+    case LOp::Log:
+    case LOp::Log10:
+    case LOp::Sin:
+    case LOp::Cos:
+    case LOp::Tan:
+    case LOp::Asin:
+    case LOp::Acos:
+    case LOp::Atan:
+    case LOp::Atan2:
+    case LOp::Sinh:
+    case LOp::Cosh:
+    case LOp::Tanh:
+    case LOp::Abs:
+    case LOp::Floor:
+    case LOp::Ceil:
+    case LOp::Trunc:
+    case LOp::Frac:
+    case LOp::Round:
+    case LOp::Fmod:
     case LOp::RSub:
-    case LOp::Lt: case LOp::Le: case LOp::Gt: case LOp::Ge: case LOp::Not: case LOp::Select:
+    case LOp::Lt:
+    case LOp::Le:
+    case LOp::Gt:
+    case LOp::Ge:
+    case LOp::Not:
+    case LOp::Select:
     case LOp::ZeroSetHint:
-    case LOp::If: case LOp::Else: case LOp::EndIf: case LOp::Loop: case LOp::LoopTest:
+    case LOp::If:
+    case LOp::Else:
+    case LOp::EndIf:
+    case LOp::Loop:
+    case LOp::LoopTest:
     case LOp::EndLoop:
-    case LOp::Copy: case LOp::Bcast: case LOp::PowInt: case LOp::PowReal: case LOp::Count:
-      return false;
+    case LOp::Copy:
+    case LOp::Bcast:
+    case LOp::PowInt:
+    case LOp::PowReal:
+    case LOp::Count: return false;
   }
   return false;
 }
@@ -160,7 +248,8 @@ Opnd Lowerer::arith(LOp op, Opnd a, Opnd b, Opnd c) {
       if (!b.isImm() && !c.isImm() && b.v == c.v) return b;
       return emit(op, a, b, c);
     case LOp::Div:
-      if (b.isImm() && std::fabs(b.imm) >= kEps) return emit(LOp::Mul, a, Opnd::constant(1.0 / b.imm));
+      if (b.isImm() && std::fabs(b.imm) >= kEps)
+        return emit(LOp::Mul, a, Opnd::constant(1.0 / b.imm));
       break;
     case LOp::Pow:
       if (b.isImm()) {
@@ -173,28 +262,74 @@ Opnd Lowerer::arith(LOp op, Opnd a, Opnd b, Opnd c) {
         return emit(LOp::PowReal, a, b);
       }
       break;
-    case LOp::Lt: case LOp::Le: case LOp::Gt: case LOp::Ge:
+    case LOp::Lt:
+    case LOp::Le:
+    case LOp::Gt:
+    case LOp::Ge:
       if (a.isImm()) {  // mirror so the immediate is the second operand
-        LOp m = op == LOp::Lt ? LOp::Gt : op == LOp::Le ? LOp::Ge : op == LOp::Gt ? LOp::Lt : LOp::Le;
+        LOp m = op == LOp::Lt   ? LOp::Gt
+                : op == LOp::Le ? LOp::Ge
+                : op == LOp::Gt ? LOp::Lt
+                                : LOp::Le;
         return emit(m, b, a);
       }
       break;
-    case LOp::Neg: case LOp::Add: case LOp::Sub: case LOp::Mul: case LOp::Square: case LOp::Sqrt:
-    case LOp::Exp: case LOp::Log: case LOp::Log10: case LOp::Sin: case LOp::Cos: case LOp::Tan:
-    case LOp::Asin: case LOp::Acos: case LOp::Atan: case LOp::Atan2: case LOp::Sinh:
-    case LOp::Cosh: case LOp::Tanh: case LOp::Abs: case LOp::Min: case LOp::Max: case LOp::Floor:
-    case LOp::Ceil: case LOp::Trunc: case LOp::Frac: case LOp::Round: case LOp::Fmod:
-    case LOp::ROr: case LOp::RAnd: case LOp::RSub:
-    case LOp::EqEps: case LOp::NeEps: case LOp::And: case LOp::Or: case LOp::Not:
-    case LOp::Copy: case LOp::Bcast: case LOp::PowInt: case LOp::PowReal:
+    case LOp::Neg:
+    case LOp::Add:
+    case LOp::Sub:
+    case LOp::Mul:
+    case LOp::Square:
+    case LOp::Sqrt:
+    case LOp::Exp:
+    case LOp::Log:
+    case LOp::Log10:
+    case LOp::Sin:
+    case LOp::Cos:
+    case LOp::Tan:
+    case LOp::Asin:
+    case LOp::Acos:
+    case LOp::Atan:
+    case LOp::Atan2:
+    case LOp::Sinh:
+    case LOp::Cosh:
+    case LOp::Tanh:
+    case LOp::Abs:
+    case LOp::Min:
+    case LOp::Max:
+    case LOp::Floor:
+    case LOp::Ceil:
+    case LOp::Trunc:
+    case LOp::Frac:
+    case LOp::Round:
+    case LOp::Fmod:
+    case LOp::ROr:
+    case LOp::RAnd:
+    case LOp::RSub:
+    case LOp::EqEps:
+    case LOp::NeEps:
+    case LOp::And:
+    case LOp::Or:
+    case LOp::Not:
+    case LOp::Copy:
+    case LOp::Bcast:
+    case LOp::PowInt:
+    case LOp::PowReal:
       if (commutative(op) && a.isImm()) return emit(op, b, a);
       break;
-    case LOp::Const: case LOp::Input: case LOp::Param:
-    case LOp::LoadVar: case LOp::StoreVar: case LOp::LoadIdx: case LOp::StoreIdx:
-    case LOp::If: case LOp::Else: case LOp::EndIf: case LOp::Loop: case LOp::LoopTest:
+    case LOp::Const:
+    case LOp::Input:
+    case LOp::Param:
+    case LOp::LoadVar:
+    case LOp::StoreVar:
+    case LOp::LoadIdx:
+    case LOp::StoreIdx:
+    case LOp::If:
+    case LOp::Else:
+    case LOp::EndIf:
+    case LOp::Loop:
+    case LOp::LoopTest:
     case LOp::EndLoop:
-    case LOp::Count:
-      unexpectedLOp(op, "arith");  // not a pure op
+    case LOp::Count: unexpectedLOp(op, "arith");  // not a pure op
   }
   return emit(op, a, b, c);
 }
@@ -221,8 +356,8 @@ Lir Lowerer::run() {
         if (g && in.ia >= 0 && in.ia < 3) grad_[3 * i + in.ia] = Opnd::constant(1);
         break;
       case Op::Param:
-        val_[i] = Opnd::constant(in.ia >= 0 && static_cast<size_t>(in.ia) < params_.size()
-                                     ? params_[in.ia] : 0.0);
+        val_[i] = Opnd::constant(
+            in.ia >= 0 && static_cast<size_t>(in.ia) < params_.size() ? params_[in.ia] : 0.0);
         break;
       case Op::LoadVar:
         val_[i] = load(in.ia);
@@ -279,8 +414,14 @@ Lir Lowerer::run() {
         emit(LOp::If, c);
         break;
       }
-      case Op::Else: clearKnown(); emit(LOp::Else); break;
-      case Op::EndIf: clearKnown(); emit(LOp::EndIf); break;
+      case Op::Else:
+        clearKnown();
+        emit(LOp::Else);
+        break;
+      case Op::EndIf:
+        clearKnown();
+        emit(LOp::EndIf);
+        break;
       case Op::Loop: {
         clearKnown();
         int cap = in.ia > 0 ? in.ia : p_.loopCap;
@@ -293,18 +434,57 @@ Lir Lowerer::run() {
         emit(LOp::LoopTest, c);
         break;
       }
-      case Op::EndLoop: clearKnown(); emit(LOp::EndLoop); break;
-      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
-      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
-      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
-      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
-      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-      case Op::ROr: case Op::RAnd: case Op::RSub:
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::EndLoop:
+        clearKnown();
+        emit(LOp::EndLoop);
+        break;
+      case Op::Neg:
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::Pow:
+      case Op::Square:
+      case Op::Sqrt:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Log10:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Atan2:
+      case Op::Sinh:
+      case Op::Cosh:
+      case Op::Tanh:
+      case Op::Abs:
+      case Op::Min:
+      case Op::Max:
+      case Op::Floor:
+      case Op::Ceil:
+      case Op::Trunc:
+      case Op::Frac:
+      case Op::Round:
+      case Op::Fmod:
+      case Op::ROr:
+      case Op::RAnd:
+      case Op::RSub:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::EqEps:
+      case Op::NeEps:
+      case Op::And:
+      case Op::Or:
+      case Op::Not:
+      case Op::Select:
       case Op::ZeroSetHint: {
         int ar = opInfo(in.op).arity;
-        Opnd a = ar > 0 ? V(in.a) : Opnd{}, b = ar > 1 ? V(in.b) : Opnd{}, c = ar > 2 ? V(in.c) : Opnd{};
+        Opnd a = ar > 0 ? V(in.a) : Opnd{}, b = ar > 1 ? V(in.b) : Opnd{},
+             c = ar > 2 ? V(in.c) : Opnd{};
         val_[i] = arith(lopOf(in.op), a, b, c);
         if (g) gradOf(in, static_cast<int>(i));
         break;
@@ -317,7 +497,8 @@ Lir Lowerer::run() {
     for (int s : p_.attrSlots) lir_.outputs.push_back(LOutput{{}, s});
   if (mode_ == LirMode::Grad)
     for (int k = 0; k < 3; ++k)
-      lir_.outputs.push_back(LOutput{p_.result >= 0 ? grad_[3 * p_.result + k] : Opnd::constant(0), -1});
+      lir_.outputs.push_back(
+          LOutput{p_.result >= 0 ? grad_[3 * p_.result + k] : Opnd::constant(0), -1});
   return std::move(lir_);
 }
 
@@ -339,9 +520,15 @@ void Lowerer::gradOf(const Instr& in, int i) {
   };
   auto ar = [&](LOp op, Opnd x, Opnd y = {}, Opnd z = {}) { return arith(op, x, y, z); };
   switch (in.op) {
-    case Op::Neg: for (int k = 0; k < 3; ++k) d[k] = gNeg(dA[k]); break;
-    case Op::Add: for (int k = 0; k < 3; ++k) d[k] = gAdd(dA[k], dB[k]); break;
-    case Op::Sub: for (int k = 0; k < 3; ++k) d[k] = gSub(dA[k], dB[k]); break;
+    case Op::Neg:
+      for (int k = 0; k < 3; ++k) d[k] = gNeg(dA[k]);
+      break;
+    case Op::Add:
+      for (int k = 0; k < 3; ++k) d[k] = gAdd(dA[k], dB[k]);
+      break;
+    case Op::Sub:
+      for (int k = 0; k < 3; ++k) d[k] = gSub(dA[k], dB[k]);
+      break;
     case Op::Mul: chain2(B, A); break;
     case Op::Div: {
       Opnd inv = ar(LOp::Div, C(1), B);
@@ -394,7 +581,9 @@ void Lowerer::gradOf(const Instr& in, int i) {
         d[k] = zero(dA[k]) && zero(dB[k]) ? C(0) : ar(LOp::Select, sel, dA[k], dB[k]);
       break;
     }
-    case Op::Frac: for (int k = 0; k < 3; ++k) d[k] = dA[k]; break;
+    case Op::Frac:
+      for (int k = 0; k < 3; ++k) d[k] = dA[k];
+      break;
     case Op::Fmod: chain2(C(1), ar(LOp::Neg, ar(LOp::Trunc, ar(LOp::Div, A, B)))); break;
     case Op::ROr:
     case Op::RAnd:
@@ -403,7 +592,8 @@ void Lowerer::gradOf(const Instr& in, int i) {
       Opnd inv = ar(LOp::Div, C(1), ar(LOp::Max, r, C(1e-30)));
       double s = in.op == Op::ROr ? 1 : -1;
       Opnd ta = ar(LOp::Add, C(1), ar(LOp::Mul, C(s), ar(LOp::Mul, A, inv)));
-      Opnd tb = ar(LOp::Add, C(in.op == Op::RSub ? -1 : 1), ar(LOp::Mul, C(s), ar(LOp::Mul, B, inv)));
+      Opnd tb =
+          ar(LOp::Add, C(in.op == Op::RSub ? -1 : 1), ar(LOp::Mul, C(s), ar(LOp::Mul, B, inv)));
       chain2(ta, tb);
       break;
     }
@@ -413,15 +603,35 @@ void Lowerer::gradOf(const Instr& in, int i) {
         d[k] = zero(dB[k]) && zero(dC[k]) ? C(0) : ar(LOp::Select, A, dB[k], dC[k]);
       break;
     }
-    case Op::ZeroSetHint: for (int k = 0; k < 3; ++k) d[k] = dA[k]; break;
-    case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Round:  // piecewise constant
-    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-    case Op::And: case Op::Or: case Op::Not:
-      break;  // derivative 0
-    case Op::Const: case Op::Input: case Op::Param:
-    case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-    case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
-      unexpectedOp(in.op, "gradOf");  // run() lowers these itself
+    case Op::ZeroSetHint:
+      for (int k = 0; k < 3; ++k) d[k] = dA[k];
+      break;
+    case Op::Floor:
+    case Op::Ceil:
+    case Op::Trunc:
+    case Op::Round:  // piecewise constant
+    case Op::Lt:
+    case Op::Le:
+    case Op::Gt:
+    case Op::Ge:
+    case Op::EqEps:
+    case Op::NeEps:
+    case Op::And:
+    case Op::Or:
+    case Op::Not: break;  // derivative 0
+    case Op::Const:
+    case Op::Input:
+    case Op::Param:
+    case Op::LoadVar:
+    case Op::StoreVar:
+    case Op::LoadIdx:
+    case Op::StoreIdx:
+    case Op::If:
+    case Op::Else:
+    case Op::EndIf:
+    case Op::Loop:
+    case Op::LoopTest:
+    case Op::EndLoop: unexpectedOp(in.op, "gradOf");  // run() lowers these itself
   }
 }
 

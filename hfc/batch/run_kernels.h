@@ -20,7 +20,6 @@ namespace hfc::batch::BATCH_ISA {
 
 namespace {
 
-
 inline float hfRoundF(float x) {
   float f = std::floor(x);
   return x - f >= 0.5f ? f + 1.f : f;
@@ -93,6 +92,8 @@ inline vf rSub(vf a, vf b) {
   return s <= 0.f ? s - r : (-2.f * a * b) / (r + s);
 }
 
+// The op tables, one row per op, kept as written.
+// clang-format off
 #define HFB_UNARY_OPS(X) \
   X(Copy, a) \
   X(Neg, -a) \
@@ -140,13 +141,14 @@ inline vf rSub(vf a, vf b) {
   X(NeEps, b2f(vabs(a - b) >= kEpsF)) \
   X(And, b2f(truth(a) & truth(b))) \
   X(Or, b2f(truth(a) | truth(b)))
+// clang-format on
 
 // Runs the tape over one chunk whose registers are already set up.
 template <int CH>
 void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
   const TInstr* code = t.code.data();  // ends with the End sentinel (key 0)
   int depth = 0;
-  int32_t* M = masks;             // M + d*CH: lanes active at depth d
+  int32_t* M = masks;                          // M + d*CH: lanes active at depth d
   int32_t* E = masks + (t.maxDepth + 1) * CH;  // E + d*CH: lanes of the else-part at depth d
   int iters[64];
   int* iter = t.maxDepth < 64 ? iters : new int[t.maxDepth + 1];
@@ -156,53 +158,58 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
 #define LOOP for (int i = 0; i < CH; i += W)
 // Threaded dispatch (GCC labels as values): every handler ends with its own indirect jump,
 // which the branch predictor learns per handler, and the End sentinel (key 0) stops.
-#define NEXT goto *H[++pc]
-#define UNARY(OP, EXPR)                         \
-  L_##OP##_0: {                                 \
-    const float* A = PTR(in.a);                 \
-    float* D = PTR(in.d);                       \
-    LOOP {                                      \
-      vf a = ld(A + i);                         \
-      st(D + i, (EXPR));                        \
-    }                                           \
-    NEXT;                                       \
+#define NEXT goto* H[++pc]
+#define UNARY(OP, EXPR)         \
+  L_##OP##_0 : {                \
+    const float* A = PTR(in.a); \
+    float* D = PTR(in.d);       \
+    LOOP {                      \
+      vf a = ld(A + i);         \
+      st(D + i, (EXPR));        \
+    }                           \
+    NEXT;                       \
   }
-#define BINARY(OP, EXPR)                        \
-  L_##OP##_0: {                                 \
-    const float* A = PTR(in.a);                 \
-    const float* B = PTR(in.b);                 \
-    float* D = PTR(in.d);                       \
-    LOOP {                                      \
-      vf a = ld(A + i), b = ld(B + i);          \
-      st(D + i, (EXPR));                        \
-    }                                           \
-    NEXT;                                       \
-  }                                             \
-  L_##OP##_1: {                                 \
-    const float* A = PTR(in.a);                 \
-    const vf b = splat(in.fb);                  \
-    float* D = PTR(in.d);                       \
-    LOOP {                                      \
-      vf a = ld(A + i);                         \
-      st(D + i, (EXPR));                        \
-    }                                           \
-    NEXT;                                       \
-  }                                             \
-  L_##OP##_2: {                                 \
-    const vf a = splat(in.fa);                  \
-    const float* B = PTR(in.b);                 \
-    float* D = PTR(in.d);                       \
-    LOOP {                                      \
-      vf b = ld(B + i);                         \
-      st(D + i, (EXPR));                        \
-    }                                           \
-    NEXT;                                       \
+#define BINARY(OP, EXPR)               \
+  L_##OP##_0 : {                       \
+    const float* A = PTR(in.a);        \
+    const float* B = PTR(in.b);        \
+    float* D = PTR(in.d);              \
+    LOOP {                             \
+      vf a = ld(A + i), b = ld(B + i); \
+      st(D + i, (EXPR));               \
+    }                                  \
+    NEXT;                              \
+  }                                    \
+  L_##OP##_1 : {                       \
+    const float* A = PTR(in.a);        \
+    const vf b = splat(in.fb);         \
+    float* D = PTR(in.d);              \
+    LOOP {                             \
+      vf a = ld(A + i);                \
+      st(D + i, (EXPR));               \
+    }                                  \
+    NEXT;                              \
+  }                                    \
+  L_##OP##_2 : {                       \
+    const vf a = splat(in.fa);         \
+    const float* B = PTR(in.b);        \
+    float* D = PTR(in.d);              \
+    LOOP {                             \
+      vf b = ld(B + i);                \
+      st(D + i, (EXPR));               \
+    }                                  \
+    NEXT;                              \
   }
-#define REG_UNARY(OP, EXPR) \
-  case LOp::OP: tbl[K(OP, 0)] = &&L_##OP##_0; break;
-#define REG_BINARY(OP, EXPR) \
-  case LOp::OP:              \
-    tbl[K(OP, 0)] = &&L_##OP##_0; tbl[K(OP, 1)] = &&L_##OP##_1; tbl[K(OP, 2)] = &&L_##OP##_2; break;
+#define REG_UNARY(OP, EXPR)       \
+  case LOp::OP:                   \
+    tbl[K(OP, 0)] = &&L_##OP##_0; \
+    break;
+#define REG_BINARY(OP, EXPR)      \
+  case LOp::OP:                   \
+    tbl[K(OP, 0)] = &&L_##OP##_0; \
+    tbl[K(OP, 1)] = &&L_##OP##_1; \
+    tbl[K(OP, 2)] = &&L_##OP##_2; \
+    break;
   constexpr int kKeys = static_cast<int>(LOp::Count) * 4;
   // Filled once per chunk size under a lock: two threads making their first call at the same
   // time must not both write it (one would read entries the other was resetting, and with a
@@ -263,135 +270,145 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
   }
   const void* const* H = hv.data();
   int pc = 0;
-  goto *H[0];
+  goto* H[0];
   {
 #define in (code[pc])
     HFB_UNARY_OPS(UNARY)
     HFB_BINARY_OPS(BINARY)
-      L_PowReal_0: {
-        const float* A = PTR(in.a);
-        float* D = PTR(in.d);
-        LOOP st(D + i, vpowReal(ld(A + i), in.fb));
-        NEXT;
-      }
-      L_Select_0: L_Select_1: L_Select_2: L_Select_3: {
-        const float* C = PTR(in.a);
-        const float* B = PTR(in.b);
-        const float* Z = PTR(in.c);
-        const int mode = in.key & 3;
-        const vf bi = splat(in.fa), ci = splat(in.fb);
-        float* D = PTR(in.d);
-        LOOP {
-          vf b = (mode & 1) ? bi : ld(B + i);
-          vf c = (mode & 2) ? ci : ld(Z + i);
-          st(D + i, blend(truth(ld(C + i)), b, c));
-        }
-        NEXT;
-      }
-      L_Bcast_0: {
-        float* D = PTR(in.d);
-        const vf v = splat(in.fa);
-        LOOP st(D + i, v);
-        NEXT;
-      }
-      L_StoreVar_0: L_StoreVar_1: {
-        float* D = PTR(in.d);
-        const float* A = PTR(in.a);
-        const vf v = splat(in.fa);
-        const bool imm = in.key & 1;
-        LOOP st(D + i, imm ? v : ld(A + i));
-        NEXT;
-      }
-      L_StoreVar_2: L_StoreVar_3: {
-        float* D = PTR(in.d);
-        const float* A = PTR(in.a);
-        const int32_t* m = M + depth * CH;
-        const vf v = splat(in.fa);
-        const bool imm = in.key & 1;
-        LOOP st(D + i, blend(ldm(m + i), imm ? v : ld(A + i), ld(D + i)));
-        NEXT;
-      }
-      L_LoadIdx_0: {
-        const float* A = PTR(in.a);
-        float* D = PTR(in.d);
-        for (int j = 0; j < CH; ++j) {
-          float e = hfRoundF(A[j]);
-          D[j] = e >= 1.f && e <= static_cast<float>(in.i1)
-                     ? regs[static_cast<size_t>(in.i0 + static_cast<int>(e) - 1) * CH + j]
-                     : std::numeric_limits<float>::quiet_NaN();
-        }
-        NEXT;
-      }
-      L_StoreIdx_0: L_StoreIdx_1: {
-        const float* A = PTR(in.a);
-        const float* B = PTR(in.b);
-        const int32_t* m = M + depth * CH;
-        const bool imm = in.key & 1;
-        for (int j = 0; j < CH; ++j) {
-          if (!m[j]) continue;
-          float e = hfRoundF(A[j]);
-          if (e >= 1.f && e <= static_cast<float>(in.i1))
-            regs[static_cast<size_t>(in.i0 + static_cast<int>(e) - 1) * CH + j] = imm ? in.fb : B[j];
-        }
-        NEXT;
-      }
-      L_If_0: {
-        const float* C = PTR(in.a);
-        const int32_t* m = M + depth * CH;
-        int32_t* mt = M + (depth + 1) * CH;
-        int32_t* me = E + (depth + 1) * CH;
-        vi acc = splati(0);
-        LOOP {
-          vi t = truth(ld(C + i)), p = ldm(m + i);
-          vi thenM = p & t;
-          stm(mt + i, thenM);
-          stm(me + i, p & ~t);
-          acc |= thenM;
-        }
-        ++depth;
-        if (!any(acc)) pc = in.i0 - 1;  // to the Else (or EndIf), which runs next
-        NEXT;
-      }
-      L_Else_0: {
-        int32_t* mt = M + depth * CH;
-        const int32_t* me = E + depth * CH;
-        vi acc = splati(0);
-        LOOP {
-          vi e = ldm(me + i);
-          stm(mt + i, e);
-          acc |= e;
-        }
-        if (!any(acc)) pc = in.i0 - 1;  // to the EndIf
-        NEXT;
-      }
-      L_EndIf_0: --depth; NEXT;
-      L_Loop_0: {
-        ++depth;
-        std::memcpy(M + depth * CH, M + (depth - 1) * CH, CH * sizeof(int32_t));
-        iter[depth] = 0;
-        NEXT;
-      }
-      L_LoopTest_0: {
-        const float* C = PTR(in.a);
-        int32_t* m = M + depth * CH;
-        vi acc = splati(0);
-        LOOP {
-          vi v = ldm(m + i) & truth(ld(C + i));
-          stm(m + i, v);
-          acc |= v;
-        }
-        bool leave = !any(acc);
-        if (!leave && ++iter[depth] > code[code[in.i0].i0].i1) {
-          capHit = true;
-          leave = true;
-        }
-        if (leave) {
-          --depth;
-          pc = in.i0;  // past the EndLoop
-        }
-        NEXT;
-      }
-      L_EndLoop_0: pc = in.i0; NEXT;  // back to the top of the body
+  L_PowReal_0 : {
+    const float* A = PTR(in.a);
+    float* D = PTR(in.d);
+    LOOP st(D + i, vpowReal(ld(A + i), in.fb));
+    NEXT;
+  }
+  L_Select_0:
+  L_Select_1:
+  L_Select_2:
+  L_Select_3 : {
+    const float* C = PTR(in.a);
+    const float* B = PTR(in.b);
+    const float* Z = PTR(in.c);
+    const int mode = in.key & 3;
+    const vf bi = splat(in.fa), ci = splat(in.fb);
+    float* D = PTR(in.d);
+    LOOP {
+      vf b = (mode & 1) ? bi : ld(B + i);
+      vf c = (mode & 2) ? ci : ld(Z + i);
+      st(D + i, blend(truth(ld(C + i)), b, c));
+    }
+    NEXT;
+  }
+  L_Bcast_0 : {
+    float* D = PTR(in.d);
+    const vf v = splat(in.fa);
+    LOOP st(D + i, v);
+    NEXT;
+  }
+  L_StoreVar_0:
+  L_StoreVar_1 : {
+    float* D = PTR(in.d);
+    const float* A = PTR(in.a);
+    const vf v = splat(in.fa);
+    const bool imm = in.key & 1;
+    LOOP st(D + i, imm ? v : ld(A + i));
+    NEXT;
+  }
+  L_StoreVar_2:
+  L_StoreVar_3 : {
+    float* D = PTR(in.d);
+    const float* A = PTR(in.a);
+    const int32_t* m = M + depth * CH;
+    const vf v = splat(in.fa);
+    const bool imm = in.key & 1;
+    LOOP st(D + i, blend(ldm(m + i), imm ? v : ld(A + i), ld(D + i)));
+    NEXT;
+  }
+  L_LoadIdx_0 : {
+    const float* A = PTR(in.a);
+    float* D = PTR(in.d);
+    for (int j = 0; j < CH; ++j) {
+      float e = hfRoundF(A[j]);
+      D[j] = e >= 1.f && e <= static_cast<float>(in.i1)
+                 ? regs[static_cast<size_t>(in.i0 + static_cast<int>(e) - 1) * CH + j]
+                 : std::numeric_limits<float>::quiet_NaN();
+    }
+    NEXT;
+  }
+  L_StoreIdx_0:
+  L_StoreIdx_1 : {
+    const float* A = PTR(in.a);
+    const float* B = PTR(in.b);
+    const int32_t* m = M + depth * CH;
+    const bool imm = in.key & 1;
+    for (int j = 0; j < CH; ++j) {
+      if (!m[j]) continue;
+      float e = hfRoundF(A[j]);
+      if (e >= 1.f && e <= static_cast<float>(in.i1))
+        regs[static_cast<size_t>(in.i0 + static_cast<int>(e) - 1) * CH + j] = imm ? in.fb : B[j];
+    }
+    NEXT;
+  }
+  L_If_0 : {
+    const float* C = PTR(in.a);
+    const int32_t* m = M + depth * CH;
+    int32_t* mt = M + (depth + 1) * CH;
+    int32_t* me = E + (depth + 1) * CH;
+    vi acc = splati(0);
+    LOOP {
+      vi t = truth(ld(C + i)), p = ldm(m + i);
+      vi thenM = p & t;
+      stm(mt + i, thenM);
+      stm(me + i, p & ~t);
+      acc |= thenM;
+    }
+    ++depth;
+    if (!any(acc)) pc = in.i0 - 1;  // to the Else (or EndIf), which runs next
+    NEXT;
+  }
+  L_Else_0 : {
+    int32_t* mt = M + depth * CH;
+    const int32_t* me = E + depth * CH;
+    vi acc = splati(0);
+    LOOP {
+      vi e = ldm(me + i);
+      stm(mt + i, e);
+      acc |= e;
+    }
+    if (!any(acc)) pc = in.i0 - 1;  // to the EndIf
+    NEXT;
+  }
+  L_EndIf_0:
+    --depth;
+    NEXT;
+  L_Loop_0 : {
+    ++depth;
+    std::memcpy(M + depth * CH, M + (depth - 1) * CH, CH * sizeof(int32_t));
+    iter[depth] = 0;
+    NEXT;
+  }
+  L_LoopTest_0 : {
+    const float* C = PTR(in.a);
+    int32_t* m = M + depth * CH;
+    vi acc = splati(0);
+    LOOP {
+      vi v = ldm(m + i) & truth(ld(C + i));
+      stm(m + i, v);
+      acc |= v;
+    }
+    bool leave = !any(acc);
+    if (!leave && ++iter[depth] > code[code[in.i0].i0].i1) {
+      capHit = true;
+      leave = true;
+    }
+    if (leave) {
+      --depth;
+      pc = in.i0;  // past the EndLoop
+    }
+    NEXT;
+  }
+  L_EndLoop_0:
+    pc = in.i0;
+    NEXT;  // back to the top of the body
   L_skip:
     NEXT;
 #undef in
@@ -428,7 +445,8 @@ void runTapeCh(const Tape& t, RunArgs& args) {
         std::memcpy(D, pad[in.i0], CH * sizeof(float));
       }
     }
-    for (uint16_t r : t.zeroRegs) std::memset(args.regs + static_cast<size_t>(r) * CH, 0, CH * sizeof(float));
+    for (uint16_t r : t.zeroRegs)
+      std::memset(args.regs + static_cast<size_t>(r) * CH, 0, CH * sizeof(float));
     runChunk<CH>(t, args.regs, args.masks, args.capHit);
     for (size_t k = 0; k < t.outputs.size(); ++k) {
       float* o = args.outs[k];

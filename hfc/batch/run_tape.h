@@ -15,7 +15,7 @@ namespace hfc::batch {
 constexpr int kChunkSizes[] = {16, 64, 128, 256, 512};
 constexpr int kMaxChunk = 512;
 int chooseChunk(int n, const Tape& t);  // FREP_BATCH_CHUNK=N forces one of kChunkSizes
-void forceChunk(int chunk);              // the same from code (benchmarks); 0 = automatic
+void forceChunk(int chunk);             // the same from code (benchmarks); 0 = automatic
 
 struct RunArgs {
   const float* in[3] = {nullptr, nullptr, nullptr};  // x, y, z (null: 0)
@@ -29,9 +29,15 @@ struct RunArgs {
 
 using RunFn = void (*)(const Tape&, RunArgs&);
 
-namespace avx512 { void runTape(const Tape& t, RunArgs& a); }
-namespace avx2 { void runTape(const Tape& t, RunArgs& a); }
-namespace generic { void runTape(const Tape& t, RunArgs& a); }
+namespace avx512 {
+void runTape(const Tape& t, RunArgs& a);
+}
+namespace avx2 {
+void runTape(const Tape& t, RunArgs& a);
+}
+namespace generic {
+void runTape(const Tape& t, RunArgs& a);
+}
 
 // The widest variant this CPU supports (cpuid), or the one named by FREP_BATCH_ISA
 // ("avx512", "avx2", "generic") when set.

@@ -46,9 +46,17 @@ inline vf blend(vi m, vf a, vf b) { return m ? a : b; }
 inline bool any(vi m) { return _mm512_test_epi32_mask((__m512i)m, (__m512i)m) != 0; }
 inline vf vmin(vf a, vf b) { return (vf)_mm512_min_ps((__m512)a, (__m512)b); }
 inline vf vmax(vf a, vf b) { return (vf)_mm512_max_ps((__m512)a, (__m512)b); }
-inline vf vfloor(vf x) { return (vf)_mm512_maskz_roundscale_ps(0xffff, (__m512)x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
-inline vf vceil(vf x) { return (vf)_mm512_maskz_roundscale_ps(0xffff, (__m512)x, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC); }
-inline vf vtrunc(vf x) { return (vf)_mm512_maskz_roundscale_ps(0xffff, (__m512)x, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC); }
+inline vf vfloor(vf x) {
+  return (vf)_mm512_maskz_roundscale_ps(0xffff, (__m512)x,
+                                        _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+}
+inline vf vceil(vf x) {
+  return (vf)_mm512_maskz_roundscale_ps(0xffff, (__m512)x,
+                                        _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC);
+}
+inline vf vtrunc(vf x) {
+  return (vf)_mm512_maskz_roundscale_ps(0xffff, (__m512)x, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+}
 // sqrt from the 14-bit reciprocal square root and one Newton step (about 1 ulp): the hardware
 // square root is several times slower per lane, and R-functions need one per operation.
 inline vf vsqrt(vf x) {
@@ -66,9 +74,15 @@ inline vf vsqrt(vf x) {
 inline bool any(vi m) { return _mm256_movemask_ps((__m256)m) != 0; }
 inline vf vmin(vf a, vf b) { return (vf)_mm256_min_ps((__m256)a, (__m256)b); }
 inline vf vmax(vf a, vf b) { return (vf)_mm256_max_ps((__m256)a, (__m256)b); }
-inline vf vfloor(vf x) { return (vf)_mm256_round_ps((__m256)x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
-inline vf vceil(vf x) { return (vf)_mm256_round_ps((__m256)x, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC); }
-inline vf vtrunc(vf x) { return (vf)_mm256_round_ps((__m256)x, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC); }
+inline vf vfloor(vf x) {
+  return (vf)_mm256_round_ps((__m256)x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+}
+inline vf vceil(vf x) {
+  return (vf)_mm256_round_ps((__m256)x, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC);
+}
+inline vf vtrunc(vf x) {
+  return (vf)_mm256_round_ps((__m256)x, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+}
 inline vf vsqrt(vf x) { return (vf)_mm256_sqrt_ps((__m256)x); }
 #define HFB_MV1(name) _ZGVdN8v_##name##f
 #define HFB_MV2(name) _ZGVdN8vv_##name##f
@@ -81,12 +95,12 @@ inline bool any(vi m) {
 }
 inline vf vmin(vf a, vf b) { return a < b ? a : b; }
 inline vf vmax(vf a, vf b) { return a > b ? a : b; }
-#define HFB_LANES(expr)              \
-  vf r;                              \
-  for (int k = 0; k < W; ++k) {      \
-    float v = x[k];                  \
-    r[k] = (expr);                   \
-  }                                  \
+#define HFB_LANES(expr)         \
+  vf r;                         \
+  for (int k = 0; k < W; ++k) { \
+    float v = x[k];             \
+    r[k] = (expr);              \
+  }                             \
   return r;
 inline vf vfloor(vf x) { HFB_LANES(std::floor(v)) }
 inline vf vceil(vf x) { HFB_LANES(std::ceil(v)) }
@@ -94,6 +108,8 @@ inline vf vtrunc(vf x) { HFB_LANES(std::trunc(v)) }
 inline vf vsqrt(vf x) { HFB_LANES(std::sqrt(v)) }
 #endif
 
+// Macro rows that declare and define one function each, kept as written.
+// clang-format off
 #if defined(HFB_NATIVE)
 #define HFB_DECL1(name) extern "C" HFB_NATIVE HFB_MV1(name)(HFB_NATIVE);
 #define HFB_DECL2(name) extern "C" HFB_NATIVE HFB_MV2(name)(HFB_NATIVE, HFB_NATIVE);
@@ -116,9 +132,10 @@ HFB_F1(vexp, exp) HFB_F1(vlog, log) HFB_F1(vlog10, log10) HFB_F1(vsin, sin) HFB_
 HFB_F1(vtan, tan) HFB_F1(vasin, asin) HFB_F1(vacos, acos) HFB_F1(vatan, atan)
 HFB_F1(vsinh, sinh) HFB_F1(vcosh, cosh) HFB_F1(vtanh, tanh)
 HFB_F2(vatan2, atan2) HFB_F2(vpowf, pow)
+    // clang-format on
 
-// HF_round: round half up. x - floor(x) is exact in float, so no 0.49999997 + 0.5 rounding.
-inline vf vhfround(vf x) {
+    // HF_round: round half up. x - floor(x) is exact in float, so no 0.49999997 + 0.5 rounding.
+    inline vf vhfround(vf x) {
   vf f = vfloor(x);
   return (x - f >= 0.5f) ? f + 1.f : f;
 }

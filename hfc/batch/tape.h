@@ -50,7 +50,7 @@ struct LInstr {
 
 // What a tape returns at the end of every chunk: a value or a slot's final contents.
 struct LOutput {
-  Opnd value;      // used when slot < 0
+  Opnd value;  // used when slot < 0
   int slot = -1;
 };
 
@@ -81,12 +81,12 @@ struct TOutput {
 };
 
 struct Tape {
-  std::vector<TInstr> code;        // ends with a sentinel whose key is 0
+  std::vector<TInstr> code;  // ends with a sentinel whose key is 0
   std::vector<TOutput> outputs;
   std::vector<uint16_t> zeroRegs;  // slot registers cleared at the start of every chunk
   int regCount = 0;
-  int maxDepth = 0;                // deepest If/Loop nesting
-  int opCount = 0;                 // arithmetic instructions (for lane-op figures)
+  int maxDepth = 0;  // deepest If/Loop nesting
+  int opCount = 0;   // arithmetic instructions (for lane-op figures)
   bool hasControl = false;
   // Interpreter handler address of every instruction, per chunk-size instantiation (filled
   // by the interpreter on first use; a tape belongs to one evaluator, hence one thread).

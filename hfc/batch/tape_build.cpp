@@ -13,12 +13,16 @@ namespace {
 
 int arityOf(LOp op) {
   switch (op) {
-#define HF_OP(name, arity, kind, text) case LOp::name: return arity;
+#define HF_OP(name, arity, kind, text) \
+  case LOp::name:                      \
+    return arity;
 #include "hfc/ir/ops.def"
 #undef HF_OP
-    case LOp::Copy: case LOp::PowInt: return 1;
+    case LOp::Copy:
+    case LOp::PowInt: return 1;
     case LOp::PowReal: return 2;
-    case LOp::Bcast: case LOp::Count: return 0;  // Bcast's operand is its immediate
+    case LOp::Bcast:
+    case LOp::Count: return 0;  // Bcast's operand is its immediate
   }
   return 0;
 }
@@ -269,7 +273,9 @@ TInstr encodeInstr(const LInstr& in, const std::vector<int>& slotReg, const std:
     case LOp::If: ti.a = R(in.a); break;
     case LOp::Loop: ti.i1 = in.ia; break;
     case LOp::LoopTest: ti.a = R(in.a); break;
-    case LOp::Else: case LOp::EndIf: case LOp::EndLoop: break;
+    case LOp::Else:
+    case LOp::EndIf:
+    case LOp::EndLoop: break;
     case LOp::PowInt:
       ti.a = R(in.a);
       ti.i0 = in.ia;
@@ -281,18 +287,61 @@ TInstr encodeInstr(const LInstr& in, const std::vector<int>& slotReg, const std:
       break;
     case LOp::Select:
       ti.a = R(in.a);
-      if (in.b.isImm()) { mode |= 1; ti.fa = static_cast<float>(in.b.imm); } else { ti.b = R(in.b); }
-      if (in.c.isImm()) { mode |= 2; ti.fb = static_cast<float>(in.c.imm); } else { ti.c = R(in.c); }
+      if (in.b.isImm()) {
+        mode |= 1;
+        ti.fa = static_cast<float>(in.b.imm);
+      } else {
+        ti.b = R(in.b);
+      }
+      if (in.c.isImm()) {
+        mode |= 2;
+        ti.fb = static_cast<float>(in.c.imm);
+      } else {
+        ti.c = R(in.c);
+      }
       break;
-    case LOp::Neg: case LOp::Add: case LOp::Sub: case LOp::Mul: case LOp::Div: case LOp::Pow:
-    case LOp::Square: case LOp::Sqrt: case LOp::Exp: case LOp::Log: case LOp::Log10: case LOp::Sin:
-    case LOp::Cos: case LOp::Tan: case LOp::Asin: case LOp::Acos: case LOp::Atan: case LOp::Atan2:
-    case LOp::Sinh: case LOp::Cosh: case LOp::Tanh: case LOp::Abs: case LOp::Min: case LOp::Max:
-    case LOp::Floor: case LOp::Ceil: case LOp::Trunc: case LOp::Frac: case LOp::Round:
+    case LOp::Neg:
+    case LOp::Add:
+    case LOp::Sub:
+    case LOp::Mul:
+    case LOp::Div:
+    case LOp::Pow:
+    case LOp::Square:
+    case LOp::Sqrt:
+    case LOp::Exp:
+    case LOp::Log:
+    case LOp::Log10:
+    case LOp::Sin:
+    case LOp::Cos:
+    case LOp::Tan:
+    case LOp::Asin:
+    case LOp::Acos:
+    case LOp::Atan:
+    case LOp::Atan2:
+    case LOp::Sinh:
+    case LOp::Cosh:
+    case LOp::Tanh:
+    case LOp::Abs:
+    case LOp::Min:
+    case LOp::Max:
+    case LOp::Floor:
+    case LOp::Ceil:
+    case LOp::Trunc:
+    case LOp::Frac:
+    case LOp::Round:
     case LOp::Fmod:
-    case LOp::ROr: case LOp::RAnd: case LOp::RSub:
-    case LOp::Lt: case LOp::Le: case LOp::Gt: case LOp::Ge: case LOp::EqEps: case LOp::NeEps:
-    case LOp::And: case LOp::Or: case LOp::Not:
+    case LOp::ROr:
+    case LOp::RAnd:
+    case LOp::RSub:
+    case LOp::Lt:
+    case LOp::Le:
+    case LOp::Gt:
+    case LOp::Ge:
+    case LOp::EqEps:
+    case LOp::NeEps:
+    case LOp::And:
+    case LOp::Or:
+    case LOp::Not:
     case LOp::ZeroSetHint:
     case LOp::Copy: {  // by arity: binary ops take one immediate operand (mode 1 or 2)
       const int ar = arityOf(in.op);
@@ -314,8 +363,9 @@ TInstr encodeInstr(const LInstr& in, const std::vector<int>& slotReg, const std:
       }
       break;
     }
-    case LOp::Const: case LOp::Param: case LOp::Count:
-      unexpectedLOp(in.op, "buildTape");  // constants and parameters are immediates
+    case LOp::Const:
+    case LOp::Param:
+    case LOp::Count: unexpectedLOp(in.op, "buildTape");  // constants and parameters are immediates
   }
   ti.key = static_cast<uint16_t>(keyOf(in.op, mode));
   return ti;
@@ -327,7 +377,8 @@ TInstr encodeInstr(const LInstr& in, const std::vector<int>& slotReg, const std:
 void linkControl(Tape& t, TInstr& ti, LOp op, std::vector<int>& ctlStack, int& depth) {
   const int here = static_cast<int>(t.code.size());
   switch (op) {
-    case LOp::If: case LOp::Loop:
+    case LOp::If:
+    case LOp::Loop:
       ctlStack.push_back(here);
       ++depth;
       t.maxDepth = std::max(t.maxDepth, depth);
@@ -352,21 +403,63 @@ void linkControl(Tape& t, TInstr& ti, LOp op, std::vector<int>& ctlStack, int& d
       --depth;
       break;
     }
-    case LOp::Const: case LOp::Input: case LOp::Param:
-    case LOp::LoadVar: case LOp::StoreVar: case LOp::LoadIdx: case LOp::StoreIdx:
-    case LOp::Neg: case LOp::Add: case LOp::Sub: case LOp::Mul: case LOp::Div: case LOp::Pow:
-    case LOp::Square: case LOp::Sqrt: case LOp::Exp: case LOp::Log: case LOp::Log10: case LOp::Sin:
-    case LOp::Cos: case LOp::Tan: case LOp::Asin: case LOp::Acos: case LOp::Atan: case LOp::Atan2:
-    case LOp::Sinh: case LOp::Cosh: case LOp::Tanh: case LOp::Abs: case LOp::Min: case LOp::Max:
-    case LOp::Floor: case LOp::Ceil: case LOp::Trunc: case LOp::Frac: case LOp::Round:
+    case LOp::Const:
+    case LOp::Input:
+    case LOp::Param:
+    case LOp::LoadVar:
+    case LOp::StoreVar:
+    case LOp::LoadIdx:
+    case LOp::StoreIdx:
+    case LOp::Neg:
+    case LOp::Add:
+    case LOp::Sub:
+    case LOp::Mul:
+    case LOp::Div:
+    case LOp::Pow:
+    case LOp::Square:
+    case LOp::Sqrt:
+    case LOp::Exp:
+    case LOp::Log:
+    case LOp::Log10:
+    case LOp::Sin:
+    case LOp::Cos:
+    case LOp::Tan:
+    case LOp::Asin:
+    case LOp::Acos:
+    case LOp::Atan:
+    case LOp::Atan2:
+    case LOp::Sinh:
+    case LOp::Cosh:
+    case LOp::Tanh:
+    case LOp::Abs:
+    case LOp::Min:
+    case LOp::Max:
+    case LOp::Floor:
+    case LOp::Ceil:
+    case LOp::Trunc:
+    case LOp::Frac:
+    case LOp::Round:
     case LOp::Fmod:
-    case LOp::ROr: case LOp::RAnd: case LOp::RSub:
-    case LOp::Lt: case LOp::Le: case LOp::Gt: case LOp::Ge: case LOp::EqEps: case LOp::NeEps:
-    case LOp::And: case LOp::Or: case LOp::Not: case LOp::Select:
+    case LOp::ROr:
+    case LOp::RAnd:
+    case LOp::RSub:
+    case LOp::Lt:
+    case LOp::Le:
+    case LOp::Gt:
+    case LOp::Ge:
+    case LOp::EqEps:
+    case LOp::NeEps:
+    case LOp::And:
+    case LOp::Or:
+    case LOp::Not:
+    case LOp::Select:
     case LOp::ZeroSetHint:
     case LOp::LoopTest:
-    case LOp::Copy: case LOp::Bcast: case LOp::PowInt: case LOp::PowReal: case LOp::Count:
-      break;  // no jump
+    case LOp::Copy:
+    case LOp::Bcast:
+    case LOp::PowInt:
+    case LOp::PowReal:
+    case LOp::Count: break;  // no jump
   }
 }
 

@@ -62,12 +62,13 @@ ConformanceCaseResult runConformanceCase(const std::string& hfPath, const std::s
       for (const Diagnostic& d : m.diagnostics)
         if (d.severity == Diagnostic::Severity::Error && d.loc.line == line) r.passed = true;
       if (!r.passed)
-        r.failures.push_back(r.name + ": expected a parse error on line " + std::to_string(line) + ", got " +
-                             firstError(m));
+        r.failures.push_back(r.name + ": expected a parse error on line " + std::to_string(line) +
+                             ", got " + firstError(m));
       return r;
     }
     for (const Diagnostic& d : m.diagnostics)
-      if (d.severity == Diagnostic::Severity::Warning && d.message.find("[crlf]") != std::string::npos &&
+      if (d.severity == Diagnostic::Severity::Warning &&
+          d.message.find("[crlf]") != std::string::npos &&
           first.find("expected") != std::string::npos) {
         r.passed = true;
         r.note = "accepted with the documented deviation warning crlf (reference: " + first + ")";
@@ -86,10 +87,10 @@ ConformanceCaseResult runConformanceCase(const std::string& hfPath, const std::s
   int aDim = std::atoi(field(first, "A_dim").c_str());
   int sDim = std::atoi(field(first, "S_dim").c_str());
   if (obj != p.objectName || xDim != p.xDim || aDim != p.aDim || sDim != p.sDim) {
-    r.failures.push_back(r.name + ": expected object=" + obj + " x[" + std::to_string(xDim) + "] a[" +
-                         std::to_string(aDim) + "] s[" + std::to_string(sDim) + "], got " + p.objectName + " x[" +
-                         std::to_string(p.xDim) + "] a[" + std::to_string(p.aDim) + "] s[" +
-                         std::to_string(p.sDim) + "]");
+    r.failures.push_back(r.name + ": expected object=" + obj + " x[" + std::to_string(xDim) +
+                         "] a[" + std::to_string(aDim) + "] s[" + std::to_string(sDim) + "], got " +
+                         p.objectName + " x[" + std::to_string(p.xDim) + "] a[" +
+                         std::to_string(p.aDim) + "] s[" + std::to_string(p.sDim) + "]");
     return r;
   }
   PointEvaluator ev(p);
@@ -109,10 +110,10 @@ ConformanceCaseResult runConformanceCase(const std::string& hfPath, const std::s
     std::vector<double> sref;
     double sv;
     while (in >> sv) sref.push_back(sv);
-    std::string where = r.name + " point " + std::to_string(point) + " (" + fmt(x[0]) + "," + fmt(x[1]) + "," +
-                        fmt(x[2]) + "," + fmt(x[3]) + ")";
-    PointResult got = ev.eval(std::span<const double>(x, static_cast<size_t>(std::min(4, std::max(1, p.xDim)))),
-                              params);
+    std::string where = r.name + " point " + std::to_string(point) + " (" + fmt(x[0]) + "," +
+                        fmt(x[1]) + "," + fmt(x[2]) + "," + fmt(x[3]) + ")";
+    PointResult got = ev.eval(
+        std::span<const double>(x, static_cast<size_t>(std::min(4, std::max(1, p.xDim)))), params);
     if (status == 0) {
       if (got.status == EvalStatus::Ok)
         r.failures.push_back(where + ": expected a run-time error, got " + fmt(got.value));
@@ -123,15 +124,15 @@ ConformanceCaseResult runConformanceCase(const std::string& hfPath, const std::s
       continue;
     }
     if (!close(got.value, fref)) {
-      r.failures.push_back(where + ": expected " + fmt(fref) + ", got " + fmt(got.value) + " (diff " +
-                           fmt(got.value - fref) + ")");
+      r.failures.push_back(where + ": expected " + fmt(fref) + ", got " + fmt(got.value) +
+                           " (diff " + fmt(got.value - fref) + ")");
       continue;
     }
     for (size_t i = 0; i < sref.size(); ++i) {
       double g = i < got.attrs.size() ? got.attrs[i] : std::nan("");
       if (!close(g, sref[i])) {
-        r.failures.push_back(where + ": expected s[" + std::to_string(i + 1) + "]=" + fmt(sref[i]) + ", got " +
-                             fmt(g));
+        r.failures.push_back(where + ": expected s[" + std::to_string(i + 1) + "]=" + fmt(sref[i]) +
+                             ", got " + fmt(g));
         break;
       }
     }

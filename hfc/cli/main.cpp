@@ -42,12 +42,14 @@ int dumpFrontEnd(const std::string& model, hfc::Dump dump) {
 
 // The selected object's optimised IR, or nothing after printing the diagnostics and the
 // error count.
-std::optional<hfc::Program> compileModel(const std::string& model, const hfc::CompileOptions& opts) {
+std::optional<hfc::Program> compileModel(const std::string& model,
+                                         const hfc::CompileOptions& opts) {
   hfc::CompiledModel m = hfc::compileFile(model, opts);
   printDiagnostics(m.diagnostics);
   if (!m.ok) {
     int errors = 0;
-    for (const hfc::Diagnostic& d : m.diagnostics) errors += d.severity == hfc::Diagnostic::Severity::Error;
+    for (const hfc::Diagnostic& d : m.diagnostics)
+      errors += d.severity == hfc::Diagnostic::Severity::Error;
     std::cerr << model << ": " << errors << " error" << (errors == 1 ? "" : "s") << "\n";
     return std::nullopt;
   }
@@ -59,8 +61,8 @@ void dumpProgram(const hfc::Program& p, hfc::Dump dump, bool evaluating) {
   if (dump == hfc::Dump::Ir) std::cout << hfc::printProgram(p);
   if (dump == hfc::Dump::Glsl) std::cout << hfc::emitGlsl(p).code;
   if (dump == hfc::Dump::None && !evaluating)
-    std::cout << "object " << p.objectName << " x[" << p.xDim << "] a[" << p.aDim << "] s[" << p.sDim << "]: "
-              << p.code.size() << " instructions, " << p.slotCount() << " slots"
+    std::cout << "object " << p.objectName << " x[" << p.xDim << "] a[" << p.aDim << "] s["
+              << p.sDim << "]: " << p.code.size() << " instructions, " << p.slotCount() << " slots"
               << (p.hasControlFlow() ? ", control flow" : "") << "\n";
 }
 
@@ -68,8 +70,8 @@ void dumpProgram(const hfc::Program& p, hfc::Dump dump, bool evaluating) {
 int evalAtPoint(const hfc::Program& p, const std::string& model, std::vector<double> point,
                 std::vector<double> params) {
   if (static_cast<int>(params.size()) > p.aDim)
-    std::cerr << "hfc: warning: " << params.size() << " parameters given, the object has a[" << p.aDim
-              << "]; the extra ones are ignored\n";
+    std::cerr << "hfc: warning: " << params.size() << " parameters given, the object has a["
+              << p.aDim << "]; the extra ones are ignored\n";
   params.resize(std::max(1, p.aDim), 0.0);
   point.resize(std::max<size_t>(point.size(), static_cast<size_t>(p.xDim)), 0.0);
   hfc::PointEvaluator ev(p);
@@ -79,7 +81,8 @@ int evalAtPoint(const hfc::Program& p, const std::string& model, std::vector<dou
     bool cap = r.status == hfc::EvalStatus::LoopCap;
     std::cout << "status " << (cap ? "loop-cap" : "domain-error") << "\n";
     std::cout << "error " << r.error << "\n";
-    std::cerr << model << ": " << (cap ? "loop iteration cap reached: " : "domain error: ") << r.error << "\n";
+    std::cerr << model << ": " << (cap ? "loop iteration cap reached: " : "domain error: ")
+              << r.error << "\n";
     return 2;
   }
   std::snprintf(buf, sizeof buf, "%.17g", r.value);
@@ -97,7 +100,8 @@ int main(int argc, char** argv) {
   hfc::CommandLine cl;
   if (std::optional<int> stop = hfc::parseCommandLine(argc, argv, cl)) return *stop;
   if (!cl.conformDir.empty()) return runConform(cl.conformDir);
-  if (cl.dump == hfc::Dump::Tokens || cl.dump == hfc::Dump::Ast) return dumpFrontEnd(cl.model, cl.dump);
+  if (cl.dump == hfc::Dump::Tokens || cl.dump == hfc::Dump::Ast)
+    return dumpFrontEnd(cl.model, cl.dump);
 
   std::optional<hfc::Program> p = compileModel(cl.model, cl.compile);
   if (!p) return 1;

@@ -42,18 +42,25 @@ void addModelOptions(CLI::App& app, CommandLine& o) {
          "--param",
          [&o](const std::string& v) {
            if (!parseList(v, &o.params))
-             throw CLI::ValidationError("--param", "expects numbers separated by commas, got '" + v + "'");
+             throw CLI::ValidationError("--param",
+                                        "expects numbers separated by commas, got '" + v + "'");
          },
          "values of a[1],a[2],... for --eval; default: all 0 (so are missing ones)")
       ->type_name("a1,a2,...");
   app.add_option_function<std::string>(
          "--dump",
          [&o](const std::string& v) {
-           if (v == "tokens") o.dump = Dump::Tokens;
-           else if (v == "ast") o.dump = Dump::Ast;
-           else if (v == "ir") o.dump = Dump::Ir;
-           else if (v == "glsl") o.dump = Dump::Glsl;
-           else throw CLI::ValidationError("--dump", "expects tokens, ast, ir or glsl, got '" + v + "'");
+           if (v == "tokens")
+             o.dump = Dump::Tokens;
+           else if (v == "ast")
+             o.dump = Dump::Ast;
+           else if (v == "ir")
+             o.dump = Dump::Ir;
+           else if (v == "glsl")
+             o.dump = Dump::Glsl;
+           else
+             throw CLI::ValidationError("--dump",
+                                        "expects tokens, ast, ir or glsl, got '" + v + "'");
          },
          "print the tokens or the AST (of every object), or the optimised IR or the GLSL of the "
          "selected object; default: a one-line summary of the object")
@@ -63,14 +70,16 @@ void addModelOptions(CLI::App& app, CommandLine& o) {
          [&o](const std::string& v) {
            std::vector<double> p;
            if (!parseList(v, &p) || p.empty() || p.size() > 4)
-             throw CLI::ValidationError("--eval", "expects 1 to 4 numbers separated by commas, got '" + v + "'");
+             throw CLI::ValidationError(
+                 "--eval", "expects 1 to 4 numbers separated by commas, got '" + v + "'");
            o.point = p;
          },
          "evaluate at the point (missing coordinates are 0) with the strict point evaluator: "
          "prints value, status and s[1..K]; default: no evaluation")
       ->type_name("X,Y,Z[,W]");
-  app.add_flag_callback("--no-opt", [&o] { o.compile.optimize = false; },
-                        "skip the optimisation passes; default: optimise");
+  app.add_flag_callback(
+      "--no-opt", [&o] { o.compile.optimize = false; },
+      "skip the optimisation passes; default: optimise");
   app.add_option_function<std::string>(
          "--loop-cap",
          [&o](const std::string& v) {
@@ -101,17 +110,23 @@ std::string extrasMessage(const std::vector<std::string>& extras, bool conform) 
 }  // namespace
 
 std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& out) {
-  CLI::App app("hfc: the HyperFun compiler: compile a model, print its stages, evaluate it at a "
-               "point, or run a conformance directory", "hfc");
+  CLI::App app(
+      "hfc: the HyperFun compiler: compile a model, print its stages, evaluate it at a "
+      "point, or run a conformance directory",
+      "hfc");
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app.set_help_flag("-h,--help", "print this help (every option with its default), then exit");
   app.set_version_flag("--version", kVersion, "print the version and the git commit, then exit");
-  app.footer("Exit codes: 0 ok; 1 compile error or conformance failures; 2 domain error or loop\n"
-             "cap at --eval; 64 usage mistake. See docs/hfc.md.");
+  app.footer(
+      "Exit codes: 0 ok; 1 compile error or conformance failures; 2 domain error or loop\n"
+      "cap at --eval; 64 usage mistake. See docs/hfc.md.");
   addModelOptions(app, out);
   CLI::App* conform = app.add_subcommand(
-      "conform", "run every NAME.hf/NAME.expect pair of a conformance directory; exit 1 if any fails");
-  conform->add_option("DIR", out.conformDir, "the conformance directory")->required()->type_name("DIR");
+      "conform",
+      "run every NAME.hf/NAME.expect pair of a conformance directory; exit 1 if any fails");
+  conform->add_option("DIR", out.conformDir, "the conformance directory")
+      ->required()
+      ->type_name("DIR");
 
   if (argc < 2) {
     std::cerr << app.help();

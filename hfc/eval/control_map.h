@@ -10,9 +10,9 @@
 namespace hfc {
 
 struct ControlMap {
-  std::vector<int> match;  // per instruction; -1 for non-control ops
-  std::vector<int> endIf;  // for If: its EndIf (also when there is an Else)
-  std::vector<unsigned char> arity;  // value operands per instruction (opInfo().arity)
+  std::vector<int> match;                  // per instruction; -1 for non-control ops
+  std::vector<int> endIf;                  // for If: its EndIf (also when there is an Else)
+  std::vector<unsigned char> arity;        // value operands per instruction (opInfo().arity)
   std::vector<unsigned char> initialInit;  // per slot: 1 for S slots (start at 0, initialised)
   explicit ControlMap(const Program& p);
 };

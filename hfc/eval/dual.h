@@ -89,12 +89,16 @@ inline Dual dualOp(Op op, const Dual& a, const Dual& b, const Dual& c, DomainErr
     case Op::Tanh: scale(r, 1.0 - r.v * r.v, a); break;
     case Op::Abs: scale(r, a.v > 0 ? 1.0 : (a.v < 0 ? -1.0 : 0.0), a); break;
     case Op::Min:  // at a tie the mean of both derivatives (symmetric: smooth blends stay exact)
-      if (a.v == b.v) lin(r, 0.5, a, 0.5, b);
-      else copyD(r, a.v < b.v ? a : b);
+      if (a.v == b.v)
+        lin(r, 0.5, a, 0.5, b);
+      else
+        copyD(r, a.v < b.v ? a : b);
       break;
     case Op::Max:
-      if (a.v == b.v) lin(r, 0.5, a, 0.5, b);
-      else copyD(r, a.v > b.v ? a : b);
+      if (a.v == b.v)
+        lin(r, 0.5, a, 0.5, b);
+      else
+        copyD(r, a.v > b.v ? a : b);
       break;
     case Op::Frac: copyD(r, a); break;
     case Op::Fmod: lin(r, 1.0, a, -hfTrunc(a.v / b.v), b); break;
@@ -103,21 +107,42 @@ inline Dual dualOp(Op op, const Dual& a, const Dual& b, const Dual& c, DomainErr
     case Op::RSub: {
       double ka, kb;
       radial(a.v, b.v, ka, kb);
-      if (op == Op::ROr) lin(r, 1 + ka, a, 1 + kb, b);
-      else if (op == Op::RAnd) lin(r, 1 - ka, a, 1 - kb, b);
-      else lin(r, 1 - ka, a, -1 - kb, b);
+      if (op == Op::ROr)
+        lin(r, 1 + ka, a, 1 + kb, b);
+      else if (op == Op::RAnd)
+        lin(r, 1 - ka, a, 1 - kb, b);
+      else
+        lin(r, 1 - ka, a, -1 - kb, b);
       break;
     }
     case Op::Select: copyD(r, hfTruth(a.v) ? b : c); break;
     case Op::ZeroSetHint: copyD(r, a); break;
-    case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Round:  // piecewise constant
-    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-    case Op::And: case Op::Or: case Op::Not:
-      break;  // derivative 0
-    case Op::Const: case Op::Input: case Op::Param:
-    case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-    case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
-      unexpectedOp(op, "dualOp");  // not reached: hfPureOp has thrown already
+    case Op::Floor:
+    case Op::Ceil:
+    case Op::Trunc:
+    case Op::Round:  // piecewise constant
+    case Op::Lt:
+    case Op::Le:
+    case Op::Gt:
+    case Op::Ge:
+    case Op::EqEps:
+    case Op::NeEps:
+    case Op::And:
+    case Op::Or:
+    case Op::Not: break;  // derivative 0
+    case Op::Const:
+    case Op::Input:
+    case Op::Param:
+    case Op::LoadVar:
+    case Op::StoreVar:
+    case Op::LoadIdx:
+    case Op::StoreIdx:
+    case Op::If:
+    case Op::Else:
+    case Op::EndIf:
+    case Op::Loop:
+    case Op::LoopTest:
+    case Op::EndLoop: unexpectedOp(op, "dualOp");  // not reached: hfPureOp has thrown already
   }
   return r;
 }

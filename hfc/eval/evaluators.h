@@ -21,7 +21,7 @@ struct PointResult {
   double value = 0.0;
   std::vector<double> attrs;  // s[1..K] after the evaluation (start: all zero)
   EvalStatus status = EvalStatus::Ok;
-  std::string error;          // e.g. "3:12: division by zero"
+  std::string error;  // e.g. "3:12: division by zero"
 };
 
 class PointEvaluator {
@@ -34,6 +34,7 @@ class PointEvaluator {
   // no message text.
   EvalStatus evalInto(std::span<const double> x, std::span<const double> params, double& value,
                       std::span<double> attrs) const;
+
  private:
   EvalStatus run(std::span<const double> x, std::span<const double> params, double& value,
                  std::span<double> attrs, std::string* error) const;
@@ -63,6 +64,7 @@ class IntervalEvaluator {
   // and evaluated: the building block of the interval ray method (x[1..3] only).
   Interval evalSegment(const double origin[3], const double dir[3], Interval t,
                        std::span<const double> params) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
@@ -79,6 +81,7 @@ class GradientEvaluator {
   explicit GradientEvaluator(const Program& p);
   ~GradientEvaluator();
   GradientResult eval(std::span<const double> x, std::span<const double> params) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

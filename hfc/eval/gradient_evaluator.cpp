@@ -35,7 +35,8 @@ struct GradientEvaluator::Impl {
 GradientEvaluator::GradientEvaluator(const Program& p) : impl_(std::make_unique<Impl>(p)) {}
 GradientEvaluator::~GradientEvaluator() = default;
 
-GradientResult GradientEvaluator::eval(std::span<const double> x, std::span<const double> params) const {
+GradientResult GradientEvaluator::eval(std::span<const double> x,
+                                       std::span<const double> params) const {
   const Program& p = impl_->prog;
   const size_t n = p.code.size();
   const size_t ns = p.slots.size();

@@ -157,10 +157,19 @@ inline double hfPureOp(Op op, double a, double b, double c, DomainErr& err) {
     case Op::Not: return hfTruth(a) ? 0.0 : 1.0;
     case Op::Select: return hfTruth(a) ? b : c;
     case Op::ZeroSetHint: return a;
-    case Op::Const: case Op::Input: case Op::Param:
-    case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-    case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
-      break;
+    case Op::Const:
+    case Op::Input:
+    case Op::Param:
+    case Op::LoadVar:
+    case Op::StoreVar:
+    case Op::LoadIdx:
+    case Op::StoreIdx:
+    case Op::If:
+    case Op::Else:
+    case Op::EndIf:
+    case Op::Loop:
+    case Op::LoopTest:
+    case Op::EndLoop: break;
   }
   unexpectedOp(op, "hfPureOp");  // not an arithmetic op
 }

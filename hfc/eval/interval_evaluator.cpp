@@ -80,7 +80,8 @@ struct Run {
           val[pc] = in.ia >= 0 && static_cast<size_t>(in.ia) < x.size() ? x[in.ia] : iv::point(0);
           break;
         case Op::Param:
-          val[pc] = iv::point(in.ia >= 0 && static_cast<size_t>(in.ia) < params.size() ? params[in.ia] : 0.0);
+          val[pc] = iv::point(
+              in.ia >= 0 && static_cast<size_t>(in.ia) < params.size() ? params[in.ia] : 0.0);
           break;
         case Op::LoadVar: val[pc] = slot[in.ia]; break;
         case Op::StoreVar: slot[in.ia] = val[in.a]; break;
@@ -89,12 +90,16 @@ struct Run {
           const I& idx = val[in.a];
           I r = iv::empty();
           if (!iv::isEmpty(idx)) {
-            double lo = std::max(hfRound(idx.lo), 1.0), hi = std::min(hfRound(idx.hi), double(in.ib));
+            double lo = std::max(hfRound(idx.lo), 1.0),
+                   hi = std::min(hfRound(idx.hi), double(in.ib));
             bool single = lo == hi;
             for (double k = lo; k <= hi; ++k) {
               int s = in.ia + static_cast<int>(k) - 1;
-              if (in.op == Op::LoadIdx) r = iv::hull(r, slot[s]);
-              else slot[s] = single ? val[in.b] : iv::hull(slot[s], val[in.b]);  // lanes out of range error
+              if (in.op == Op::LoadIdx)
+                r = iv::hull(r, slot[s]);
+              else
+                slot[s] =
+                    single ? val[in.b] : iv::hull(slot[s], val[in.b]);  // lanes out of range error
             }
           }
           if (in.op == Op::LoadIdx) val[pc] = r;
@@ -155,15 +160,49 @@ struct Run {
         case Op::EndIf:
         case Op::LoopTest:
         case Op::EndLoop: break;  // not reached: regions are run by If and Loop
-        case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
-        case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
-        case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
-        case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
-        case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round:
+        case Op::Neg:
+        case Op::Add:
+        case Op::Sub:
+        case Op::Mul:
+        case Op::Div:
+        case Op::Pow:
+        case Op::Square:
+        case Op::Sqrt:
+        case Op::Exp:
+        case Op::Log:
+        case Op::Log10:
+        case Op::Sin:
+        case Op::Cos:
+        case Op::Tan:
+        case Op::Asin:
+        case Op::Acos:
+        case Op::Atan:
+        case Op::Atan2:
+        case Op::Sinh:
+        case Op::Cosh:
+        case Op::Tanh:
+        case Op::Abs:
+        case Op::Min:
+        case Op::Max:
+        case Op::Floor:
+        case Op::Ceil:
+        case Op::Trunc:
+        case Op::Frac:
+        case Op::Round:
         case Op::Fmod:
-        case Op::ROr: case Op::RAnd: case Op::RSub:
-        case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-        case Op::And: case Op::Or: case Op::Not: case Op::Select:
+        case Op::ROr:
+        case Op::RAnd:
+        case Op::RSub:
+        case Op::Lt:
+        case Op::Le:
+        case Op::Gt:
+        case Op::Ge:
+        case Op::EqEps:
+        case Op::NeEps:
+        case Op::And:
+        case Op::Or:
+        case Op::Not:
+        case Op::Select:
         case Op::ZeroSetHint: {
           const int ar = ctl.arity[pc];
           const I zero = iv::point(0);
@@ -178,7 +217,8 @@ struct Run {
 
 }  // namespace
 
-Interval IntervalEvaluator::eval(std::span<const Interval> x, std::span<const double> params) const {
+Interval IntervalEvaluator::eval(std::span<const Interval> x,
+                                 std::span<const double> params) const {
   const Program& p = impl_->prog;
   if (!impl_->supported || p.result < 0) return iv::entire();
   const int n = static_cast<int>(p.code.size()), ns = p.slotCount();

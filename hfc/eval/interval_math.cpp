@@ -44,7 +44,8 @@ template <class F>
 I rfunction(const I& a, const I& b, F f, int sb) {
   if (anyEmpty(a, b)) return empty();
   double lo = f(a.lo, sb > 0 ? b.lo : b.hi), hi = f(a.hi, sb > 0 ? b.hi : b.lo);
-  double am = std::max(std::fabs(a.lo), std::fabs(a.hi)), bm = std::max(std::fabs(b.lo), std::fabs(b.hi));
+  double am = std::max(std::fabs(a.lo), std::fabs(a.hi)),
+         bm = std::max(std::fabs(b.lo), std::fabs(b.hi));
   double err = 8 * kUlp * (am + bm + std::sqrt(am * am + bm * bm));
   if (!std::isfinite(err)) return entire();
   return widenAbs(lo, hi, err);
@@ -198,7 +199,8 @@ I pow(const I& a, const I& b) {
     double c[4] = {std::exp(tl * std::log(pos.lo)), std::exp(tl * std::log(pos.hi)),
                    std::exp(th * std::log(pos.lo)), std::exp(th * std::log(pos.hi))};
     double lg = std::max(std::fabs(std::log(pos.lo)), std::fabs(std::log(pos.hi)));
-    double k = 4 + 2 * lg * std::max(std::fabs(tl), std::fabs(th)) + std::max(std::fabs(tl), std::fabs(th));
+    double k = 4 + 2 * lg * std::max(std::fabs(tl), std::fabs(th)) +
+               std::max(std::fabs(tl), std::fabs(th));
     r = hull(r, widenRel(*std::min_element(c, c + 4), *std::max_element(c, c + 4), k));
   }
   if (!isEmpty(neg)) {
@@ -270,7 +272,8 @@ I fmod(const I& a, const I& b) {
     // fmod(a, b) = sign(a) * (|a| - k*|b|) with k = trunc(|a|/|b|): when k is the same over
     // the whole box, the result is that linear function (fmod itself is exact).
     I A = a.lo >= 0 ? a : I{-a.hi, -a.lo};
-    double Bl = std::min(std::fabs(b.lo), std::fabs(b.hi)), Bh = std::max(std::fabs(b.lo), std::fabs(b.hi));
+    double Bl = std::min(std::fabs(b.lo), std::fabs(b.hi)),
+           Bh = std::max(std::fabs(b.lo), std::fabs(b.hi));
     double k0 = std::trunc(A.lo / Bh * (1 - 4 * kUlp)), k1 = std::trunc(A.hi / Bl * (1 + 4 * kUlp));
     if (k0 == k1 && k0 < 1e15) {
       I r = sub(A, mul(point(k0), I{Bl, Bh}));
@@ -381,7 +384,9 @@ I pureOp(Op op, const I& a, const I& b, const I& c) {
     case Op::NeEps: {
       if (anyEmpty(a, b)) return {0, 1};
       I d = sub(a, b);
-      Truth eq = (d.lo > -kEps && d.hi < kEps) ? kTrue : ((d.lo >= kEps || d.hi <= -kEps) ? kFalse : kMaybe);
+      Truth eq = (d.lo > -kEps && d.hi < kEps)
+                     ? kTrue
+                     : ((d.lo >= kEps || d.hi <= -kEps) ? kFalse : kMaybe);
       if (op == Op::NeEps && eq != kMaybe) eq = eq == kTrue ? kFalse : kTrue;
       return boolI(eq);
     }
@@ -406,10 +411,19 @@ I pureOp(Op op, const I& a, const I& b, const I& c) {
       return hull(b, c);
     }
     case Op::ZeroSetHint: return a;
-    case Op::Const: case Op::Input: case Op::Param:
-    case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-    case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
-      break;
+    case Op::Const:
+    case Op::Input:
+    case Op::Param:
+    case Op::LoadVar:
+    case Op::StoreVar:
+    case Op::LoadIdx:
+    case Op::StoreIdx:
+    case Op::If:
+    case Op::Else:
+    case Op::EndIf:
+    case Op::Loop:
+    case Op::LoopTest:
+    case Op::EndLoop: break;
   }
   unexpectedOp(op, "iv::pureOp");  // not an arithmetic op
 }

@@ -51,9 +51,7 @@ inline I fix(double lo, double hi) {
 inline I widen1(double lo, double hi) { return fix(down(lo), up(hi)); }
 inline I widen2(double lo, double hi) { return fix(down2(lo), up2(hi)); }
 // Widens by an absolute error bound err on each side (for formulas with cancellation).
-inline I widenAbs(double lo, double hi, double err) {
-  return fix(down(lo - err), up(hi + err));
-}
+inline I widenAbs(double lo, double hi, double err) { return fix(down(lo - err), up(hi + err)); }
 inline I intersect(const I& a, double lo, double hi) {
   I r{std::fmax(a.lo, lo), std::fmin(a.hi, hi)};
   return isEmpty(r) ? empty() : r;
@@ -68,7 +66,6 @@ inline Truth truth(const I& a) {
   return kMaybe;
 }
 inline I boolI(Truth t) { return t == kTrue ? point(1) : (t == kFalse ? point(0) : I{0, 1}); }
-
 
 I add(const I& a, const I& b);
 I sub(const I& a, const I& b);

@@ -51,13 +51,15 @@ EvalStatus PointEvaluator::run(std::span<const double> x, std::span<const double
   double* slot = val + n;
   unsigned char* init = threadScratch<unsigned char, 0>(ns);
   int* counters = threadScratch<int, 0>(n);
-  EvalStatus st = strict::run<DoubleTraits>(p, impl_->ctl, x, params, val, slot, init, counters, error);
+  EvalStatus st =
+      strict::run<DoubleTraits>(p, impl_->ctl, x, params, val, slot, init, counters, error);
   if (st != EvalStatus::Ok) {
     value = std::nan("");
     return st;
   }
   value = p.result >= 0 ? val[p.result] : 0.0;
-  for (size_t i = 0; i < p.attrSlots.size() && i < attrs.size(); ++i) attrs[i] = slot[p.attrSlots[i]];
+  for (size_t i = 0; i < p.attrSlots.size() && i < attrs.size(); ++i)
+    attrs[i] = slot[p.attrSlots[i]];
   return st;
 }
 

@@ -54,10 +54,12 @@ EvalStatus run(const Program& p, const ControlMap& ctl, std::span<const double> 
     switch (in.op) {
       case Op::Const: val[pc] = T::constant(in.imm); break;
       case Op::Input:
-        val[pc] = T::input(in.ia >= 0 && static_cast<size_t>(in.ia) < x.size() ? x[in.ia] : 0.0, in.ia);
+        val[pc] =
+            T::input(in.ia >= 0 && static_cast<size_t>(in.ia) < x.size() ? x[in.ia] : 0.0, in.ia);
         break;
       case Op::Param:
-        val[pc] = T::constant(in.ia >= 0 && static_cast<size_t>(in.ia) < params.size() ? params[in.ia] : 0.0);
+        val[pc] = T::constant(
+            in.ia >= 0 && static_cast<size_t>(in.ia) < params.size() ? params[in.ia] : 0.0);
         break;
       case Op::LoadVar:
         if (!init[in.ia]) return uninit(in, in.ia);
@@ -94,26 +96,61 @@ EvalStatus run(const Program& p, const ControlMap& ctl, std::span<const double> 
           int loop = match[match[pc]];
           int cap = loopCapOf(p, loop);
           if (++counters[loop] > cap)
-            return fail(in, EvalStatus::LoopCap, "loop iteration cap " + std::to_string(cap) + " reached");
+            return fail(in, EvalStatus::LoopCap,
+                        "loop iteration cap " + std::to_string(cap) + " reached");
         }
         break;
       case Op::EndLoop: pc = match[pc]; break;  // back to the Loop, then past it
-      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
-      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
-      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
-      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
-      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-      case Op::ROr: case Op::RAnd: case Op::RSub:
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::Neg:
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::Pow:
+      case Op::Square:
+      case Op::Sqrt:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Log10:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Atan2:
+      case Op::Sinh:
+      case Op::Cosh:
+      case Op::Tanh:
+      case Op::Abs:
+      case Op::Min:
+      case Op::Max:
+      case Op::Floor:
+      case Op::Ceil:
+      case Op::Trunc:
+      case Op::Frac:
+      case Op::Round:
+      case Op::Fmod:
+      case Op::ROr:
+      case Op::RAnd:
+      case Op::RSub:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::EqEps:
+      case Op::NeEps:
+      case Op::And:
+      case Op::Or:
+      case Op::Not:
+      case Op::Select:
       case Op::ZeroSetHint: {
         DomainErr err = DomainErr::None;
         const int ar = ctl.arity[pc];
         const V zero = T::constant(0.0);
         val[pc] = T::op(in.op, ar > 0 ? val[in.a] : zero, ar > 1 ? val[in.b] : zero,
                         ar > 2 ? val[in.c] : zero, err);
-        if (err != DomainErr::None)
-          return fail(in, EvalStatus::DomainError, domainErrText(err));
+        if (err != DomainErr::None) return fail(in, EvalStatus::DomainError, domainErrText(err));
         break;
       }
     }

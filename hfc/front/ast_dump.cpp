@@ -30,9 +30,11 @@ class Dumper {
   std::string out;
 
   void object(const ObjectDecl& o) {
-    out += "object " + o.name + " x[" + std::to_string(o.xDim) + "] a[" + std::to_string(o.aDim) + "] s[" +
-           std::to_string(o.sDim) + "]" + (o.hasS ? "" : " (implicit s)") + "  @" + loc(o.loc) + "\n";
-    for (const ArrayDecl& d : o.arrays) out += "  array " + d.name + "[" + std::to_string(d.size) + "]\n";
+    out += "object " + o.name + " x[" + std::to_string(o.xDim) + "] a[" + std::to_string(o.aDim) +
+           "] s[" + std::to_string(o.sDim) + "]" + (o.hasS ? "" : " (implicit s)") + "  @" +
+           loc(o.loc) + "\n";
+    for (const ArrayDecl& d : o.arrays)
+      out += "  array " + d.name + "[" + std::to_string(d.size) + "]\n";
     obj_ = &o;
     for (StmtId s : o.body) stmt(s, 1);
     out += "  result =\n";
@@ -40,7 +42,9 @@ class Dumper {
   }
 
  private:
-  static std::string loc(SourceLoc l) { return std::to_string(l.line) + ":" + std::to_string(l.col); }
+  static std::string loc(SourceLoc l) {
+    return std::to_string(l.line) + ":" + std::to_string(l.col);
+  }
   static std::string pad(int d) { return std::string(2 * d, ' '); }
   std::string arr(const ArrayRef& r) const {
     switch (r.kind) {
@@ -124,7 +128,8 @@ class Dumper {
       case ExprKind::Compare:
       case ExprKind::Logic: {
         std::string op(1, e.op);
-        if (e.kind == ExprKind::Compare) op = e.op == 'l' ? "<=" : e.op == 'g' ? ">=" : e.op == 'n' ? "/=" : op;
+        if (e.kind == ExprKind::Compare)
+          op = e.op == 'l' ? "<=" : e.op == 'g' ? ">=" : e.op == 'n' ? "/=" : op;
         if (e.kind == ExprKind::Logic) op = e.op == '&' ? "and" : "or";
         out += pad(d) + op + "\n";
         expr(e.a, d + 1);

@@ -24,9 +24,15 @@ void DiagSink::add(Diagnostic::Severity sev, SourceLoc loc, const std::string& m
   diags_.push_back(std::move(d));
 }
 
-void DiagSink::error(SourceLoc loc, const std::string& m) { add(Diagnostic::Severity::Error, loc, m); }
-void DiagSink::warning(SourceLoc loc, const std::string& m) { add(Diagnostic::Severity::Warning, loc, m); }
-void DiagSink::note(SourceLoc loc, const std::string& m) { add(Diagnostic::Severity::Note, loc, m); }
+void DiagSink::error(SourceLoc loc, const std::string& m) {
+  add(Diagnostic::Severity::Error, loc, m);
+}
+void DiagSink::warning(SourceLoc loc, const std::string& m) {
+  add(Diagnostic::Severity::Warning, loc, m);
+}
+void DiagSink::note(SourceLoc loc, const std::string& m) {
+  add(Diagnostic::Severity::Note, loc, m);
+}
 
 void DiagSink::sortByPosition() {
   std::stable_sort(diags_.begin(), diags_.end(), [](const Diagnostic& a, const Diagnostic& b) {

@@ -13,11 +13,25 @@ bool isDigit(char c) { return c >= '0' && c <= '9'; }
 bool isAlpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 
 Tok keyword(const std::string& s) {
-  static const struct { const char* name; Tok tok; } kWords[] = {
-      {"x", Tok::X},           {"a", Tok::A},         {"s", Tok::S},         {"array", Tok::KwArray},
-      {"if", Tok::KwIf},       {"then", Tok::KwThen}, {"else", Tok::KwElse}, {"endif", Tok::KwEndIf},
-      {"while", Tok::KwWhile}, {"loop", Tok::KwLoop}, {"endloop", Tok::KwEndLoop},
-      {"and", Tok::KwAnd},     {"or", Tok::KwOr},     {"not", Tok::KwNot},   {"xor", Tok::KwXor},
+  static const struct {
+    const char* name;
+    Tok tok;
+  } kWords[] = {
+      {"x", Tok::X},
+      {"a", Tok::A},
+      {"s", Tok::S},
+      {"array", Tok::KwArray},
+      {"if", Tok::KwIf},
+      {"then", Tok::KwThen},
+      {"else", Tok::KwElse},
+      {"endif", Tok::KwEndIf},
+      {"while", Tok::KwWhile},
+      {"loop", Tok::KwLoop},
+      {"endloop", Tok::KwEndLoop},
+      {"and", Tok::KwAnd},
+      {"or", Tok::KwOr},
+      {"not", Tok::KwNot},
+      {"xor", Tok::KwXor},
   };
   for (const auto& w : kWords)
     if (s == w.name) return w.tok;
@@ -221,8 +235,9 @@ class Lexer {
     t.value = referenceNumberValue(t.text);
     size_t e = t.text.find_first_of("eE");
     if (e != std::string::npos && e + 3 < t.text.size() && t.text[e + 1] == '-')
-      diags_.warning(t.loc, "exponent of '" + t.text + "' is converted as the original does "
-                            "(digits after the first are added, not subtracted)");
+      diags_.warning(t.loc, "exponent of '" + t.text +
+                                "' is converted as the original does "
+                                "(digits after the first are added, not subtracted)");
   }
 
   const std::string& s_;
@@ -268,7 +283,8 @@ double referenceNumberValue(std::string_view lit) {
   return v;
 }
 
-std::vector<Token> lexSource(const SourceText& src, DiagSink& diags, const IsFunctionName& isFunction) {
+std::vector<Token> lexSource(const SourceText& src, DiagSink& diags,
+                             const IsFunctionName& isFunction) {
   Lexer lx(src, diags, isFunction);
   return lx.run();
 }

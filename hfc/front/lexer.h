@@ -23,7 +23,8 @@ constexpr int kMaxIdentifierLength = 256;  // MAX_LENGTH_OF_STRING of the origin
 
 // Tokenises the whole source; always ends with one Tok::End. Lexical errors are reported to
 // `diags` and produce Tok::Illegal tokens.
-std::vector<Token> lexSource(const SourceText& src, DiagSink& diags, const IsFunctionName& isFunction);
+std::vector<Token> lexSource(const SourceText& src, DiagSink& diags,
+                             const IsFunctionName& isFunction);
 
 // The reference's number conversion of a well-formed literal (exposed for tests).
 double referenceNumberValue(std::string_view literal);

@@ -35,7 +35,8 @@ void Parser::syncToSemicolon() {
 
 Module Parser::run() {
   while (kind() != Tok::End && !diags_.saturated()) parseObject();
-  if (m_.objects.empty() && !diags_.hasErrors()) diags_.error(cur().loc, "no object defined in the file");
+  if (m_.objects.empty() && !diags_.hasErrors())
+    diags_.error(cur().loc, "no object defined in the file");
   return std::move(m_);
 }
 
@@ -77,8 +78,8 @@ int Parser::parseSize(const char* what) {
   int n = hfRound(v);
   if (n < 1) fail(std::string("array size must be greater than zero (") + what + ")");
   if (n > limits_.maxArraySize)
-    fail(std::string("array too large (") + what + ", at most " + std::to_string(limits_.maxArraySize) +
-         " elements)");
+    fail(std::string("array too large (") + what + ", at most " +
+         std::to_string(limits_.maxArraySize) + " elements)");
   next();
   return n;
 }
@@ -87,7 +88,8 @@ int Parser::parseSize(const char* what) {
 bool Parser::parseHeader(ObjectDecl& obj) {
   try {
     obj.loc = cur().loc;
-    if (kind() == Tok::Function) fail("'" + cur().text + "' is a library function name and cannot name an object");
+    if (kind() == Tok::Function)
+      fail("'" + cur().text + "' is a library function name and cannot name an object");
     if (kind() != Tok::Ident) fail("body (object) name expected");
     obj.name = cur().text;
     for (const ObjectDecl& o : m_.objects)
@@ -169,7 +171,8 @@ void Parser::parseBody(ObjectDecl& obj) {
     obj.body.insert(obj.body.end(), part.begin(), part.end());
     if (kind() == Tok::Ident && cur().text == obj.name) break;
     if (kind() == Tok::RBrace || kind() == Tok::End) {
-      diags_.error(cur().loc, "body assignment '" + (obj.name.empty() ? std::string("NAME") : obj.name) +
+      diags_.error(cur().loc, "body assignment '" +
+                                  (obj.name.empty() ? std::string("NAME") : obj.name) +
                                   " = ...;' expected before the end of the object");
       if (kind() == Tok::RBrace) next();
       return;
@@ -177,14 +180,18 @@ void Parser::parseBody(ObjectDecl& obj) {
     if (kind() == Tok::KwArray)
       diags_.error(cur().loc, "array declarations must come before all statements of the body");
     else if (kind() == Tok::X || kind() == Tok::A)
-      diags_.error(cur().loc, "body name expected: '" + cur().text + "' cannot be assigned (only s and local "
-                              "arrays can; x changes only through space-mapping functions)");
+      diags_.error(cur().loc, "body name expected: '" + cur().text +
+                                  "' cannot be assigned (only s and local "
+                                  "arrays can; x changes only through space-mapping functions)");
     else if (kind() == Tok::Function)
-      diags_.error(cur().loc, "body name expected: '" + cur().text + "' is a library function, not a variable");
+      diags_.error(cur().loc, "body name expected: '" + cur().text +
+                                  "' is a library function, not a variable");
     else if (kind() == Tok::KwElse || kind() == Tok::KwEndIf || kind() == Tok::KwEndLoop)
-      diags_.error(cur().loc, "body name expected: " + std::string(tokName(kind())) + " without its if/while");
+      diags_.error(cur().loc,
+                   "body name expected: " + std::string(tokName(kind())) + " without its if/while");
     else if (kind() != Tok::Illegal)
-      diags_.error(cur().loc, "body name expected: a statement or '" + obj.name + " = ...;' must come here");
+      diags_.error(cur().loc,
+                   "body name expected: a statement or '" + obj.name + " = ...;' must come here");
     size_t at = pos_;
     syncToSemicolon();
     if (pos_ == at) next();
@@ -198,7 +205,8 @@ void Parser::parseBody(ObjectDecl& obj) {
     obj.result = parseExpr();
     expect(Tok::Semicolon, "';' expected after the body assignment");
     if (kind() != Tok::RBrace)
-      fail("right brace '}' expected: the body assignment '" + obj.name + " = ...;' must be the last statement");
+      fail("right brace '}' expected: the body assignment '" + obj.name +
+           " = ...;' must be the last statement");
     next();
   } catch (ParseAbort&) {
     // Skip to the end of this object.
@@ -329,8 +337,9 @@ StmtId Parser::parseWhile(int depth) {
 
 std::vector<double> Parser::parseLiteral(int size) {
   std::vector<double> v;
-  expect(Tok::LBracket, "left bracket '[' expected: an array is assigned element by element or by a "
-                        "literal [c1, ..., cN]");
+  expect(Tok::LBracket,
+         "left bracket '[' expected: an array is assigned element by element or by a "
+         "literal [c1, ..., cN]");
   for (int i = 0; i < size; ++i) {
     if (i > 0) {
       if (kind() != Tok::Comma)
@@ -349,7 +358,8 @@ std::vector<double> Parser::parseLiteral(int size) {
     next();
   }
   if (kind() != Tok::RBracket)
-    fail("right bracket ']' expected: the literal must list exactly " + std::to_string(size) + " numbers");
+    fail("right bracket ']' expected: the literal must list exactly " + std::to_string(size) +
+         " numbers");
   next();
   return v;
 }
@@ -400,8 +410,8 @@ StmtId Parser::parseScalarAssign() {
 
 }  // namespace detail
 
-Module parseModule(const std::vector<Token>& tokens, DiagSink& diags, const FunctionSignatures& functions,
-                   const ParseLimits& limits) {
+Module parseModule(const std::vector<Token>& tokens, DiagSink& diags,
+                   const FunctionSignatures& functions, const ParseLimits& limits) {
   if (tokens.empty()) return {};
   detail::Parser p(tokens, diags, functions, limits);
   return p.run();

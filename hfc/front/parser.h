@@ -20,14 +20,14 @@ namespace hfc {
 using FunctionSignatures = std::function<bool(std::string_view name, std::vector<ArgKind>* params)>;
 
 struct ParseLimits {
-  int maxNesting = 200;         // parentheses / prefix operators / nested if-while
-  int maxExprDepth = 3000;      // height of one expression tree (long operator chains)
-  int maxArraySize = 100000;    // elements of one array (x, a, s or local)
-  int maxObjectSlots = 1000000; // elements of all arrays of one object
+  int maxNesting = 200;          // parentheses / prefix operators / nested if-while
+  int maxExprDepth = 3000;       // height of one expression tree (long operator chains)
+  int maxArraySize = 100000;     // elements of one array (x, a, s or local)
+  int maxObjectSlots = 1000000;  // elements of all arrays of one object
 };
 
-Module parseModule(const std::vector<Token>& tokens, DiagSink& diags, const FunctionSignatures& functions,
-                   const ParseLimits& limits = {});
+Module parseModule(const std::vector<Token>& tokens, DiagSink& diags,
+                   const FunctionSignatures& functions, const ParseLimits& limits = {});
 
 // HyperFun's HF_round: round half up (ceil, minus one if more than .5 above).
 int hfRound(double d);

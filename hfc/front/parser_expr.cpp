@@ -9,7 +9,8 @@ namespace hfc::detail {
 ExprId Parser::addExpr(Expr e) {
   // depth = the recursion a consumer needs when it walks left operand chains iteratively
   // (as the lowering does): a long chain `t1 | t2 | ... | tn` stays shallow.
-  const bool chain = e.kind == ExprKind::Binary || e.kind == ExprKind::Compare || e.kind == ExprKind::Logic;
+  const bool chain =
+      e.kind == ExprKind::Binary || e.kind == ExprKind::Compare || e.kind == ExprKind::Logic;
   int d = 0;
   if (e.a != kNoNode) d = std::max(d, m_.exprs[e.a].depth - (chain ? 1 : 0));
   if (e.b != kNoNode) d = std::max(d, m_.exprs[e.b].depth);
@@ -128,7 +129,9 @@ ExprId Parser::parsePrimary() {
     case Tok::A:
     case Tok::S: {
       ArrayRef r;
-      r.kind = kind() == Tok::X ? ArrayRef::Kind::X : kind() == Tok::A ? ArrayRef::Kind::A : ArrayRef::Kind::S;
+      r.kind = kind() == Tok::X   ? ArrayRef::Kind::X
+               : kind() == Tok::A ? ArrayRef::Kind::A
+                                  : ArrayRef::Kind::S;
       r.loc = cur().loc;
       next();
       return parseElement(r);
@@ -194,13 +197,15 @@ ArrayRef Parser::parseArrayArg(bool forLibrary) {
     case Tok::S: r.kind = ArrayRef::Kind::S; break;
     case Tok::Ident: {
       auto it = arrays_.find(cur().text);
-      if (it == arrays_.end()) fail("only array name expected: '" + cur().text + "' is not an array");
+      if (it == arrays_.end())
+        fail("only array name expected: '" + cur().text + "' is not an array");
       r.kind = ArrayRef::Kind::Local;
       r.local = it->second;
       break;
     }
     default:
-      fail(forLibrary ? "error in argument in function call: an array name (x, a, s or a local array) expected"
+      fail(forLibrary ? "error in argument in function call: an array name (x, a, s or a local "
+                        "array) expected"
                       : "only array name expected (x, a, s or a local array)");
   }
   next();
@@ -249,16 +254,16 @@ ExprId Parser::parseObjCall(int callee) {
   e.object = callee;
   e.name = c.name;
   next();
-  expect(Tok::LParen, "left parenthesis '(' expected: '" + c.name + "' is an object, call it as " + c.name +
-                          "(x, a) or " + c.name + "(x, a, s)");
+  expect(Tok::LParen, "left parenthesis '(' expected: '" + c.name + "' is an object, call it as " +
+                          c.name + "(x, a) or " + c.name + "(x, a, s)");
   const char* role[3] = {"x", "a", "s"};
   const int want[3] = {c.xDim, c.aDim, c.sDim};
   for (int i = 0; i < 3; ++i) {
     if (i == 2) {
       if (kind() == Tok::RParen) {
         if (c.sDim != 1)
-          fail("wrong number of items in array: object '" + c.name + "' has s[" + std::to_string(c.sDim) +
-               "], pass an s array of that size as third argument");
+          fail("wrong number of items in array: object '" + c.name + "' has s[" +
+               std::to_string(c.sDim) + "], pass an s array of that size as third argument");
         break;
       }
     }
@@ -273,8 +278,9 @@ ExprId Parser::parseObjCall(int callee) {
     if (i == 2 && a.array.kind == ArrayRef::Kind::A) obj_->aNeedsSlots = true;  // written back
     int have = arraySize(a.array);
     if (have != want[i])
-      failAt(at, "wrong number of items in array: '" + arrayName(a.array) + "' has " + std::to_string(have) +
-                     " items, object '" + c.name + "' expects " + role[i] + "[" + std::to_string(want[i]) + "]");
+      failAt(at, "wrong number of items in array: '" + arrayName(a.array) + "' has " +
+                     std::to_string(have) + " items, object '" + c.name + "' expects " + role[i] +
+                     "[" + std::to_string(want[i]) + "]");
     e.args.push_back(a);
   }
   expect(Tok::RParen, "right parenthesis ')' expected");
@@ -331,8 +337,9 @@ ExprId Parser::parseBoolPrimary() {
     // Always a boolean parenthesis, as in the original: `(x+1)*2 > 3` is an error.
     next();
     ExprId inner = parseCond();
-    expect(Tok::RParen, "right parenthesis ')' expected (a condition may not start with a "
-                        "parenthesised arithmetic term: write 2*(x+1) > 3, not (x+1)*2 > 3)");
+    expect(Tok::RParen,
+           "right parenthesis ')' expected (a condition may not start with a "
+           "parenthesised arithmetic term: write 2*(x+1) > 3, not (x+1)*2 > 3)");
     return inner;
   }
   return parseExpr();

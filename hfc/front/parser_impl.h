@@ -14,7 +14,8 @@ struct ParseAbort {};
 
 class Parser {
  public:
-  Parser(const std::vector<Token>& toks, DiagSink& d, const FunctionSignatures& f, const ParseLimits& l)
+  Parser(const std::vector<Token>& toks, DiagSink& d, const FunctionSignatures& f,
+         const ParseLimits& l)
       : toks_(toks), diags_(d), functions_(f), limits_(l) {}
   Module run();
 
@@ -83,10 +84,10 @@ class Parser {
   size_t pos_ = 0;
   int nesting_ = 0;
   Module m_;
-  ObjectDecl* obj_ = nullptr;                 // object being parsed
-  std::map<std::string, int> scalars_;        // of obj_
-  std::map<std::string, int> arrays_;         // of obj_
-  std::map<std::string, int> callable_;       // objects parsed so far
+  ObjectDecl* obj_ = nullptr;            // object being parsed
+  std::map<std::string, int> scalars_;   // of obj_
+  std::map<std::string, int> arrays_;    // of obj_
+  std::map<std::string, int> callable_;  // objects parsed so far
 };
 
 }  // namespace hfc::detail

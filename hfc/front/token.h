@@ -10,13 +10,51 @@
 namespace hfc {
 
 enum class Tok : uint8_t {
-  End, Illegal,  // Illegal: a lexical error already reported by the lexer
-  Number, String, Ident, Function,
-  X, A, S,  // the special arrays
-  KwArray, KwIf, KwThen, KwElse, KwEndIf, KwWhile, KwLoop, KwEndLoop, KwAnd, KwOr, KwNot, KwXor,
-  Plus, Minus, Star, Slash, Caret, Bar, Amp, Backslash, Tilde, At,
-  Assign, NotEq, Less, LessEq, Greater, GreaterEq,
-  LParen, RParen, LBracket, RBracket, LBrace, RBrace, Comma, Semicolon,
+  End,
+  Illegal,  // Illegal: a lexical error already reported by the lexer
+  Number,
+  String,
+  Ident,
+  Function,
+  X,
+  A,
+  S,  // the special arrays
+  KwArray,
+  KwIf,
+  KwThen,
+  KwElse,
+  KwEndIf,
+  KwWhile,
+  KwLoop,
+  KwEndLoop,
+  KwAnd,
+  KwOr,
+  KwNot,
+  KwXor,
+  Plus,
+  Minus,
+  Star,
+  Slash,
+  Caret,
+  Bar,
+  Amp,
+  Backslash,
+  Tilde,
+  At,
+  Assign,
+  NotEq,
+  Less,
+  LessEq,
+  Greater,
+  GreaterEq,
+  LParen,
+  RParen,
+  LBracket,
+  RBracket,
+  LBrace,
+  RBrace,
+  Comma,
+  Semicolon,
 };
 
 const char* tokName(Tok t);  // "identifier", "'('", "\"then\"", ...

@@ -68,8 +68,8 @@ GlslModel emitGlsl(const Program& p, const GlslOptions& opts) {
     emitFunction(w, p, glsl::gradientForm(), layout, loopCap, "vec4 hf_gradient(vec3 p)",
                  {"return " + result + ";"});
   if (opts.emitInterval)
-    emitFunction(w, p, glsl::intervalForm(), layout, loopCap,
-                 "vec2 hf_interval(vec3 lo, vec3 hi)", {"return " + result + ";"});
+    emitFunction(w, p, glsl::intervalForm(), layout, loopCap, "vec2 hf_interval(vec3 lo, vec3 hi)",
+                 {"return " + result + ";"});
 
   GlslModel m;
   m.code = w.code();

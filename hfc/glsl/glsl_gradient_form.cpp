@@ -75,10 +75,19 @@ class GradientForm final : public Form {
       case Op::Not: return flat("float(!hf_truth(" + aw + "))");
       case Op::Select: return "(hf_truth(" + aw + ") ? " + b + " : " + c + ")";
       case Op::ZeroSetHint: return a;
-      case Op::Const: case Op::Input: case Op::Param:
-      case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-      case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
-        break;  // the walker writes these itself
+      case Op::Const:
+      case Op::Input:
+      case Op::Param:
+      case Op::LoadVar:
+      case Op::StoreVar:
+      case Op::LoadIdx:
+      case Op::StoreIdx:
+      case Op::If:
+      case Op::Else:
+      case Op::EndIf:
+      case Op::Loop:
+      case Op::LoopTest:
+      case Op::EndLoop: break;  // the walker writes these itself
     }
     unexpectedOp(op, "GLSL gradient form");
   }

@@ -82,10 +82,19 @@ class IntervalForm final : public Form {
       case Op::Not: return call("hf_inot", a);
       case Op::Select: return "hf_iselect(" + a + ", " + b + ", " + c + ")";
       case Op::ZeroSetHint: return a;
-      case Op::Const: case Op::Input: case Op::Param:
-      case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-      case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
-        break;  // the walker writes these itself
+      case Op::Const:
+      case Op::Input:
+      case Op::Param:
+      case Op::LoadVar:
+      case Op::StoreVar:
+      case Op::LoadIdx:
+      case Op::StoreIdx:
+      case Op::If:
+      case Op::Else:
+      case Op::EndIf:
+      case Op::Loop:
+      case Op::LoopTest:
+      case Op::EndLoop: break;  // the walker writes these itself
     }
     unexpectedOp(op, "GLSL interval form");
   }
@@ -128,7 +137,8 @@ void IntervalForm::storeIdx(Walk& w, int id) const {
 void IntervalForm::beginIf(Walk& w, int id) const {
   std::string n = std::to_string(id);
   w.out.line("int c" + n + " = hf_itruth(" + w.val(w.p.code[id].a) + ");");
-  for (int s : w.written[id]) w.out.line("vec2 sv" + n + "_" + std::to_string(s) + " = " + w.slot(s) + ";");
+  for (int s : w.written[id])
+    w.out.line("vec2 sv" + n + "_" + std::to_string(s) + " = " + w.slot(s) + ";");
   w.out.line("if (c" + n + " != 0) {");
   w.out.indent();
 }
@@ -137,7 +147,8 @@ void IntervalForm::elseBranch(Walk& w, int ifId) const {
   std::string n = std::to_string(ifId);
   w.out.dedent();
   w.out.line("}");
-  for (int s : w.written[ifId]) w.out.line("vec2 th" + n + "_" + std::to_string(s) + " = " + w.slot(s) + ";");
+  for (int s : w.written[ifId])
+    w.out.line("vec2 th" + n + "_" + std::to_string(s) + " = " + w.slot(s) + ";");
   w.out.line("if (c" + n + " != 1) {");
   w.out.indent();
   for (int s : w.written[ifId]) w.out.line(w.slot(s) + " = sv" + n + "_" + std::to_string(s) + ";");
@@ -163,7 +174,8 @@ void IntervalForm::beginLoop(Walk& w, int id) const {
   std::string n = std::to_string(id);
   w.out.line("bool ld" + n + " = false;");
   w.out.line("bool la" + n + " = false;");
-  for (int s : w.written[id]) w.out.line("vec2 lx" + n + "_" + std::to_string(s) + " = " + w.slot(s) + ";");
+  for (int s : w.written[id])
+    w.out.line("vec2 lx" + n + "_" + std::to_string(s) + " = " + w.slot(s) + ";");
   w.out.line("for (int it" + n + " = 0; it" + n + " < " + std::to_string(w.capOf(id)) + "; ++it" +
              n + ") {");
   w.out.indent();

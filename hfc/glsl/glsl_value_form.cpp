@@ -72,10 +72,19 @@ class ValueForm final : public Form {
       case Op::Not: return "float(!hf_truth(" + a + "))";
       case Op::Select: return "(hf_truth(" + a + ") ? " + b + " : " + c + ")";
       case Op::ZeroSetHint: return a;
-      case Op::Const: case Op::Input: case Op::Param:
-      case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-      case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
-        break;  // the walker writes these itself
+      case Op::Const:
+      case Op::Input:
+      case Op::Param:
+      case Op::LoadVar:
+      case Op::StoreVar:
+      case Op::LoadIdx:
+      case Op::StoreIdx:
+      case Op::If:
+      case Op::Else:
+      case Op::EndIf:
+      case Op::Loop:
+      case Op::LoopTest:
+      case Op::EndLoop: break;  // the walker writes these itself
     }
     unexpectedOp(op, "GLSL value form");
   }

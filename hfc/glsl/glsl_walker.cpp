@@ -84,19 +84,57 @@ std::vector<std::vector<int>> writtenSlots(const Program& p) {
       case Op::StoreIdx:
         for (int k = 0; k < in.ib; ++k) add(in.ia + k);
         break;
-      case Op::Const: case Op::Input: case Op::Param:
-      case Op::LoadVar: case Op::LoadIdx:
-      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
-      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
-      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
-      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
-      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-      case Op::ROr: case Op::RAnd: case Op::RSub:
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::Const:
+      case Op::Input:
+      case Op::Param:
+      case Op::LoadVar:
+      case Op::LoadIdx:
+      case Op::Neg:
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::Pow:
+      case Op::Square:
+      case Op::Sqrt:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Log10:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Atan2:
+      case Op::Sinh:
+      case Op::Cosh:
+      case Op::Tanh:
+      case Op::Abs:
+      case Op::Min:
+      case Op::Max:
+      case Op::Floor:
+      case Op::Ceil:
+      case Op::Trunc:
+      case Op::Frac:
+      case Op::Round:
+      case Op::Fmod:
+      case Op::ROr:
+      case Op::RAnd:
+      case Op::RSub:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::EqEps:
+      case Op::NeEps:
+      case Op::And:
+      case Op::Or:
+      case Op::Not:
+      case Op::Select:
       case Op::ZeroSetHint:
-      case Op::Else: case Op::LoopTest:
-        break;  // stores nothing, opens or closes no region
+      case Op::Else:
+      case Op::LoopTest: break;  // stores nothing, opens or closes no region
     }
   }
   for (auto& w : written) std::sort(w.begin(), w.end());
@@ -150,14 +188,49 @@ void walkBody(const Program& p, const Form& form, const SlotLayout& layout, int 
         form.endLoop(w, loops.back());
         loops.pop_back();
         break;
-      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
-      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
-      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
-      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
-      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-      case Op::ROr: case Op::RAnd: case Op::RSub:
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::Neg:
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::Pow:
+      case Op::Square:
+      case Op::Sqrt:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Log10:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Atan2:
+      case Op::Sinh:
+      case Op::Cosh:
+      case Op::Tanh:
+      case Op::Abs:
+      case Op::Min:
+      case Op::Max:
+      case Op::Floor:
+      case Op::Ceil:
+      case Op::Trunc:
+      case Op::Frac:
+      case Op::Round:
+      case Op::Fmod:
+      case Op::ROr:
+      case Op::RAnd:
+      case Op::RSub:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::EqEps:
+      case Op::NeEps:
+      case Op::And:
+      case Op::Or:
+      case Op::Not:
+      case Op::Select:
       case Op::ZeroSetHint: {
         auto opnd = [&](ValueId v) { return v == kNoValue ? std::string() : w.val(v); };
         def(form.pure(in.op, opnd(in.a), opnd(in.b), opnd(in.c)));

@@ -169,17 +169,55 @@ std::string printProgram(const Program& p) {
       case Op::LoadIdx:
       case Op::StoreIdx: os << " $" << in.ia << "[" << in.ib << "]"; break;
       case Op::Loop: os << " cap=" << in.ia; break;
-      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
-      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
-      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
-      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
-      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-      case Op::ROr: case Op::RAnd: case Op::RSub:
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::Neg:
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::Pow:
+      case Op::Square:
+      case Op::Sqrt:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Log10:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Atan2:
+      case Op::Sinh:
+      case Op::Cosh:
+      case Op::Tanh:
+      case Op::Abs:
+      case Op::Min:
+      case Op::Max:
+      case Op::Floor:
+      case Op::Ceil:
+      case Op::Trunc:
+      case Op::Frac:
+      case Op::Round:
+      case Op::Fmod:
+      case Op::ROr:
+      case Op::RAnd:
+      case Op::RSub:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::EqEps:
+      case Op::NeEps:
+      case Op::And:
+      case Op::Or:
+      case Op::Not:
+      case Op::Select:
       case Op::ZeroSetHint:
-      case Op::If: case Op::Else: case Op::EndIf: case Op::LoopTest: case Op::EndLoop:
-        break;  // no immediates
+      case Op::If:
+      case Op::Else:
+      case Op::EndIf:
+      case Op::LoopTest:
+      case Op::EndLoop: break;  // no immediates
     }
     const ValueId ops[3] = {in.a, in.b, in.c};
     bool first = in.op != Op::StoreVar && in.op != Op::LoadIdx && in.op != Op::StoreIdx &&
@@ -220,7 +258,8 @@ std::string verifyProgram(const Program& p) {
       if (in.ia < 0 || in.ia >= p.slotCount()) return err(i, "slot out of range");
     }
     if (in.op == Op::LoadIdx || in.op == Op::StoreIdx) {
-      if (in.ia < 0 || in.ib < 1 || in.ia + in.ib > p.slotCount()) return err(i, "array out of range");
+      if (in.ia < 0 || in.ib < 1 || in.ia + in.ib > p.slotCount())
+        return err(i, "array out of range");
     }
     switch (in.op) {
       case Op::If:
@@ -241,24 +280,64 @@ std::string verifyProgram(const Program& p) {
         closed[open.back()] = true;
         open.pop_back();
         continue;
-      case Op::Const: case Op::Input: case Op::Param:
-      case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
-      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
-      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
-      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
-      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-      case Op::ROr: case Op::RAnd: case Op::RSub:
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::Const:
+      case Op::Input:
+      case Op::Param:
+      case Op::LoadVar:
+      case Op::StoreVar:
+      case Op::LoadIdx:
+      case Op::StoreIdx:
+      case Op::Neg:
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::Pow:
+      case Op::Square:
+      case Op::Sqrt:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Log10:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Atan2:
+      case Op::Sinh:
+      case Op::Cosh:
+      case Op::Tanh:
+      case Op::Abs:
+      case Op::Min:
+      case Op::Max:
+      case Op::Floor:
+      case Op::Ceil:
+      case Op::Trunc:
+      case Op::Frac:
+      case Op::Round:
+      case Op::Fmod:
+      case Op::ROr:
+      case Op::RAnd:
+      case Op::RSub:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::EqEps:
+      case Op::NeEps:
+      case Op::And:
+      case Op::Or:
+      case Op::Not:
+      case Op::Select:
       case Op::ZeroSetHint:
-      case Op::LoopTest:
-        break;
+      case Op::LoopTest: break;
     }
     regionOf[i] = open.back();
   }
   if (open.size() != 1) return "unclosed region at end of program";
-  if (p.result < 0 || static_cast<size_t>(p.result) >= p.code.size() || !hasResult(p.code[p.result].op))
+  if (p.result < 0 || static_cast<size_t>(p.result) >= p.code.size() ||
+      !hasResult(p.code[p.result].op))
     return "result is not a value";
   if (closed[regionOf[p.result]]) return "result is not top-level";
   for (int s : p.attrSlots)

@@ -17,10 +17,10 @@
 
 namespace hfc {
 
-constexpr double kEps = 1e-6;             // HyperFun EPS (truth, '=', division, '^')
+constexpr double kEps = 1e-6;                      // HyperFun EPS (truth, '=', division, '^')
 constexpr float kEpsF = static_cast<float>(kEps);  // EPS in float (the batch kernels)
-constexpr double kSentinel = -1111111111111.0;  // hfLib's "wrong x size" result
-constexpr int kDefaultLoopCap = 100000;   // while-loop iteration cap (configurable)
+constexpr double kSentinel = -1111111111111.0;     // hfLib's "wrong x size" result
+constexpr int kDefaultLoopCap = 100000;            // while-loop iteration cap (configurable)
 
 enum class OpKind : uint8_t { Pure, Memory, Control };
 

@@ -41,11 +41,12 @@ HF_LIB_FN(aUnion, "hfA_Union") {
   int n = k.size(2);
   for (int i = 0; i < n; ++i) {
     ValueId old = k.elem(2, i), c1 = k.elem(3, i), c2 = k.elem(4, i);
-    ValueId byOp = b.select(isOp(0), c1,
-                   b.select(isOp(1), c2,
-                   b.select(isOp(2), b.add(c1, c2),
-                   b.select(isOp(3), b.select(gt(b, c1, c2), c2, c1),
-                   b.select(isOp(4), b.select(gt(b, c1, c2), c1, c2), old)))));
+    ValueId byOp = b.select(
+        isOp(0), c1,
+        b.select(isOp(1), c2,
+                 b.select(isOp(2), b.add(c1, c2),
+                          b.select(isOp(3), b.select(gt(b, c1, c2), c2, c1),
+                                   b.select(isOp(4), b.select(gt(b, c1, c2), c1, c2), old)))));
     ValueId v = b.select(only1, c1, b.select(only2, c2, byOp));
     k.setElem(2, i, b.select(on, v, old));
   }
@@ -67,7 +68,8 @@ HF_LIB_FN(lerp, "hfA_Lerp") {
 
 // c = (1 + sin(freq x))/2; c |b1 - b2| + min(b1, b2).
 HF_LIB_FN(wave, "hfA_Wave") {
-  ValueId c = b.div(b.add(b.constant(1.0), b.unary(Op::Sin, b.mul(k.real(3), k.real(0)))), b.constant(2.0));
+  ValueId c =
+      b.div(b.add(b.constant(1.0), b.unary(Op::Sin, b.mul(k.real(3), k.real(0)))), b.constant(2.0));
   ValueId b1 = k.real(1), b2 = k.real(2);
   return b.add(b.mul(c, b.unary(Op::Abs, b.sub(b1, b2))), b.binary(Op::Min, b1, b2));
 }

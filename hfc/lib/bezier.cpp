@@ -32,11 +32,13 @@ std::vector<ValueId> bernstein(Builder& b, ValueId u, int deg) {
 HF_LIB_FN(bezierVolume, "hfBezierVolume") {
   if (!k.x3()) return k.sentinel();
   double dl, dm, dn;
-  if (!k.constValue(k.real(1), dl) || !k.constValue(k.real(2), dm) || !k.constValue(k.real(3), dn)) {
+  if (!k.constValue(k.real(1), dl) || !k.constValue(k.real(2), dm) ||
+      !k.constValue(k.real(3), dn)) {
     k.error("l, m, n must be numeric constants (control-point counts)");
     return k.nan();
   }
-  int l = static_cast<int>(dl), m = static_cast<int>(dm), n = static_cast<int>(dn);  // (int) as in C
+  int l = static_cast<int>(dl), m = static_cast<int>(dm),
+      n = static_cast<int>(dn);  // (int) as in C
   if (l < 1 || m < 1 || n < 1 || l > 21 || m > 21 || n > 21) {
     k.error("l, m, n must be between 1 and 21");
     return k.nan();
@@ -55,12 +57,14 @@ HF_LIB_FN(bezierVolume, "hfBezierVolume") {
   ValueId u = b.div(b.sub(p[0], lo[0]), b.sub(hi[0], lo[0]));
   ValueId v = b.div(b.sub(p[2], lo[2]), b.sub(hi[2], lo[2]));  // y/z swap, as the original
   ValueId t = b.div(b.sub(p[1], lo[1]), b.sub(hi[1], lo[1]));
-  std::vector<ValueId> bu = bernstein(b, u, l - 1), bv = bernstein(b, v, m - 1), bt = bernstein(b, t, n - 1);
+  std::vector<ValueId> bu = bernstein(b, u, l - 1), bv = bernstein(b, v, m - 1),
+                       bt = bernstein(b, t, n - 1);
   ValueId sum = b.constant(0.0);
   for (int i = 0; i < l; ++i)
     for (int j = 0; j < m; ++j)
       for (int q = 0; q < n; ++q)
-        sum = b.add(sum, b.mul(b.mul(b.mul(bu[i], bv[j]), bt[q]), k.elem(5, i * m * n + j * n + q)));
+        sum =
+            b.add(sum, b.mul(b.mul(b.mul(bu[i], bv[j]), bt[q]), k.elem(5, i * m * n + j * n + q)));
   ValueId slab[3];
   for (int i = 0; i < 3; ++i) slab[i] = b.mul(b.sub(p[i], lo[i]), b.sub(hi[i], p[i]));
   ValueId cube = rInt(b, rInt(b, slab[0], slab[1]), slab[2]);

@@ -97,9 +97,11 @@ HF_LIB_FN(hsvToRgb, "hfA_HSVToRGB") {
   ValueId lt120 = lt(b, h, b.constant(120.0)), lt240 = lt(b, h, b.constant(240.0));
   ValueId r = b.select(lt120, b.div(b.sub(b.constant(120.0), h), c60),
                        b.select(lt240, zero, b.div(b.sub(h, b.constant(240.0)), c60)));
-  ValueId g = b.select(lt120, b.div(h, c60), b.select(lt240, b.div(b.sub(b.constant(240.0), h), c60), zero));
-  ValueId bl = b.select(lt120, zero,
-                        b.select(lt240, b.div(b.sub(h, b.constant(120.0)), c60), b.div(b.sub(c360, h), c60)));
+  ValueId g = b.select(lt120, b.div(h, c60),
+                       b.select(lt240, b.div(b.sub(b.constant(240.0), h), c60), zero));
+  ValueId bl = b.select(
+      lt120, zero,
+      b.select(lt240, b.div(b.sub(h, b.constant(120.0)), c60), b.div(b.sub(c360, h), c60)));
   ValueId rgb[3] = {r, g, bl};
   for (int i = 0; i < 3; ++i) {
     ValueId c = b.select(lt(b, rgb[i], one), rgb[i], one);
@@ -140,9 +142,10 @@ HF_LIB_FN(crackles, "hfA_Crackles") {
   ValueId p[3];
   k.point(0, p);
   ValueId freq = k.real(2);
-  ValueId phase = b.div(sum3(b, b.unary(Op::Sqrt, b.mul(p[0], p[0])), b.unary(Op::Sqrt, b.mul(p[1], p[1])),
-                             b.unary(Op::Sqrt, b.mul(p[2], p[2]))),
-                        b.constant(3.0));
+  ValueId phase =
+      b.div(sum3(b, b.unary(Op::Sqrt, b.mul(p[0], p[0])), b.unary(Op::Sqrt, b.mul(p[1], p[1])),
+                 b.unary(Op::Sqrt, b.mul(p[2], p[2]))),
+            b.constant(3.0));
   double c = 2.17 / 1.17, cmin = -c * c * c, cmax = -cmin;
   auto noise = [&](ValueId u, ValueId v, ValueId w) {
     ValueId q[3] = {u, v, w};
@@ -152,8 +155,9 @@ HF_LIB_FN(crackles, "hfA_Crackles") {
   };
   ValueId sum = sum3(b, noise(p[0], p[0], p[2]), noise(p[1], p[1], p[0]), noise(p[2], p[2], p[1]));
   ValueId i = b.unary(Op::Trunc, b.mul(b.sub(sum, b.unary(Op::Floor, sum)), b.constant(1000.0)));
-  ValueId v = b.div(b.add(b.constant(1.0), b.unary(Op::Sin, b.div(b.mul(b.mul(i, b.constant(2.0)), b.constant(M_PI)),
-                                                                b.constant(1000.0)))),
+  ValueId v = b.div(b.add(b.constant(1.0),
+                          b.unary(Op::Sin, b.div(b.mul(b.mul(i, b.constant(2.0)), b.constant(M_PI)),
+                                                 b.constant(1000.0)))),
                     b.constant(2.0));
   patternTable(k, b, v, 1, 3, 4, false);
   return k.c(1.0);
@@ -161,7 +165,8 @@ HF_LIB_FN(crackles, "hfA_Crackles") {
 // Catmull-Rom spline through colour knots: hfA_Spline(s, knots, x, xmin, xmax); N = size(s),
 // knots hold size(knots)/N colours; the span is a run-time index (range-checked loads).
 HF_LIB_FN(spline, "hfA_Spline") {
-  static const double kCR[4][4] = {{-0.5, 1.5, -1.5, 0.5}, {1.0, -2.5, 2.0, -0.5}, {-0.5, 0.0, 0.5, 0.0}, {0.0, 1.0, 0.0, 0.0}};
+  static const double kCR[4][4] = {
+      {-0.5, 1.5, -1.5, 0.5}, {1.0, -2.5, 2.0, -0.5}, {-0.5, 0.0, 0.5, 0.0}, {0.0, 1.0, 0.0, 0.0}};
   int n = k.size(0), count = n > 0 ? k.size(1) / n : 0, nspans = count - 3;
   ValueId t = b.div(b.sub(k.real(2), k.real(3)), b.sub(k.real(4), k.real(3)));
   ValueId below = lt(b, t, b.constant(0.0)), above = gt(b, t, b.constant(1.0));
@@ -170,11 +175,13 @@ HF_LIB_FN(spline, "hfA_Spline") {
   ValueId span = b.unary(Op::Trunc, xs);
   span = b.select(ge(b, span, b.constant(nspans)), b.constant(nspans - 3), span);
   ValueId u = b.sub(xs, span);
-  ValueId safeSpan = b.select(mid, span, b.constant(0.0));  // loads stay in range off the middle branch
+  ValueId safeSpan =
+      b.select(mid, span, b.constant(0.0));  // loads stay in range off the middle branch
   for (int i = 0; i < n; ++i) {
     ValueId knot[4];
     for (int j = 0; j < 4; ++j)
-      knot[j] = k.elemAt(1, b.add(b.mul(b.add(safeSpan, b.constant(j)), b.constant(n)), b.constant(i)));
+      knot[j] =
+          k.elemAt(1, b.add(b.mul(b.add(safeSpan, b.constant(j)), b.constant(n)), b.constant(i)));
     ValueId c[4];
     for (int r = 0; r < 4; ++r) {
       ValueId sum = b.mul(b.constant(kCR[r][0]), knot[0]);

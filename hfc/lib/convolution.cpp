@@ -37,7 +37,8 @@ ValueId lineKernel(Builder& b, ValueId p[3], ValueId bg[3], ValueId en[3], Value
   ValueId lx = b.sub(l, xx);
   ValueId t1 = b.div(xx, b.mul(b.mul(two, p2), b.add(p2, b.mul(b.mul(S2, xx), xx))));
   ValueId t2 = b.div(lx, b.mul(b.mul(two, p2), qq));
-  ValueId at = b.add(b.unary(Op::Atan, b.div(b.mul(S, xx), pp)), b.unary(Op::Atan, b.div(b.mul(S, lx), pp)));
+  ValueId at =
+      b.add(b.unary(Op::Atan, b.div(b.mul(S, xx), pp)), b.unary(Op::Atan, b.div(b.mul(S, lx), pp)));
   ValueId t3 = b.div(at, b.mul(b.mul(b.mul(b.mul(two, S), pp), pp), pp));
   if (lOut) *lOut = l;
   return b.add(b.add(t1, t2), t3);
@@ -52,7 +53,8 @@ void checkZeroSegment(Call& k, ValueId bg[3], ValueId en[3], int seg) {
     s += (v - u) * (v - u);
   }
   if (s == 0.0)
-    k.error("segment " + std::to_string(seg + 1) + ": tips of the segment take the same coordinate");
+    k.error("segment " + std::to_string(seg + 1) +
+            ": tips of the segment take the same coordinate");
 }
 
 HF_LIB_FN(convPoint, "hfConvPoint") {
@@ -130,8 +132,9 @@ HF_LIB_FN(convLineR, "hfConvLineR") {
     ValueId pT = b.unary(Op::Sqrt, b.add(one, b.mul(S2, R2)));
     ValueId qT2 = b.add(one, b.mul(S2, b.add(R2, b.mul(l, l))));
     ValueId pT2 = b.mul(pT, pT);
-    T = b.add(b.div(l, b.mul(b.mul(two, pT2), qT2)),
-              b.div(b.unary(Op::Atan, b.div(b.mul(S, l), pT)), b.mul(b.mul(b.mul(two, S), pT2), pT)));
+    T = b.add(
+        b.div(l, b.mul(b.mul(two, pT2), qT2)),
+        b.div(b.unary(Op::Atan, b.div(b.mul(S, l), pT)), b.mul(b.mul(b.mul(two, S), pT2), pT)));
     ValueId acc = b.add(f, term);
     acc = b.select(gt(b, acc, one), one, acc);
     f = b.select(lt(b, f, one), acc, f);

@@ -13,7 +13,8 @@ struct Vec {
 };
 
 ValueId dist(Builder& b, const Vec& p, const Vec& q) {
-  return b.unary(Op::Sqrt, sumSq3(b, b.sub(q.v[0], p.v[0]), b.sub(q.v[1], p.v[1]), b.sub(q.v[2], p.v[2])));
+  return b.unary(Op::Sqrt,
+                 sumSq3(b, b.sub(q.v[0], p.v[0]), b.sub(q.v[1], p.v[1]), b.sub(q.v[2], p.v[2])));
 }
 Vec pick(Builder& b, ValueId cond, const Vec& p, const Vec& q) {
   Vec r;
@@ -24,8 +25,9 @@ Vec pick(Builder& b, ValueId cond, const Vec& p, const Vec& q) {
 // One triangle's term (arc1 + arc2 + arc3)/(2 q S) at point x.
 ValueId triangleTerm(Builder& b, const Vec& x, Vec a1, Vec a2, Vec a3, ValueId S) {
   ValueId l0 = dist(b, a1, a2), l1 = dist(b, a2, a3), l2 = dist(b, a3, a1);
-  ValueId rotA = land(b, ge(b, l1, l2), gt(b, l1, l0));                                // (a2, a3, a1)
-  ValueId rotB = land(b, b.unary(Op::Not, rotA), land(b, ge(b, l2, l1), gt(b, l2, l0)));  // (a3, a1, a2)
+  ValueId rotA = land(b, ge(b, l1, l2), gt(b, l1, l0));  // (a2, a3, a1)
+  ValueId rotB =
+      land(b, b.unary(Op::Not, rotA), land(b, ge(b, l2, l1), gt(b, l2, l0)));  // (a3, a1, a2)
   Vec n1 = pick(b, rotA, a2, pick(b, rotB, a3, a1));
   Vec n2 = pick(b, rotA, a3, pick(b, rotB, a1, a2));
   Vec n3 = pick(b, rotA, a1, pick(b, rotB, a2, a3));
@@ -38,7 +40,8 @@ ValueId triangleTerm(Builder& b, const Vec& x, Vec a1, Vec a2, Vec a3, ValueId S
     a21.v[i] = b.sub(a2.v[i], a1.v[i]);
     a13.v[i] = b.sub(a1.v[i], a3.v[i]);
   }
-  ValueId dot = sum3(b, b.mul(a21.v[0], a13.v[0]), b.mul(a21.v[1], a13.v[1]), b.mul(a21.v[2], a13.v[2]));
+  ValueId dot =
+      sum3(b, b.mul(a21.v[0], a13.v[0]), b.mul(a21.v[1], a13.v[1]), b.mul(a21.v[2], a13.v[2]));
   ValueId t = b.div(b.neg(dot), b.sq(len0));
   for (int i = 0; i < 3; ++i) {
     bb.v[i] = b.add(a1.v[i], b.mul(t, a21.v[i]));
@@ -150,7 +153,8 @@ Rot rotation(Builder& b, ValueId i, ValueId j, ValueId kk, ValueId c, ValueId s)
 Vec apply(Builder& b, const Rot& r, const Vec& v) {
   Vec o;
   for (int a = 0; a < 3; ++a)
-    o.v[a] = b.add(b.add(b.mul(r.m[a][0], v.v[0]), b.mul(r.m[a][1], v.v[1])), b.mul(r.m[a][2], v.v[2]));
+    o.v[a] =
+        b.add(b.add(b.mul(r.m[a][0], v.v[0]), b.mul(r.m[a][1], v.v[1])), b.mul(r.m[a][2], v.v[2]));
   return o;
 }
 // 0.5 log((1+v)/(1-v)), guarded to 0 where `use` is false.
@@ -168,25 +172,30 @@ ValueId arcTerm(Builder& b, const Vec& q, ValueId r, ValueId S, ValueId th) {
   ValueId bb = b.add(b.add(one, b.mul(r2, S2)), b.mul(S2, d2));
   ValueId u = b.add(one, b.mul(S2, d2));
   ValueId p2 = b.sub(b.add(b.neg(b.mul(b.mul(r2, r2), b.mul(S2, S2))),
-                           b.mul(b.mul(b.mul(two, r2), S2), b.sub(b.mul(S2, b.sub(d2, b.mul(two, b.sq(q.v[2])))), one))),
+                           b.mul(b.mul(b.mul(two, r2), S2),
+                                 b.sub(b.mul(S2, b.sub(d2, b.mul(two, b.sq(q.v[2])))), one))),
                      b.sq(u));
   ValueId neg = lt(b, p2, b.constant(0.0));
   ValueId p1 = b.unary(Op::Sqrt, b.unary(Op::Abs, p2));
   ValueId p3 = b.mul(p1, p2);
   ValueId x = q.v[0], y = q.v[1];
   ValueId sn = b.unary(Op::Sin, th), cs = b.unary(Op::Cos, th);
-  ValueId f1 = b.add(b.div(b.mul(bb, y), b.mul(b.mul(x, p2), b.sub(b.mul(a, x), bb))),
-                     b.div(b.sub(b.mul(b.mul(a, b.add(b.sq(x), b.sq(y))), sn), b.mul(bb, y)),
-                           b.mul(b.mul(x, p2), b.sub(b.mul(a, b.add(b.mul(x, cs), b.mul(y, sn))), bb))));
+  ValueId f1 =
+      b.add(b.div(b.mul(bb, y), b.mul(b.mul(x, p2), b.sub(b.mul(a, x), bb))),
+            b.div(b.sub(b.mul(b.mul(a, b.add(b.sq(x), b.sq(y))), sn), b.mul(bb, y)),
+                  b.mul(b.mul(x, p2), b.sub(b.mul(a, b.add(b.mul(x, cs), b.mul(y, sn))), bb))));
   // tan(th/2) as sin * exp(-log cos): th/2 <= 1.570796 here, where cos > 0 but below EPS,
   // which the strict Tan would reject (the C code's tan is finite there).
   ValueId h = b.div(th, two), ch = b.unary(Op::Cos, h);
   ValueId cpos = gt(b, ch, b.constant(0.0));
-  ValueId th2 = b.select(cpos, b.mul(b.unary(Op::Sin, h), b.unary(Op::Exp, b.neg(b.unary(Op::Log, guardDen(b, cpos, ch))))),
-                         b.unary(Op::Tan, b.select(cpos, b.constant(0.0), h)));
+  ValueId th2 = b.select(
+      cpos,
+      b.mul(b.unary(Op::Sin, h), b.unary(Op::Exp, b.neg(b.unary(Op::Log, guardDen(b, cpos, ch))))),
+      b.unary(Op::Tan, b.select(cpos, b.constant(0.0), h)));
   ValueId w = b.mul(b.add(b.mul(a, x), bb), th2);
   ValueId ay = b.mul(a, y);
-  ValueId fa = b.add(b.unary(Op::Atan, b.div(b.neg(ay), p1)), b.unary(Op::Atan, b.div(b.sub(ay, w), p1)));
+  ValueId fa =
+      b.add(b.unary(Op::Atan, b.div(b.neg(ay), p1)), b.unary(Op::Atan, b.div(b.sub(ay, w), p1)));
   ValueId pos = b.unary(Op::Not, neg);
   ValueId fh = b.add(atanhG(b, b.div(ay, p1), pos), atanhG(b, b.div(b.sub(w, ay), p1), pos));
   ValueId f2 = b.div(b.mul(b.mul(two, bb), b.select(neg, fa, fh)), p3);
@@ -223,8 +232,8 @@ HF_LIB_FN(convArc, "hfConvArc") {
     {
       ValueId overTh = b.mul(b.sub(th, b.constant(180.0)), b.constant(kRd));
       Vec t = apply(b, rot, d);
-      Rot pi = rotation(b, b.constant(0.0), b.constant(0.0), b.constant(1.0), b.constant(std::cos(kRd * -180.0)),
-                        b.constant(std::sin(kRd * -180.0)));
+      Rot pi = rotation(b, b.constant(0.0), b.constant(0.0), b.constant(1.0),
+                        b.constant(std::cos(kRd * -180.0)), b.constant(std::sin(kRd * -180.0)));
       Vec o = apply(b, pi, t);
       b.store(fSlot, b.add(b.load(fSlot), arcTerm(b, o, r, S, overTh)));
     }

@@ -13,7 +13,10 @@ ValueId dcone(Call& k, Builder& b, int axis) {
   k.centred(0, 1, d);
   ValueId t = b.unary(Op::Atan, k.real(2));
   int u = axis == 0 ? 2 : 0, v = axis == 1 ? 2 : 1;  // X: (z,y), Y: (x,z), Z: (x,y)
-  if (axis == 1) { u = 0; v = 2; }
+  if (axis == 1) {
+    u = 0;
+    v = 2;
+  }
   ValueId ring = b.unary(Op::Sqrt, b.add(b.sq(d[u]), b.sq(d[v])));
   ValueId dist = b.sub(b.mul(ring, b.unary(Op::Cos, t)),
                        b.mul(b.unary(Op::Abs, d[axis]), b.unary(Op::Sin, t)));
@@ -101,10 +104,10 @@ HF_LIB_FN(dellipsoid, "hfDEllipsoid") {
                         ge(b, b.unary(Op::Abs, s), b.constant(1e-6)));
     b.loopTest(more);
     ValueId pq = b.mul(p, q), pr = b.mul(p, r), qr = b.mul(q, r), pqr = b.mul(b.mul(p, q), r);
-    ValueId ds = b.sub(b.sub(b.sub(b.mul(pqr, b.add(b.add(qr, pr), pq)),
-                                   b.mul(b.mul(m[0], qr), b.add(q, r))),
-                             b.mul(b.mul(m[1], pr), b.add(p, r))),
-                       b.mul(b.mul(m[2], pq), b.add(p, q)));
+    ValueId ds = b.sub(
+        b.sub(b.sub(b.mul(pqr, b.add(b.add(qr, pr), pq)), b.mul(b.mul(m[0], qr), b.add(q, r))),
+              b.mul(b.mul(m[1], pr), b.add(p, r))),
+        b.mul(b.mul(m[2], pq), b.add(p, q)));
     ds = b.mul(b.constant(2.0), ds);
     b.store(tSlot, b.sub(t, b.div(s, ds)));
     b.store(iSlot, b.add(b.load(iSlot), b.constant(1.0)));

@@ -6,8 +6,8 @@ namespace hfc::lib {
 ValueId Call::elem(int i, int k) {
   const LibArg& a = args_[i];
   if (a.kind != ArgKind::Array || k < 0 || k >= a.size) {
-    error("array '" + a.name + "' has " + std::to_string(a.size) + " element(s), the call reads element " +
-          std::to_string(k + 1));
+    error("array '" + a.name + "' has " + std::to_string(a.size) +
+          " element(s), the call reads element " + std::to_string(k + 1));
     return nan();
   }
   return b_.load(a.firstSlot + k);
@@ -21,8 +21,8 @@ ValueId Call::elemAt(int i, ValueId index0) {
 void Call::setElem(int i, int k, ValueId v) {
   const LibArg& a = args_[i];
   if (a.kind != ArgKind::Array || k < 0 || k >= a.size) {
-    error("array '" + a.name + "' has " + std::to_string(a.size) + " element(s), the call writes element " +
-          std::to_string(k + 1));
+    error("array '" + a.name + "' has " + std::to_string(a.size) +
+          " element(s), the call writes element " + std::to_string(k + 1));
     return;
   }
   b_.store(a.firstSlot + k, v);
@@ -53,10 +53,10 @@ ValueId cPowNonNeg(Builder& b, ValueId u, ValueId e) {
   ValueId safe = guardDen(b, pos, u);
   ValueId viaLog = b.unary(Op::Exp, b.mul(e, b.unary(Op::Log, safe)));
   // pow(0, e) = 0 for e > 0, 1 for e == 0, +inf for e < 0.
-  ValueId atZero = b.select(gt(b, e, b.constant(0.0)), b.constant(0.0),
-                            b.select(lt(b, e, b.constant(0.0)),
-                                     b.constant(std::numeric_limits<double>::infinity()),
-                                     b.constant(1.0)));
+  ValueId atZero =
+      b.select(gt(b, e, b.constant(0.0)), b.constant(0.0),
+               b.select(lt(b, e, b.constant(0.0)),
+                        b.constant(std::numeric_limits<double>::infinity()), b.constant(1.0)));
   return b.select(pos, viaLog, atZero);
 }
 

@@ -110,13 +110,13 @@ void addColourMaps(Table& t);
 }  // namespace hfc::lib
 
 // Defines a LibBuildFn named fnName whose body sees `Call& k` and `Builder& b`.
-#define HF_LIB_FN(fnName, hfName)                                                         \
-  static ValueId fnName##Body(::hfc::lib::Call& k, ::hfc::Builder& b);                    \
-  static ValueId fnName(::hfc::Builder& b, std::span<const ::hfc::LibArg> args,           \
-                        ::hfc::LibContext& ctx) {                                         \
-    ::hfc::lib::Call k(hfName, b, args, ctx);                                             \
-    return fnName##Body(k, b);                                                            \
-  }                                                                                       \
+#define HF_LIB_FN(fnName, hfName)                                               \
+  static ValueId fnName##Body(::hfc::lib::Call& k, ::hfc::Builder& b);          \
+  static ValueId fnName(::hfc::Builder& b, std::span<const ::hfc::LibArg> args, \
+                        ::hfc::LibContext& ctx) {                               \
+    ::hfc::lib::Call k(hfName, b, args, ctx);                                   \
+    return fnName##Body(k, b);                                                  \
+  }                                                                             \
   static ValueId fnName##Body(::hfc::lib::Call& k, ::hfc::Builder& b)
 
 namespace hfc::lib {

@@ -32,8 +32,8 @@ struct LibContext {
 using LibBuildFn = ValueId (*)(Builder& b, std::span<const LibArg> args, LibContext& ctx);
 
 struct LibFunction {
-  const char* name;              // lower case, as the lexer stores names
-  std::vector<ArgKind> params;   // exact arity and kinds
+  const char* name;             // lower case, as the lexer stores names
+  std::vector<ArgKind> params;  // exact arity and kinds
   LibBuildFn build;
 };
 

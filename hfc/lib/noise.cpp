@@ -18,7 +18,8 @@ ValueId gardner(Builder& b, ValueId p[3], ValueId a1, ValueId a2, ValueId phase)
   ValueId ser[3];
   for (int i = 0; i < 3; ++i) {
     ValueId other = s[(i + 2) % 3];  // x uses sz, y uses sx, z uses sy
-    ValueId s2 = b.mul(a1d, b.unary(Op::Sin, b.add(b.div(ax[i], b.constant(1.35)), b.mul(phase, other))));
+    ValueId s2 =
+        b.mul(a1d, b.unary(Op::Sin, b.add(b.div(ax[i], b.constant(1.35)), b.mul(phase, other))));
     ser[i] = b.add(b.mul(a1, s[i]), s2);
   }
   return b.mul(b.mul(ser[0], ser[1]), ser[2]);

@@ -11,7 +11,8 @@ namespace {
 // a0 / (1 + (f1/a1)^2 + (f2/a2)^2)
 ValueId displacement(Call& k, Builder& b) {
   ValueId f1 = k.real(0), f2 = k.real(1);
-  ValueId den = b.add(b.add(b.constant(1.0), b.sq(b.div(f1, k.real(3)))), b.sq(b.div(f2, k.real(4))));
+  ValueId den =
+      b.add(b.add(b.constant(1.0), b.sq(b.div(f1, k.real(3)))), b.sq(b.div(f2, k.real(4))));
   return b.div(k.real(2), den);
 }
 // The R-function part is the ROr / RAnd op (same formula, same rounding), so that the interval
@@ -31,7 +32,8 @@ ValueId dblend(Call& k, Builder& b, bool uni) {
   ValueId two = b.constant(2.0), four = b.constant(4.0);
   ValueId inBand = land(b, le(b, yt, b.add(xt, r)), ge(b, yt, b.sub(xt, r)));
   ValueId bb, cc;
-  bb = b.sub(b.sub(b.mul(b.neg(two), xt), uni ? b.mul(four, r) : b.neg(b.mul(four, r))), b.mul(two, yt));
+  bb = b.sub(b.sub(b.mul(b.neg(two), xt), uni ? b.mul(four, r) : b.neg(b.mul(four, r))),
+             b.mul(two, yt));
   ValueId r2 = b.mul(r, r);
   ValueId xr = b.mul(b.mul(two, xt), r), yr = b.mul(b.mul(two, yt), r);
   cc = b.add(b.add(b.mul(xt, xt), b.mul(yt, yt)), r2);
@@ -44,7 +46,7 @@ ValueId dblend(Call& k, Builder& b, bool uni) {
   ValueId outside;
   if (uni)  // yt < xt - r -> xt; yt > xt + r -> yt
     outside = b.select(lt(b, yt, b.sub(xt, r)), xt, yt);
-  else      // yt < xt - r -> yt; yt > xt + r -> xt
+  else  // yt < xt - r -> yt; yt > xt + r -> xt
     outside = b.select(lt(b, yt, b.sub(xt, r)), yt, xt);
   return b.select(inBand, band, outside);
 }

@@ -32,11 +32,14 @@ ValueId perm(Builder& b, ValueId k) {
 ValueId grad(Builder& b, ValueId h, ValueId x, ValueId y, ValueId z) {
   ValueId hh = b.binary(Op::Fmod, h, b.constant(16.0));
   ValueId u = b.select(lt(b, hh, b.constant(8.0)), x, y);
-  ValueId xz = b.select(lor(b, b.binary(Op::EqEps, hh, b.constant(12.0)), b.binary(Op::EqEps, hh, b.constant(14.0))), x, z);
+  ValueId xz = b.select(
+      lor(b, b.binary(Op::EqEps, hh, b.constant(12.0)), b.binary(Op::EqEps, hh, b.constant(14.0))),
+      x, z);
   ValueId v = b.select(lt(b, hh, b.constant(4.0)), y, xz);
   ValueId bit0 = ge(b, b.binary(Op::Fmod, hh, b.constant(2.0)), b.constant(1.0));
-  ValueId bit1 = ge(b, b.binary(Op::Fmod, b.unary(Op::Floor, b.div(hh, b.constant(2.0))), b.constant(2.0)),
-                    b.constant(1.0));
+  ValueId bit1 =
+      ge(b, b.binary(Op::Fmod, b.unary(Op::Floor, b.div(hh, b.constant(2.0))), b.constant(2.0)),
+         b.constant(1.0));
   ValueId su = b.select(bit0, b.neg(u), u), sv = b.select(bit1, b.neg(v), v);
   return b.mul(b.add(su, sv), b.constant(1.0 / std::sqrt(2.0)));
 }
@@ -44,12 +47,16 @@ ValueId grad(Builder& b, ValueId h, ValueId x, ValueId y, ValueId z) {
 ValueId sCurve(Builder& b, ValueId t) {
   return b.mul(b.mul(t, t), b.sub(b.constant(3.0), b.mul(b.constant(2.0), t)));
 }
-ValueId lerp(Builder& b, ValueId t, ValueId a, ValueId c) { return b.add(a, b.mul(t, b.sub(c, a))); }
+ValueId lerp(Builder& b, ValueId t, ValueId a, ValueId c) {
+  return b.add(a, b.mul(t, b.sub(c, a)));
+}
 
 void warnFixedTables(Call& k) {
-  k.warning("deviation: the original seeds its Perlin tables with srand(time(NULL)) (different every run); "
-            "frep uses fixed deterministic tables (mod-289 permutation polynomial, 12 edge gradients), "
-            "see hfc/lib/perlin.cpp");
+  k.warning(
+      "deviation: the original seeds its Perlin tables with srand(time(NULL)) (different every "
+      "run); "
+      "frep uses fixed deterministic tables (mod-289 permutation polynomial, 12 edge gradients), "
+      "see hfc/lib/perlin.cpp");
 }
 
 }  // namespace

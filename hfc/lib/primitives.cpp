@@ -100,8 +100,7 @@ ValueId torus(Call& k, Builder& b, int axis) {
   f = b.sub(f, b.mul(R, R));
   f = b.add(f, b.mul(b.mul(b.constant(2.0), R), b.unary(Op::Sqrt, ring)));
   ValueId all = b.sub(b.add(sum3(b, sq[0], sq[1], sq[2]), b.mul(R, R)), b.mul(r0, r0));
-  ValueId quartic =
-      b.neg(b.sub(b.sq(all), b.mul(b.mul(b.constant(4.0), b.mul(R, R)), ring)));
+  ValueId quartic = b.neg(b.sub(b.sq(all), b.mul(b.mul(b.constant(4.0), b.mul(R, R)), ring)));
   return b.zeroSetHint(f, quartic);
 }
 HF_LIB_FN(torusX, "hfTorusX") { return torus(k, b, 0); }

@@ -40,14 +40,16 @@ ValueId quarticRoot1(Builder& b, ValueId a3, ValueId a2, ValueId a1, ValueId a0,
   ValueId k = b.div(b.neg(C2), b.mul(b.constant(3.0), C3));
   ValueId p = b.div(b.sub(b.mul(b.mul(b.constant(3.0), C3), C1), b.mul(C2, C2)),
                     b.mul(b.constant(-3.0), b.mul(C3, C3)));
-  ValueId qn = b.add(b.sub(b.mul(b.mul(b.mul(b.constant(2.0), C2), C2), C2), b.mul(b.mul(b.mul(b.constant(9.0), C3), C2), C1)),
+  ValueId qn = b.add(b.sub(b.mul(b.mul(b.mul(b.constant(2.0), C2), C2), C2),
+                           b.mul(b.mul(b.mul(b.constant(9.0), C3), C2), C1)),
                      b.mul(b.mul(b.mul(b.constant(27.0), C3), C3), C0));
   ValueId q = b.div(qn, b.mul(b.constant(-27.0), b.mul(b.mul(C3, C3), C3)));
   ValueId pe = b.mul(b.div(b.mul(p, p), b.constant(27.0)), p);
   ValueId w = b.sub(b.mul(b.div(q, b.constant(4.0)), q), pe);
   ValueId wneg = lt(b, w, b.constant(0.0));
   // three real roots
-  ValueId cos3a = b.div(q, b.mul(b.constant(2.0), b.unary(Op::Sqrt, b.select(wneg, pe, b.constant(1.0)))));
+  ValueId cos3a =
+      b.div(q, b.mul(b.constant(2.0), b.unary(Op::Sqrt, b.select(wneg, pe, b.constant(1.0)))));
   cos3a = b.binary(Op::Max, b.constant(-1.0), b.binary(Op::Min, b.constant(1.0), cos3a));
   ValueId ang = b.div(b.unary(Op::Acos, cos3a), b.constant(3.0));
   ValueId t = sqrtPos(b, b.mul(p, b.constant(1.33333333333333)));
@@ -69,7 +71,8 @@ ValueId quarticRoot1(Builder& b, ValueId a3, ValueId a2, ValueId a1, ValueId a0,
   ValueId d2 = b.sub(b.mul(B2, B2), b.mul(b.constant(4.0), Cq2));
   ValueId two = b.constant(2.0);
   ValueId q1second = b.div(b.sub(b.neg(B1), sqrtPos(b, d1)), two);
-  ValueId q2first = b.select(eq0(b, d2), b.div(b.neg(B2), two), b.div(b.add(b.neg(B2), sqrtPos(b, d2)), two));
+  ValueId q2first =
+      b.select(eq0(b, d2), b.div(b.neg(B2), two), b.div(b.add(b.neg(B2), sqrtPos(b, d2)), two));
   ValueId q2second = b.div(b.sub(b.neg(B2), sqrtPos(b, d2)), two);
   ValueId zero = b.constant(0.0);
   ValueId n1two = gt(b, d1, zero), n1one = eq0(b, d1);
@@ -83,7 +86,8 @@ struct Tan {
 };
 Tan tangent(Builder& b, ValueId alpha, ValueId use) {
   ValueId c = b.unary(Op::Cos, alpha);
-  ValueId t = b.div(b.unary(Op::Sin, alpha), guardDen(b, land(b, use, b.unary(Op::Not, absLt(b, c, kEps))), c));
+  ValueId t = b.div(b.unary(Op::Sin, alpha),
+                    guardDen(b, land(b, use, b.unary(Op::Not, absLt(b, c, kEps))), c));
   ValueId small = absLt(b, t, kEps);
   ValueId g = b.select(small, b.constant(std::numeric_limits<double>::infinity()),
                        b.div(b.constant(1.0), guardDen(b, b.unary(Op::Not, small), t)));
@@ -104,7 +108,8 @@ ValueId strip(Builder& b, ValueId x, ValueId y, ValueId R, bool uni, ValueId bel
   ValueId d = b.div(uni ? b.sub(b.neg(bq), root) : b.add(b.neg(bq), root), b.mul(two, two));
   ValueId in = land(b, le(b, y, b.add(x, R)), ge(b, y, b.sub(x, R)));
   ValueId inVal = b.select(ge(b, ds, b.constant(0.0)), d, b.constant(0.0));
-  ValueId outVal = b.select(lt(b, y, b.sub(x, R)), below, b.select(gt(b, y, b.add(x, R)), above, b.constant(0.0)));
+  ValueId outVal = b.select(lt(b, y, b.sub(x, R)), below,
+                            b.select(gt(b, y, b.add(x, R)), above, b.constant(0.0)));
   return b.select(in, inVal, outVal);
 }
 
@@ -129,7 +134,8 @@ ValueId angle(Builder& b, ValueId x, ValueId y, const Tan& tn, bool uni, ValueId
   ValueId ltG = uni ? lt(b, x, gy) : gt(b, x, gy);
   ValueId gtG2 = uni ? gt(b, x, g2y) : lt(b, x, g2y);
   ValueId inside = land(b, ltG, gtG2);
-  ValueId root = b.div(b.sub(b.neg(bq), sqrtPos(b, ds)), guardDen(b, land(b, use, inside), b.mul(two, aa)));
+  ValueId root =
+      b.div(b.sub(b.neg(bq), sqrtPos(b, ds)), guardDen(b, land(b, use, inside), b.mul(two, aa)));
   root = b.select(lt(b, ds, b.constant(0.0)), nan, root);
   ValueId geG = b.unary(Op::Not, ltG), leG2 = b.unary(Op::Not, gtG2);
   return b.select(inside, root, b.select(geG, x, b.select(leG2, y, b.constant(0.0))));
@@ -162,27 +168,33 @@ ValueId sardef(Builder& b, ValueId x, ValueId y, ValueId R, ValueId alpha, bool 
       angleIn = land(b, le(b, x, yy), le(b, y, xx));
       outer = b.select(gt(b, y, xx), y, b.select(lt(b, yy, x), x, b.constant(0.0)));
       ValueId lim2 = b.add(b.sq(b.add(x, b.mul(two, R))), b.sq(b.add(y, b.mul(two, R))));
-      ValueId near = lor(b, lor(b, ge(b, x, b.neg(R)), ge(b, y, b.neg(R))),
-                         land(b, land(b, ge(b, x, b.mul(b.constant(-2.0), R)), ge(b, y, b.mul(b.constant(-2.0), R))),
-                              ge(b, lim2, b.mul(R, R))));
+      ValueId near = lor(
+          b, lor(b, ge(b, x, b.neg(R)), ge(b, y, b.neg(R))),
+          land(b,
+               land(b, ge(b, x, b.mul(b.constant(-2.0), R)), ge(b, y, b.mul(b.constant(-2.0), R))),
+               ge(b, lim2, b.mul(R, R))));
       bounded = b.select(near, b.select(angleIn, quart, outer), strip(b, x, y, R, true, x, y));
     } else {  // quadrant I
       angleIn = land(b, le(b, xx, y), le(b, yy, x));
       outer = b.select(gt(b, xx, y), y, b.select(gt(b, yy, x), x, b.constant(0.0)));
       ValueId lim = b.add(b.sq(b.sub(x, b.mul(two, R))), b.sq(b.sub(y, b.mul(two, R))));
       ValueId near = lor(b, lor(b, le(b, x, R), le(b, y, R)),
-                         land(b, land(b, le(b, x, b.mul(two, R)), le(b, y, b.mul(two, R))), ge(b, lim, b.mul(R, R))));
+                         land(b, land(b, le(b, x, b.mul(two, R)), le(b, y, b.mul(two, R))),
+                              ge(b, lim, b.mul(R, R))));
       bounded = b.select(near, b.select(angleIn, quart, outer), strip(b, x, y, R, false, y, x));
     }
   }
-  ValueId unb = angle(b, x, y, tangent(b, alpha, land(b, both, uni ? q1 : q3)), uni, land(b, both, uni ? q1 : q3));
+  ValueId unb = angle(b, x, y, tangent(b, alpha, land(b, both, uni ? q1 : q3)), uni,
+                      land(b, both, uni ? q1 : q3));
   ValueId general;
   if (uni)
-    general = b.select(land(b, yp, xn), y, b.select(land(b, xp, yn), x,
-              b.select(q1, unb, b.select(q3, bounded, zero))));
+    general =
+        b.select(land(b, yp, xn), y,
+                 b.select(land(b, xp, yn), x, b.select(q1, unb, b.select(q3, bounded, zero))));
   else
-    general = b.select(land(b, xn, yp), x, b.select(land(b, yn, xp), y,
-              b.select(q1, bounded, b.select(q3, unb, zero))));
+    general =
+        b.select(land(b, xn, yp), x,
+                 b.select(land(b, yn, xp), y, b.select(q1, bounded, b.select(q3, unb, zero))));
   ValueId r = b.select(both, general, zero);
   // the axis cases, tested in the C order (last test outermost here)
   if (uni) {
@@ -201,7 +213,9 @@ ValueId sardef(Builder& b, ValueId x, ValueId y, ValueId R, ValueId alpha, bool 
 
 HF_LIB_FN(dUni, "hfDUni") { return sardef(b, k.real(0), k.real(1), k.real(2), k.real(3), true); }
 HF_LIB_FN(dInt, "hfDInt") { return sardef(b, k.real(0), k.real(1), k.real(2), k.real(3), false); }
-HF_LIB_FN(dSub, "hfDSub") { return sardef(b, k.real(0), b.neg(k.real(1)), k.real(2), k.real(3), false); }
+HF_LIB_FN(dSub, "hfDSub") {
+  return sardef(b, k.real(0), b.neg(k.real(1)), k.real(2), k.real(3), false);
+}
 
 }  // namespace
 

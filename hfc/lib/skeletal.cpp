@@ -11,7 +11,8 @@ namespace {
 ValueId dist2(Call& k, Builder& b, int i) {
   ValueId p[3];
   k.point(0, p);
-  ValueId d0 = b.sub(p[0], k.elem(1, i)), d1 = b.sub(p[1], k.elem(2, i)), d2 = b.sub(p[2], k.elem(3, i));
+  ValueId d0 = b.sub(p[0], k.elem(1, i)), d1 = b.sub(p[1], k.elem(2, i)),
+          d2 = b.sub(p[2], k.elem(3, i));
   return sumSq3(b, d0, d1, d2);
 }
 
@@ -36,11 +37,12 @@ HF_LIB_FN(metaball, "hfMetaball") {
     ValueId active = gt(b, di, b.constant(0.0));
     ValueId r = b.unary(Op::Sqrt, dist2(k, b, i));
     ValueId rd = b.div(r, guardDen(b, active, di));
-    ValueId inner = b.add(mb, b.mul(bi, b.sub(b.constant(1.0), b.mul(b.mul(b.constant(3.0), rd), rd))));
+    ValueId inner =
+        b.add(mb, b.mul(bi, b.sub(b.constant(1.0), b.mul(b.mul(b.constant(3.0), rd), rd))));
     ValueId om = b.sub(b.constant(1.0), rd);
     ValueId outer = b.add(mb, b.mul(b.mul(b.mul(b.constant(1.5), bi), om), om));
-    ValueId piece = b.select(le(b, r, b.div(di, b.constant(3.0))), inner,
-                             b.select(lt(b, r, di), outer, mb));
+    ValueId piece =
+        b.select(le(b, r, b.div(di, b.constant(3.0))), inner, b.select(lt(b, r, di), outer, mb));
     mb = b.select(active, piece, mb);
   }
   return b.sub(mb, k.real(6));
@@ -60,7 +62,8 @@ HF_LIB_FN(soft, "hfSoft") {
     ValueId t = b.sub(b.add(s, b.constant(1.0)),
                       b.div(b.mul(b.constant(22.0), r2), b.mul(b.constant(9.0), d2)));
     t = b.add(t, b.div(b.mul(b.constant(17.0), r4), b.mul(b.constant(9.0), d4)));
-    t = b.sub(t, b.div(b.mul(b.mul(b.constant(4.0), r4), r2), b.mul(b.mul(b.constant(9.0), d4), d2)));
+    t = b.sub(t,
+              b.div(b.mul(b.mul(b.constant(4.0), r4), r2), b.mul(b.mul(b.constant(9.0), d4), d2)));
     s = b.select(inside, t, s);
   }
   return b.sub(s, k.real(5));

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "hfc/lib/library.h"
 #include "hfc/front/lexer.h"
+#include "hfc/lib/library.h"
 #include "hfc/lower/front_end.h"
 #include "hfc/lower/lower.h"
 #include "hfc/passes/passes.h"
@@ -58,7 +58,8 @@ bool readFileText(const std::string& path, std::string* text, std::string* error
   return true;
 }
 
-CompiledModel compileSource(const std::string& source, const std::string& fileName, const CompileOptions& opts) {
+CompiledModel compileSource(const std::string& source, const std::string& fileName,
+                            const CompileOptions& opts) {
   CompiledModel out;
   FrontEndResult fe = runFrontEnd(source, fileName);
   DiagSink& diags = *fe.diags;

@@ -26,7 +26,8 @@ struct Frame {
 
 class Lowerer {
  public:
-  Lowerer(const Module& m, Program& p, DiagSink& d, const LowerOptions& o) : m_(m), p_(p), b_(p), diags_(d), opts_(o) {}
+  Lowerer(const Module& m, Program& p, DiagSink& d, const LowerOptions& o)
+      : m_(m), p_(p), b_(p), diags_(d), opts_(o) {}
 
   bool run(int index) {
     const ObjectDecl& obj = m_.objects[index];
@@ -69,7 +70,8 @@ class Lowerer {
 
   void declareLocals(Frame& f, const std::string& prefix) {
     const ObjectDecl& o = *f.obj;
-    for (const ArrayDecl& d : o.arrays) f.arrayFirst.push_back(b_.newArray(prefix + d.name, d.size));
+    for (const ArrayDecl& d : o.arrays)
+      f.arrayFirst.push_back(b_.newArray(prefix + d.name, d.size));
     for (const std::string& s : o.scalars) f.scalarSlot.push_back(b_.newSlot(prefix + s));
     checkBudget(o.loc);
   }
@@ -146,7 +148,8 @@ class Lowerer {
       case StmtKind::AssignAll: {
         int first = firstSlot(f, s.array);
         b_.setLoc(s.loc);
-        for (size_t i = 0; i < s.literals.size(); ++i) b_.store(first + static_cast<int>(i), b_.constant(s.literals[i]));
+        for (size_t i = 0; i < s.literals.size(); ++i)
+          b_.store(first + static_cast<int>(i), b_.constant(s.literals[i]));
         return;
       }
       case StmtKind::If: {
@@ -302,7 +305,8 @@ class Lowerer {
       if (warned_.insert(e.name + "\n" + w).second) diags_.warning(e.loc, w);
     for (const std::string& err : ctx.errors) diags_.error(e.loc, err);
     if (!ctx.errors.empty() || v == kNoValue) {
-      if (ctx.errors.empty()) diags_.error(e.loc, "internal: library function '" + e.name + "' produced no value");
+      if (ctx.errors.empty())
+        diags_.error(e.loc, "internal: library function '" + e.name + "' produced no value");
       throw LowerAbort{};
     }
     checkBudget(e.loc);
@@ -331,7 +335,8 @@ class Lowerer {
     for (int i = 0; i < c.aDim; ++i) b_.store(g.aFirst + i, readElem(f, aa, i));
     int sCopy = std::min(c.sDim, arraySize(f, sa));
     g.sFirst = b_.newArray(prefix + "s", c.sDim);
-    for (int i = 0; i < c.sDim; ++i) b_.store(g.sFirst + i, i < sCopy ? readElem(f, sa, i) : b_.constant(0.0));
+    for (int i = 0; i < c.sDim; ++i)
+      b_.store(g.sFirst + i, i < sCopy ? readElem(f, sa, i) : b_.constant(0.0));
     declareLocals(g, prefix);
     body(g);
     b_.setLoc(c.resultLoc);
@@ -355,7 +360,8 @@ class Lowerer {
 
 }  // namespace
 
-bool lowerObject(const Module& m, int objectIndex, Program& out, DiagSink& diags, const LowerOptions& opts) {
+bool lowerObject(const Module& m, int objectIndex, Program& out, DiagSink& diags,
+                 const LowerOptions& opts) {
   if (objectIndex < 0 || objectIndex >= static_cast<int>(m.objects.size())) return false;
   Lowerer l(m, out, diags, opts);
   return l.run(objectIndex);

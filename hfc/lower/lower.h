@@ -19,6 +19,7 @@ struct LowerOptions {
 
 // Lowers object `objectIndex` of `m` into `out` (which must be empty). Errors go to `diags`;
 // returns false when there was any.
-bool lowerObject(const Module& m, int objectIndex, Program& out, DiagSink& diags, const LowerOptions& opts = {});
+bool lowerObject(const Module& m, int objectIndex, Program& out, DiagSink& diags,
+                 const LowerOptions& opts = {});
 
 }  // namespace hfc

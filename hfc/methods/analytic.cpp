@@ -98,16 +98,55 @@ class Recogniser {
         if (!poly(in.b, q)) return false;
         return addLeaf(q, m);
       }
-      case Op::Const: case Op::Input: case Op::Param:
-      case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-      case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow: case Op::Square:
-      case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin: case Op::Cos:
-      case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2: case Op::Sinh:
-      case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Floor: case Op::Ceil: case Op::Trunc:
-      case Op::Frac: case Op::Round: case Op::Fmod:
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-      case Op::And: case Op::Or: case Op::Not: case Op::Select:
-      case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest:
+      case Op::Const:
+      case Op::Input:
+      case Op::Param:
+      case Op::LoadVar:
+      case Op::StoreVar:
+      case Op::LoadIdx:
+      case Op::StoreIdx:
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::Pow:
+      case Op::Square:
+      case Op::Sqrt:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Log10:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Atan2:
+      case Op::Sinh:
+      case Op::Cosh:
+      case Op::Tanh:
+      case Op::Abs:
+      case Op::Floor:
+      case Op::Ceil:
+      case Op::Trunc:
+      case Op::Frac:
+      case Op::Round:
+      case Op::Fmod:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::EqEps:
+      case Op::NeEps:
+      case Op::And:
+      case Op::Or:
+      case Op::Not:
+      case Op::Select:
+      case Op::If:
+      case Op::Else:
+      case Op::EndIf:
+      case Op::Loop:
+      case Op::LoopTest:
       case Op::EndLoop: {  // a leaf (poly() says whether it is one)
         Poly3 q;
         if (!poly(v, q)) return false;
@@ -187,16 +226,51 @@ class Recogniser {
           if (!polyMul(out, a, out)) return fail(v, "a power of degree above 4");
         break;
       }
-      case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-      case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin: case Op::Cos:
-      case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2: case Op::Sinh:
-      case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max: case Op::Floor:
-      case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-      case Op::ROr: case Op::RAnd: case Op::RSub:
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::StoreVar:
+      case Op::LoadIdx:
+      case Op::StoreIdx:
+      case Op::Sqrt:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Log10:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Atan2:
+      case Op::Sinh:
+      case Op::Cosh:
+      case Op::Tanh:
+      case Op::Abs:
+      case Op::Min:
+      case Op::Max:
+      case Op::Floor:
+      case Op::Ceil:
+      case Op::Trunc:
+      case Op::Frac:
+      case Op::Round:
+      case Op::Fmod:
+      case Op::ROr:
+      case Op::RAnd:
+      case Op::RSub:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::EqEps:
+      case Op::NeEps:
+      case Op::And:
+      case Op::Or:
+      case Op::Not:
+      case Op::Select:
       case Op::ZeroSetHint:
-      case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest:
+      case Op::If:
+      case Op::Else:
+      case Op::EndIf:
+      case Op::Loop:
+      case Op::LoopTest:
       case Op::EndLoop:
         return fail(v, std::string("the non-polynomial operation '") + opInfo(in.op).name + "'");
     }
@@ -222,9 +296,18 @@ T combine(const AnalyticModel& m, const T* leafValues) {
     switch (n.op) {
       case CsgOp::Leaf: stack[sp++] = leafValues[n.leaf]; break;
       case CsgOp::Neg: stack[sp - 1] = -stack[sp - 1]; break;
-      case CsgOp::Or: --sp; stack[sp - 1] = std::max(stack[sp - 1], stack[sp]); break;
-      case CsgOp::And: --sp; stack[sp - 1] = std::min(stack[sp - 1], stack[sp]); break;
-      case CsgOp::Sub: --sp; stack[sp - 1] = std::min(stack[sp - 1], -stack[sp]); break;
+      case CsgOp::Or:
+        --sp;
+        stack[sp - 1] = std::max(stack[sp - 1], stack[sp]);
+        break;
+      case CsgOp::And:
+        --sp;
+        stack[sp - 1] = std::min(stack[sp - 1], stack[sp]);
+        break;
+      case CsgOp::Sub:
+        --sp;
+        stack[sp - 1] = std::min(stack[sp - 1], -stack[sp]);
+        break;
     }
   }
   return stack[0];
@@ -250,9 +333,9 @@ AnalyticRecognition recogniseAnalytic(const Program& p, std::span<const double> 
         for (int m = 0; m < kMonomials; ++m)
           if (leaf.c[m] != 0.0) {
             auto e = monomialExponents(m);
-            terms.push_back({leaf.c[m], {static_cast<unsigned char>(e[0]),
-                                         static_cast<unsigned char>(e[1]),
-                                         static_cast<unsigned char>(e[2])}});
+            terms.push_back({leaf.c[m],
+                             {static_cast<unsigned char>(e[0]), static_cast<unsigned char>(e[1]),
+                              static_cast<unsigned char>(e[2])}});
           }
         r.model->sparse.push_back(std::move(terms));
       }
@@ -261,7 +344,9 @@ AnalyticRecognition recogniseAnalytic(const Program& p, std::span<const double> 
   return r;
 }
 
-double csgCombine(const AnalyticModel& m, const double* leafValues) { return combine(m, leafValues); }
+double csgCombine(const AnalyticModel& m, const double* leafValues) {
+  return combine(m, leafValues);
+}
 
 // P(o + s d) for a leaf given by its non-zero terms, with the powers of (o + s d) per axis
 // precomputed once per ray (pw[axis][e][k] = coefficient of s^k in (o + s d)^e).
@@ -288,7 +373,8 @@ AnalyticHit analyticIntersect(const AnalyticModel& m, const T o[3], const T d[3]
   const T o0[3] = {o[0] + t0 * d[0], o[1] + t0 * d[1], o[2] + t0 * d[2]};
   const T span = t1 - t0;
   const size_t L = m.leaves.size();
-  T stackQ[5 * kAnalyticStackLeaves], stackRoots[4 * kAnalyticStackLeaves], stackV[kAnalyticStackLeaves];
+  T stackQ[5 * kAnalyticStackLeaves], stackRoots[4 * kAnalyticStackLeaves],
+      stackV[kAnalyticStackLeaves];
   std::vector<T> heapQ, heapRoots, heapV;
   T *q = stackQ, *roots = stackRoots, *values = stackV;
   if (L > static_cast<size_t>(kAnalyticStackLeaves)) {
@@ -307,8 +393,10 @@ AnalyticHit analyticIntersect(const AnalyticModel& m, const T o[3], const T d[3]
   const bool haveSparse = m.sparse.size() == L;
   int nRoots = 0;
   for (size_t i = 0; i < L; ++i) {
-    if (haveSparse) restrictSparse(m.sparse[i], pw, &q[5 * i]);
-    else restrictToRay(m.leaves[i], o0, d, &q[5 * i]);
+    if (haveSparse)
+      restrictSparse(m.sparse[i], pw, &q[5 * i]);
+    else
+      restrictToRay(m.leaves[i], o0, d, &q[5 * i]);
     T r[4];
     int n = solve::solvePolynomial(&q[5 * i], m.leaves[i].degree, r);
     for (int k = 0; k < n; ++k)

@@ -95,9 +95,10 @@ void emitLeafRoots(std::ostringstream& os, const AnalyticModel& m) {
     const size_t b = 5 * i;
     if (deg <= 0) continue;
     if (deg <= 2) {  // a plane's second root goes to the scratch r[0]
-      os << "  leafRoots2(q[" << b << "], q[" << b + 1 << "], " << (deg == 2 ? "q[" + std::to_string(b + 2) + "]" : "0.0")
-         << ", " << deg << ", span, roots[" << slot << "], " << (deg == 2 ? "roots[" + std::to_string(slot + 1) + "]" : "r[0]")
-         << ", n);\n";
+      os << "  leafRoots2(q[" << b << "], q[" << b + 1 << "], "
+         << (deg == 2 ? "q[" + std::to_string(b + 2) + "]" : "0.0") << ", " << deg
+         << ", span, roots[" << slot << "], "
+         << (deg == 2 ? "roots[" + std::to_string(slot + 1) + "]" : "r[0]") << ", n);\n";
       slot += deg;
       continue;
     }
@@ -159,7 +160,9 @@ std::string emitAnalyticGlsl(const AnalyticModel& m) {
         os << "-c" << a;
         break;
       }
-      case CsgOp::Or: case CsgOp::And: case CsgOp::Sub: {
+      case CsgOp::Or:
+      case CsgOp::And:
+      case CsgOp::Sub: {
         int b = stack.back();
         stack.pop_back();
         int a = stack.back();

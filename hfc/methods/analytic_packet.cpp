@@ -3,8 +3,8 @@
 // too large for the lanes' fixed arrays).
 #include "hfc/methods/analytic_packet.h"
 
-#include "hfc/methods/analytic_packet_lanes.h"
 #include "hfc/batch/simd_variant.h"
+#include "hfc/methods/analytic_packet_lanes.h"
 #include "hfc/methods/solvers.h"
 
 namespace hfc {
@@ -51,7 +51,8 @@ void AnalyticPacket::intersect(const Rays& rays, bool seekExit, bool* hit, float
     for (int i = 0; i < rays.n; ++i) {
       const float o[3] = {rays.ox[i], rays.oy[i], rays.oz[i]};
       const float d[3] = {rays.dx[i], rays.dy[i], rays.dz[i]};
-      const AnalyticHit h = analyticIntersect<float>(model_, o, d, rays.t0[i], rays.t1[i], seekExit);
+      const AnalyticHit h =
+          analyticIntersect<float>(model_, o, d, rays.t0[i], rays.t1[i], seekExit);
       hit[i] = h.hit, t[i] = static_cast<float>(h.t), roots[i] = h.roots;
     }
     return;

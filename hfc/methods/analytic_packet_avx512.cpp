@@ -3,5 +3,7 @@
 #include "hfc/methods/analytic_packet_lanes.h"
 
 namespace hfc::analytic_packet {
-void intersectAvx512(const Model& m, Lanes& lanes, bool seekExit) { intersectLanes(m, lanes, seekExit); }
+void intersectAvx512(const Model& m, Lanes& lanes, bool seekExit) {
+  intersectLanes(m, lanes, seekExit);
+}
 }  // namespace hfc::analytic_packet

@@ -68,20 +68,17 @@ static inline void restrictLeaves(const Model& m, const Lanes& L, Restricted& R)
   float pw[3][5][5][kLanes];
   for (int ax = 0; ax < 3; ++ax)
     for (int e = 0; e <= m.maxDegree; ++e)
-      for (int k = 0; k <= m.maxDegree; ++k)
-        FREP_FOR_LANES(j) pw[ax][e][k][j] = 0.0f;
+      for (int k = 0; k <= m.maxDegree; ++k) FREP_FOR_LANES(j) pw[ax][e][k][j] = 0.0f;
   for (int ax = 0; ax < 3; ++ax) {
     FREP_FOR_LANES(j) pw[ax][0][0][j] = 1.0f;
     for (int e = 1; e <= m.maxDegree; ++e)
-      for (int k = 0; k <= e; ++k)
-        FREP_FOR_LANES(j)
-          pw[ax][e][k][j] = o0[ax][j] * pw[ax][e - 1][k][j] +
-                            (k > 0 ? d[ax][j] * pw[ax][e - 1][k - 1][j] : 0.0f);
+      for (int k = 0; k <= e; ++k) FREP_FOR_LANES(j)
+    pw[ax][e][k][j] =
+        o0[ax][j] * pw[ax][e - 1][k][j] + (k > 0 ? d[ax][j] * pw[ax][e - 1][k - 1][j] : 0.0f);
   }
   for (int i = 0; i < m.leaves; ++i) {
     float(*q)[kLanes] = R.q[i];
-    for (int k = 0; k < 5; ++k)
-      FREP_FOR_LANES(j) q[k][j] = 0.0f;
+    for (int k = 0; k < 5; ++k) FREP_FOR_LANES(j) q[k][j] = 0.0f;
     for (int ti = m.termBegin[i]; ti < m.termBegin[i + 1]; ++ti) {
       const Term term = m.terms[ti];
       if ((term.ex > 0) + (term.ey > 0) + (term.ez > 0) <= 1) {
@@ -94,8 +91,7 @@ static inline void restrictLeaves(const Model& m, const Lanes& L, Restricted& R)
         continue;
       }
       float xy[5][kLanes];
-      for (int ab = 0; ab <= term.ex + term.ey; ++ab)
-        FREP_FOR_LANES(j) xy[ab][j] = 0.0f;
+      for (int ab = 0; ab <= term.ex + term.ey; ++ab) FREP_FOR_LANES(j) xy[ab][j] = 0.0f;
       for (int a = 0; a <= term.ex; ++a)
         for (int b = 0; b <= term.ey; ++b)
           FREP_FOR_LANES(j) xy[a + b][j] += pw[0][term.ex][a][j] * pw[1][term.ey][b][j];
@@ -110,9 +106,9 @@ static inline void restrictLeaves(const Model& m, const Lanes& L, Restricted& R)
 // leading coefficients are negligible): the roots in (0, span) into r0/r1 (INFINITY where
 // there is none), their number added to count. Each loop body is straight-line code over
 // the lanes, so that each becomes vector instructions.
-static inline void solveQuadratic(const float (*__restrict q)[kLanes],
-                                  const float* __restrict span, float* __restrict r0,
-                                  float* __restrict r1, int* __restrict count) {
+static inline void solveQuadratic(const float (*__restrict q)[kLanes], const float* __restrict span,
+                                  float* __restrict r0, float* __restrict r1,
+                                  int* __restrict count) {
   float a0[kLanes], a1[kLanes], a2[kLanes], x[2][kLanes];
   int n[kLanes], linear[kLanes];
   FREP_FOR_LANES(j) {
@@ -141,8 +137,7 @@ static inline void solveQuadratic(const float (*__restrict q)[kLanes],
   for (int r = 0; r < 2 * anyQuadratic; ++r) {
     int live[kLanes];
     FREP_FOR_LANES(j) live[j] = 1;
-    for (int s = 0; s < 2; ++s)
-      FREP_FOR_LANES(j) {
+    for (int s = 0; s < 2; ++s) FREP_FOR_LANES(j) {
         const float t = x[r][j];
         float v = a2[j], dv = 0.0f;
         dv = dv * t + v;
@@ -192,8 +187,7 @@ static inline void combineTop(float (*stack)[kLanes], int& sp) {
   float a[kLanes], b[kLanes], r[kLanes];
   if (Op != 4) --sp;
   FREP_FOR_LANES(j) a[j] = stack[sp - 1][j];
-  if (Op != 4)
-    FREP_FOR_LANES(j) b[j] = stack[sp][j];
+  if (Op != 4) FREP_FOR_LANES(j) b[j] = stack[sp][j];
   FREP_FOR_LANES(j) {
     if (Op == 1) r[j] = maxf(a[j], b[j]);   // Or: std::max
     if (Op == 2) r[j] = minf(a[j], b[j]);   // And: std::min
@@ -215,8 +209,7 @@ static inline void insideAt(const Model& m, const Restricted& R, const float* __
         const float(*q)[kLanes] = R.q[i];
         float v[kLanes];
         FREP_FOR_LANES(j) v[j] = q[deg][j];
-        for (int k = deg - 1; k >= 0; --k)
-          FREP_FOR_LANES(j) v[j] = v[j] * s[j] + q[k][j];
+        for (int k = deg - 1; k >= 0; --k) FREP_FOR_LANES(j) v[j] = v[j] * s[j] + q[k][j];
         FREP_FOR_LANES(j) stack[sp][j] = v[j];
         ++sp;
         break;
@@ -272,8 +265,7 @@ static inline void intersectLanes(const Model& m, Lanes& io, bool seekExit) {
   const int want = seekExit ? 0 : 1;
   for (int round = 0; round <= slots; ++round) {
     FREP_FOR_LANES(j) segEnd[j] = span[j];
-    for (int r = 0; r < slots; ++r)
-      FREP_FOR_LANES(j) {
+    for (int r = 0; r < slots; ++r) FREP_FOR_LANES(j) {
         const float v = roots[r][j];
         const int take = (v > segStart[j] ? 1 : 0) & (v < segEnd[j] ? 1 : 0);
         segEnd[j] = take ? v : segEnd[j];

@@ -13,17 +13,17 @@
 namespace hfc {
 
 struct IntervalRayOptions {
-  double tolerance = 1e-4;  // width of the final t-range
-  int stackDepth = 32;      // entries (the GPU uses a fixed array of this size)
+  double tolerance = 1e-4;     // width of the final t-range
+  int stackDepth = 32;         // entries (the GPU uses a fixed array of this size)
   double fallbackStep = 0.05;  // sign-search step inside an unsplittable range
-  bool seekExit = false;    // look for the first t where the ray leaves the solid
+  bool seekExit = false;       // look for the first t where the ray leaves the solid
 };
 
 struct IntervalRayHit {
   bool hit = false;
   double t = 0;
-  int pops = 0;           // ranges examined (the step-count layer)
-  bool stackFull = false; // the fallback search ran
+  int pops = 0;            // ranges examined (the step-count layer)
+  bool stackFull = false;  // the fallback search ran
 };
 
 // encl(ta, tb, lo, hi): an enclosure [lo, hi] of f over the ray segment [ta, tb].
@@ -52,8 +52,8 @@ IntervalRayHit intervalIntersect(Enclose encl, Value value, double t0, double t1
       lo = -hi;
       hi = -t;
     }
-    if (hi < 0) continue;      // entirely outside (a NaN enclosure is kept and split)
-    if (lo >= 0) {             // entirely inside: the nearest inside point is a
+    if (hi < 0) continue;  // entirely outside (a NaN enclosure is kept and split)
+    if (lo >= 0) {         // entirely inside: the nearest inside point is a
       h.hit = true;
       h.t = a;
       return h;

@@ -55,8 +55,8 @@ void split(const Block& b, std::vector<Block>& out) {
 
 }  // namespace
 
-SignGrid SignGrid::build(const Program& program, std::span<const double> params,
-                         const double lo[3], const double hi[3], const SignGridOptions& opt) {
+SignGrid SignGrid::build(const Program& program, std::span<const double> params, const double lo[3],
+                         const double hi[3], const SignGridOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
   SignGrid g;
   if (opt.resolution <= 0) return g;
@@ -86,12 +86,14 @@ SignGrid SignGrid::build(const Program& program, std::span<const double> params,
     return classify(interval.eval(std::span<const Interval>(x, 3), p));
   };
 
-  const int threads =
-      opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = opt.threads > 0
+                          ? opt.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<Block> level{Block{{0, 0, 0}, {g.dims_[0], g.dims_[1], g.dims_[2]}}}, next;
   std::vector<CellSign> signs;
   auto elapsedMs = [&] {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
   };
   while (!level.empty()) {
     if (g.stats_.evaluations + static_cast<long>(level.size()) > opt.maxEvaluations ||
@@ -205,7 +207,8 @@ int SignGrid::searchSpans(const float o[3], const float d[3], float t0, float t1
     float tExit = t1;
     for (int a = 0; a < 3; ++a) {
       if (d[a] > 0)
-        tExit = std::min(tExit, (lo_[a] + static_cast<float>(c[a] + r + 1) * cell_[a] - o[a]) * inv[a]);
+        tExit =
+            std::min(tExit, (lo_[a] + static_cast<float>(c[a] + r + 1) * cell_[a] - o[a]) * inv[a]);
       else if (d[a] < 0)
         tExit = std::min(tExit, (lo_[a] + static_cast<float>(c[a] - r) * cell_[a] - o[a]) * inv[a]);
     }

@@ -19,8 +19,8 @@ namespace hfc {
 enum class CellSign : int8_t { Outside = -1, Unknown = 0, Inside = 1 };
 
 struct SignGridOptions {
-  int resolution = 64;         // cells along the box's longest side (0: no grid)
-  int threads = 0;             // build threads; 0 = all cores
+  int resolution = 64;  // cells along the box's longest side (0: no grid)
+  int threads = 0;      // build threads; 0 = all cores
   // Build budget: a level that would take the build past either is not refined (its
   // blocks stay undecided), so a costly model gets a coarser grid, never a wrong one.
   long maxEvaluations = 400000;
@@ -41,8 +41,8 @@ class SignGrid {
   // given), coarse blocks first and only the undecided ones subdivided. A cell is given a sign
   // only with a margin (|f| > 1e-4 (1 + |f|max) over the cell), so the float evaluator agrees
   // with it at every sample.
-  static SignGrid build(const Program& program, std::span<const double> params,
-                        const double lo[3], const double hi[3], const SignGridOptions& opt);
+  static SignGrid build(const Program& program, std::span<const double> params, const double lo[3],
+                        const double hi[3], const SignGridOptions& opt);
 
   const int* dims() const { return dims_; }
   CellSign at(int i, int j, int k) const {
@@ -59,8 +59,8 @@ class SignGrid {
   static int cellCoord(float x, int n) {
     const float xn = static_cast<float>(n);
     const float xc = x >= -1.0f ? (x <= xn ? x : xn) : -1.0f;  // NaN: -1
-    const int ti = static_cast<int>(xc);                              // towards zero
-    const int q = ti - (static_cast<float>(ti) > xc ? 1 : 0);         // floor
+    const int ti = static_cast<int>(xc);                       // towards zero
+    const int q = ti - (static_cast<float>(ti) > xc ? 1 : 0);  // floor
     return q < 0 ? 0 : (q > n - 1 ? n - 1 : q);
   }
   CellSign atIndex(size_t cell) const { return static_cast<CellSign>(cells_[cell]); }
@@ -101,7 +101,8 @@ class SignGrid {
 // t_k = min(t0 + k step, t1) == t1, capped at maxSteps.
 inline int lastSampleIndex(float t0, float t1, float step, int maxSteps) {
   const float q = (t1 - t0) / step;
-  int k = !(q < static_cast<float>(maxSteps)) ? maxSteps + 1 : (q < 1.0f ? 1 : static_cast<int>(q + 1.0f));
+  int k = !(q < static_cast<float>(maxSteps)) ? maxSteps + 1
+                                              : (q < 1.0f ? 1 : static_cast<int>(q + 1.0f));
   while (k > 1 && t0 + static_cast<float>(k - 1) * step >= t1) --k;
   while (k <= maxSteps && t0 + static_cast<float>(k) * step < t1) ++k;
   return k < maxSteps ? k : maxSteps;

@@ -30,8 +30,10 @@ T polish(const T* q, int deg, T t, int steps = 2) {
     T nt = t - v / dv;
     if (!std::isfinite(nt)) break;
     // keep the step only if it improves the residual
-    if (std::fabs(hornerEval(q, deg, nt)) <= std::fabs(v)) t = nt;
-    else break;
+    if (std::fabs(hornerEval(q, deg, nt)) <= std::fabs(v))
+      t = nt;
+    else
+      break;
   }
   return t;
 }
@@ -120,7 +122,8 @@ int solvePolynomial(const T* qin, int deg, T* roots) {
           y[m++] = -s;
         }
     } else {
-      // resolvent cubic in u = 2 z: u^3 + 2p u^2 + (p^2 - 4 rr) u - qq^2 = 0; take its largest root (> 0)
+      // resolvent cubic in u = 2 z: u^3 + 2p u^2 + (p^2 - 4 rr) u - qq^2 = 0; take its largest root
+      // (> 0)
       T u[3];
       int nu = cubicMonic(T(2) * p, p * p - T(4) * rr, -qq * qq, u);
       T uu = u[0];

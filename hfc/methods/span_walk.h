@@ -32,8 +32,7 @@ class SpanWalker {
   };
   // Ray i's spans into spans[i][0..3] and their count into nSpans[i] (searchSpans with
   // maxSpans = kSpans and stopLength).
-  void walk(const Rays& rays, float (*spans)[2 * kSpans], int* nSpans,
-            float stopLength = 0) const;
+  void walk(const Rays& rays, float (*spans)[2 * kSpans], int* nSpans, float stopLength = 0) const;
   // The instruction set of the step loop in use: "avx512", "avx2" or "generic".
   const char* isa() const { return isa_; }
 

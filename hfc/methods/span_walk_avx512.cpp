@@ -2,5 +2,7 @@
 #include "hfc/methods/span_walk_step.h"
 
 namespace hfc::span_walk {
-void walkLanesAvx512(const WalkGrid& g, WalkLanes& lanes, int rounds) { walkLanes(g, lanes, rounds); }
+void walkLanesAvx512(const WalkGrid& g, WalkLanes& lanes, int rounds) {
+  walkLanes(g, lanes, rounds);
+}
 }  // namespace hfc::span_walk

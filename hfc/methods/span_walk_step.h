@@ -16,8 +16,7 @@ struct WalkLanes {
   float dx[kWalkLanes], dy[kWalkLanes], dz[kWalkLanes];
   float ix[kWalkLanes], iy[kWalkLanes], iz[kWalkLanes];
   float t[kWalkLanes], t1[kWalkLanes];
-  float s0a[kWalkLanes], s0b[kWalkLanes], s1a[kWalkLanes],
-      s1b[kWalkLanes];
+  float s0a[kWalkLanes], s0b[kWalkLanes], s1a[kWalkLanes], s1b[kWalkLanes];
   int n[kWalkLanes], open[kWalkLanes], live[kWalkLanes];
 };
 
@@ -32,7 +31,8 @@ static inline int clampi(int v, int lo, int hi) { return v < lo ? lo : (hi < v ?
 
 // The exit parameter of the cube of cells within r of cell c along one axis (searchSpans'
 // slab), or tExit where the ray is parallel to the axis.
-static inline float slab(float o, float d, float inv, float lo, float cell, int c, int r, float tExit) {
+static inline float slab(float o, float d, float inv, float lo, float cell, int c, int r,
+                         float tExit) {
   const float up = (lo + static_cast<float>(c + r + 1) * cell - o) * inv;
   const float down = (lo + static_cast<float>(c - r) * cell - o) * inv;
   return d > 0 ? up : (d < 0 ? down : tExit);
@@ -47,9 +47,15 @@ static inline int stepLanes(const WalkGrid& grid, WalkLanes& L) {
   for (int j = 0; j < kWalkLanes; ++j) {
     const float t = L.t[j], t1 = L.t1[j];
     const float tq = t + g.nudge + 4e-7f * std::fabs(t);
-    const int cx = clampi(static_cast<int>(std::floor((L.ox[j] + tq * L.dx[j] - g.lo[0]) * g.inv[0])), 0, g.dims[0] - 1);
-    const int cy = clampi(static_cast<int>(std::floor((L.oy[j] + tq * L.dy[j] - g.lo[1]) * g.inv[1])), 0, g.dims[1] - 1);
-    const int cz = clampi(static_cast<int>(std::floor((L.oz[j] + tq * L.dz[j] - g.lo[2]) * g.inv[2])), 0, g.dims[2] - 1);
+    const int cx =
+        clampi(static_cast<int>(std::floor((L.ox[j] + tq * L.dx[j] - g.lo[0]) * g.inv[0])), 0,
+               g.dims[0] - 1);
+    const int cy =
+        clampi(static_cast<int>(std::floor((L.oy[j] + tq * L.dy[j] - g.lo[1]) * g.inv[1])), 0,
+               g.dims[1] - 1);
+    const int cz =
+        clampi(static_cast<int>(std::floor((L.oz[j] + tq * L.dz[j] - g.lo[2]) * g.inv[2])), 0,
+               g.dims[2] - 1);
     const int v = table[(cz * g.dims[1] + cy) * g.dims[0] + cx];
     const int dc = v & 255;
     const int r = dc > 0 ? dc - 1 : 0;
@@ -74,8 +80,8 @@ static inline int stepLanes(const WalkGrid& grid, WalkLanes& L) {
     L.s1a[j] = (start & (n == 1 ? 1 : 0)) ? t : L.s1a[j];
     L.n[j] = n + start;
     L.open[j] = on ? here : open;
-    const int stop = (g.stopLength > 0 ? 1 : 0) & here & ((v >> 8) & 1) &
-                     (tExit - t >= g.stopLength ? 1 : 0);
+    const int stop =
+        (g.stopLength > 0 ? 1 : 0) & here & ((v >> 8) & 1) & (tExit - t >= g.stopLength ? 1 : 0);
     const int done = full | (tExit >= t1 ? 1 : 0) | stop;
     L.t[j] = on ? tExit : t;
     L.live[j] = on & (done ^ 1);
@@ -83,7 +89,6 @@ static inline int stepLanes(const WalkGrid& grid, WalkLanes& L) {
   }
   return live;
 }
-
 
 // Up to `rounds` steps (fewer once no lane is live) on a local copy of the lanes: the
 // compiler vectorises the step only on an object it sees whole.

@@ -48,18 +48,53 @@ bool commutative(Op op) {
     case Op::NeEps:
     case Op::And:
     case Op::Or: return true;
-    case Op::Const: case Op::Input: case Op::Param:
-    case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-    case Op::Neg: case Op::Sub: case Op::Div: case Op::Pow: case Op::Square: case Op::Sqrt:
-    case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin: case Op::Cos: case Op::Tan:
-    case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2: case Op::Sinh: case Op::Cosh:
-    case Op::Tanh: case Op::Abs: case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac:
-    case Op::Round: case Op::Fmod:
+    case Op::Const:
+    case Op::Input:
+    case Op::Param:
+    case Op::LoadVar:
+    case Op::StoreVar:
+    case Op::LoadIdx:
+    case Op::StoreIdx:
+    case Op::Neg:
+    case Op::Sub:
+    case Op::Div:
+    case Op::Pow:
+    case Op::Square:
+    case Op::Sqrt:
+    case Op::Exp:
+    case Op::Log:
+    case Op::Log10:
+    case Op::Sin:
+    case Op::Cos:
+    case Op::Tan:
+    case Op::Asin:
+    case Op::Acos:
+    case Op::Atan:
+    case Op::Atan2:
+    case Op::Sinh:
+    case Op::Cosh:
+    case Op::Tanh:
+    case Op::Abs:
+    case Op::Floor:
+    case Op::Ceil:
+    case Op::Trunc:
+    case Op::Frac:
+    case Op::Round:
+    case Op::Fmod:
     case Op::RSub:
-    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Not: case Op::Select:
+    case Op::Lt:
+    case Op::Le:
+    case Op::Gt:
+    case Op::Ge:
+    case Op::Not:
+    case Op::Select:
     case Op::ZeroSetHint:
-    case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
-      return false;
+    case Op::If:
+    case Op::Else:
+    case Op::EndIf:
+    case Op::Loop:
+    case Op::LoopTest:
+    case Op::EndLoop: return false;
   }
   return false;
 }
@@ -91,19 +126,58 @@ bool eliminateCommonSubexpressions(Program& p) {
         continue;
       case Op::EndIf:
       case Op::EndLoop: closeScope(); continue;
-      case Op::Const: case Op::Input: case Op::Param:
-      case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
-      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
-      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
-      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
-      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-      case Op::ROr: case Op::RAnd: case Op::RSub:
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::Const:
+      case Op::Input:
+      case Op::Param:
+      case Op::LoadVar:
+      case Op::StoreVar:
+      case Op::LoadIdx:
+      case Op::StoreIdx:
+      case Op::Neg:
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::Pow:
+      case Op::Square:
+      case Op::Sqrt:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Log10:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Atan2:
+      case Op::Sinh:
+      case Op::Cosh:
+      case Op::Tanh:
+      case Op::Abs:
+      case Op::Min:
+      case Op::Max:
+      case Op::Floor:
+      case Op::Ceil:
+      case Op::Trunc:
+      case Op::Frac:
+      case Op::Round:
+      case Op::Fmod:
+      case Op::ROr:
+      case Op::RAnd:
+      case Op::RSub:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::EqEps:
+      case Op::NeEps:
+      case Op::And:
+      case Op::Or:
+      case Op::Not:
+      case Op::Select:
       case Op::ZeroSetHint:
-      case Op::LoopTest:
-        break;
+      case Op::LoopTest: break;
     }
     if (opInfo(in.op).kind != OpKind::Pure) continue;
     Key key{in.op, in.a, in.b, in.c, in.ia, std::bit_cast<uint64_t>(in.imm)};

@@ -85,15 +85,19 @@ bool foldConstants(Program& p) {
     ValueId to = kNoValue;
     switch (in.op) {
       case Op::Add:
-        if (constEq(p, in.b, 0)) to = in.a;
-        else if (constEq(p, in.a, 0)) to = in.b;
+        if (constEq(p, in.b, 0))
+          to = in.a;
+        else if (constEq(p, in.a, 0))
+          to = in.b;
         break;
       case Op::Sub:
         if (constEq(p, in.b, 0)) to = in.a;
         break;
       case Op::Mul:
-        if (constEq(p, in.b, 1)) to = in.a;
-        else if (constEq(p, in.a, 1)) to = in.b;
+        if (constEq(p, in.b, 1))
+          to = in.a;
+        else if (constEq(p, in.a, 1))
+          to = in.b;
         break;
       case Op::Div:
         if (constEq(p, in.b, 1)) to = in.a;
@@ -114,19 +118,56 @@ bool foldConstants(Program& p) {
           }
         }
         break;
-      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
-      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
-      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
-      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-      case Op::ROr: case Op::RAnd: case Op::RSub:
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-      case Op::And: case Op::Or: case Op::Not:
-      case Op::ZeroSetHint:
-        break;
-      case Op::Const: case Op::Input: case Op::Param:
-      case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-      case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
-        unexpectedOp(in.op, "foldConstants");  // skipped above: not arithmetic
+      case Op::Square:
+      case Op::Sqrt:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Log10:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Atan2:
+      case Op::Sinh:
+      case Op::Cosh:
+      case Op::Tanh:
+      case Op::Abs:
+      case Op::Min:
+      case Op::Max:
+      case Op::Floor:
+      case Op::Ceil:
+      case Op::Trunc:
+      case Op::Frac:
+      case Op::Round:
+      case Op::Fmod:
+      case Op::ROr:
+      case Op::RAnd:
+      case Op::RSub:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::EqEps:
+      case Op::NeEps:
+      case Op::And:
+      case Op::Or:
+      case Op::Not:
+      case Op::ZeroSetHint: break;
+      case Op::Const:
+      case Op::Input:
+      case Op::Param:
+      case Op::LoadVar:
+      case Op::StoreVar:
+      case Op::LoadIdx:
+      case Op::StoreIdx:
+      case Op::If:
+      case Op::Else:
+      case Op::EndIf:
+      case Op::Loop:
+      case Op::LoopTest:
+      case Op::EndLoop: unexpectedOp(in.op, "foldConstants");  // skipped above: not arithmetic
     }
     if (to != kNoValue) {
       repl[i] = to;

@@ -94,9 +94,7 @@ bool forwardStores(Program& p) {
           markStored(in.ia + k);
         }
         break;
-      case Op::If:
-        stack.push_back({known, std::vector<char>(ns, 0), false});
-        break;
+      case Op::If: stack.push_back({known, std::vector<char>(ns, 0), false}); break;
       case Op::Loop: {
         Frame f{{}, std::vector<char>(ns, 0), true};
         storedSlots(p, i, regionEnd(p, i), f.stored);
@@ -121,19 +119,55 @@ bool forwardStores(Program& p) {
             if (f.stored[s]) known[s] = kNoValue;
         }
         break;
-      case Op::Const: case Op::Input: case Op::Param:
+      case Op::Const:
+      case Op::Input:
+      case Op::Param:
       case Op::LoadIdx:
-      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
-      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
-      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
-      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
-      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-      case Op::ROr: case Op::RAnd: case Op::RSub:
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::Neg:
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::Pow:
+      case Op::Square:
+      case Op::Sqrt:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Log10:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Atan2:
+      case Op::Sinh:
+      case Op::Cosh:
+      case Op::Tanh:
+      case Op::Abs:
+      case Op::Min:
+      case Op::Max:
+      case Op::Floor:
+      case Op::Ceil:
+      case Op::Trunc:
+      case Op::Frac:
+      case Op::Round:
+      case Op::Fmod:
+      case Op::ROr:
+      case Op::RAnd:
+      case Op::RSub:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::EqEps:
+      case Op::NeEps:
+      case Op::And:
+      case Op::Or:
+      case Op::Not:
+      case Op::Select:
       case Op::ZeroSetHint:
-      case Op::LoopTest:
-        break;  // neither reads nor writes a slot's known value
+      case Op::LoopTest: break;  // neither reads nor writes a slot's known value
     }
   }
   if (!changed) return false;

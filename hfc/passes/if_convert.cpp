@@ -93,19 +93,57 @@ std::vector<Candidate> findCandidates(const Program& p, int maxOps) {
           stack.pop_back();
         }
         break;
-      case Op::Const: case Op::Input: case Op::Param:
-      case Op::LoadVar: case Op::LoadIdx: case Op::StoreIdx:
-      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
-      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
-      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
-      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
-      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-      case Op::ROr: case Op::RAnd: case Op::RSub:
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::Const:
+      case Op::Input:
+      case Op::Param:
+      case Op::LoadVar:
+      case Op::LoadIdx:
+      case Op::StoreIdx:
+      case Op::Neg:
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::Pow:
+      case Op::Square:
+      case Op::Sqrt:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Log10:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Atan2:
+      case Op::Sinh:
+      case Op::Cosh:
+      case Op::Tanh:
+      case Op::Abs:
+      case Op::Min:
+      case Op::Max:
+      case Op::Floor:
+      case Op::Ceil:
+      case Op::Trunc:
+      case Op::Frac:
+      case Op::Round:
+      case Op::Fmod:
+      case Op::ROr:
+      case Op::RAnd:
+      case Op::RSub:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::EqEps:
+      case Op::NeEps:
+      case Op::And:
+      case Op::Or:
+      case Op::Not:
+      case Op::Select:
       case Op::ZeroSetHint:
-      case Op::LoopTest:
-        break;  // initialises nothing
+      case Op::LoopTest: break;  // initialises nothing
     }
   }
   return cands;

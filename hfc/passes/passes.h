@@ -14,8 +14,8 @@ namespace hfc {
 void optimize(Program& p);
 
 // Individual passes (each returns true when it changed the program).
-bool forwardStores(Program& p);    // store-to-load forwarding / slot promotion to SSA
-bool foldConstants(Program& p);    // constant folding and algebraic simplification
+bool forwardStores(Program& p);  // store-to-load forwarding / slot promotion to SSA
+bool foldConstants(Program& p);  // constant folding and algebraic simplification
 bool eliminateCommonSubexpressions(Program& p);
 // keepTraps: an unused value whose evaluation may raise a point-mode error is kept (strict,
 // what optimize() does); false drops it too (for evaluation tapes that do not report errors).

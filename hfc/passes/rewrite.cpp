@@ -69,25 +69,61 @@ bool nonNegative(const Program& p, ValueId v, int depth = 0) {
     case Op::Exp:
     case Op::Cosh: return true;
     case Op::Sqrt: return true;
-    case Op::Mul: return in.a == in.b || (nonNegative(p, in.a, depth + 1) && nonNegative(p, in.b, depth + 1));
+    case Op::Mul:
+      return in.a == in.b || (nonNegative(p, in.a, depth + 1) && nonNegative(p, in.b, depth + 1));
     case Op::Add:
     case Op::Max:
     case Op::Min:
       if (in.op == Op::Max)
         return nonNegative(p, in.a, depth + 1) || nonNegative(p, in.b, depth + 1);
       return nonNegative(p, in.a, depth + 1) && nonNegative(p, in.b, depth + 1);
-    case Op::Input: case Op::Param:
-    case Op::LoadVar: case Op::StoreVar: case Op::LoadIdx: case Op::StoreIdx:
-    case Op::Neg: case Op::Sub: case Op::Div: case Op::Pow: case Op::Log: case Op::Log10:
-    case Op::Sin: case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan:
-    case Op::Atan2: case Op::Sinh: case Op::Tanh: case Op::Floor: case Op::Ceil: case Op::Trunc:
-    case Op::Frac: case Op::Round: case Op::Fmod:
-    case Op::ROr: case Op::RAnd: case Op::RSub:
-    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-    case Op::And: case Op::Or: case Op::Not: case Op::Select:
+    case Op::Input:
+    case Op::Param:
+    case Op::LoadVar:
+    case Op::StoreVar:
+    case Op::LoadIdx:
+    case Op::StoreIdx:
+    case Op::Neg:
+    case Op::Sub:
+    case Op::Div:
+    case Op::Pow:
+    case Op::Log:
+    case Op::Log10:
+    case Op::Sin:
+    case Op::Cos:
+    case Op::Tan:
+    case Op::Asin:
+    case Op::Acos:
+    case Op::Atan:
+    case Op::Atan2:
+    case Op::Sinh:
+    case Op::Tanh:
+    case Op::Floor:
+    case Op::Ceil:
+    case Op::Trunc:
+    case Op::Frac:
+    case Op::Round:
+    case Op::Fmod:
+    case Op::ROr:
+    case Op::RAnd:
+    case Op::RSub:
+    case Op::Lt:
+    case Op::Le:
+    case Op::Gt:
+    case Op::Ge:
+    case Op::EqEps:
+    case Op::NeEps:
+    case Op::And:
+    case Op::Or:
+    case Op::Not:
+    case Op::Select:
     case Op::ZeroSetHint:
-    case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
-      return false;
+    case Op::If:
+    case Op::Else:
+    case Op::EndIf:
+    case Op::Loop:
+    case Op::LoopTest:
+    case Op::EndLoop: return false;
   }
   return false;
 }
@@ -118,18 +154,52 @@ bool mayTrap(const Program& p, int i) {
     case Op::LoadVar:
     case Op::LoadIdx:
     case Op::StoreIdx: return true;
-    case Op::Const: case Op::Input: case Op::Param:
+    case Op::Const:
+    case Op::Input:
+    case Op::Param:
     case Op::StoreVar:
-    case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Square: case Op::Exp:
-    case Op::Sin: case Op::Cos: case Op::Atan: case Op::Atan2: case Op::Sinh: case Op::Cosh:
-    case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max: case Op::Floor: case Op::Ceil:
-    case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-    case Op::ROr: case Op::RAnd: case Op::RSub:
-    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-    case Op::And: case Op::Or: case Op::Not: case Op::Select:
+    case Op::Neg:
+    case Op::Add:
+    case Op::Sub:
+    case Op::Mul:
+    case Op::Square:
+    case Op::Exp:
+    case Op::Sin:
+    case Op::Cos:
+    case Op::Atan:
+    case Op::Atan2:
+    case Op::Sinh:
+    case Op::Cosh:
+    case Op::Tanh:
+    case Op::Abs:
+    case Op::Min:
+    case Op::Max:
+    case Op::Floor:
+    case Op::Ceil:
+    case Op::Trunc:
+    case Op::Frac:
+    case Op::Round:
+    case Op::Fmod:
+    case Op::ROr:
+    case Op::RAnd:
+    case Op::RSub:
+    case Op::Lt:
+    case Op::Le:
+    case Op::Gt:
+    case Op::Ge:
+    case Op::EqEps:
+    case Op::NeEps:
+    case Op::And:
+    case Op::Or:
+    case Op::Not:
+    case Op::Select:
     case Op::ZeroSetHint:
-    case Op::If: case Op::Else: case Op::EndIf: case Op::Loop: case Op::LoopTest: case Op::EndLoop:
-      return false;
+    case Op::If:
+    case Op::Else:
+    case Op::EndIf:
+    case Op::Loop:
+    case Op::LoopTest:
+    case Op::EndLoop: return false;
   }
   return false;
 }

@@ -18,12 +18,14 @@ using namespace passes;
 namespace {
 
 struct ConstState {
-  std::vector<char> known;   // per instruction
+  std::vector<char> known;  // per instruction
   std::vector<double> value;
   std::vector<char> slotKnown;
   std::vector<double> slotValue;
   explicit ConstState(const Program& p)
-      : known(p.code.size(), 0), value(p.code.size(), 0.0), slotKnown(p.slotCount(), 0),
+      : known(p.code.size(), 0),
+        value(p.code.size(), 0.0),
+        slotKnown(p.slotCount(), 0),
         slotValue(p.slotCount(), 0.0) {}
 };
 
@@ -82,17 +84,55 @@ void constEval(const Program& p, int from, int to, ConstState& st) {
         }
         break;
       }
-      case Op::Input: case Op::Param: break;  // not constants at compile time
-      case Op::Else: case Op::EndIf: case Op::LoopTest: case Op::EndLoop:
-        break;  // skipped with their region by its If or Loop
-      case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
-      case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
-      case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
-      case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
-      case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-      case Op::ROr: case Op::RAnd: case Op::RSub:
-      case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-      case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      case Op::Input:
+      case Op::Param: break;  // not constants at compile time
+      case Op::Else:
+      case Op::EndIf:
+      case Op::LoopTest:
+      case Op::EndLoop: break;  // skipped with their region by its If or Loop
+      case Op::Neg:
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+      case Op::Div:
+      case Op::Pow:
+      case Op::Square:
+      case Op::Sqrt:
+      case Op::Exp:
+      case Op::Log:
+      case Op::Log10:
+      case Op::Sin:
+      case Op::Cos:
+      case Op::Tan:
+      case Op::Asin:
+      case Op::Acos:
+      case Op::Atan:
+      case Op::Atan2:
+      case Op::Sinh:
+      case Op::Cosh:
+      case Op::Tanh:
+      case Op::Abs:
+      case Op::Min:
+      case Op::Max:
+      case Op::Floor:
+      case Op::Ceil:
+      case Op::Trunc:
+      case Op::Frac:
+      case Op::Round:
+      case Op::Fmod:
+      case Op::ROr:
+      case Op::RAnd:
+      case Op::RSub:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::EqEps:
+      case Op::NeEps:
+      case Op::And:
+      case Op::Or:
+      case Op::Not:
+      case Op::Select:
       case Op::ZeroSetHint: {
         const int ar = operandCount(in);
         bool all = true;
@@ -182,8 +222,8 @@ bool unrollLoops(Program& p, int maxTripCount, int maxInstructions) {
       i = end;
       continue;
     }
-    long grown = static_cast<long>(p.code.size()) + static_cast<long>(n) * (end - i - 1) + (test - i - 1) -
-                 (end - i + 1);
+    long grown = static_cast<long>(p.code.size()) + static_cast<long>(n) * (end - i - 1) +
+                 (test - i - 1) - (end - i + 1);
     if (grown > maxInstructions) {
       i = end;
       continue;

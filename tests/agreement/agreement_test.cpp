@@ -70,7 +70,8 @@ std::vector<std::string> caseNames() {
 }
 
 std::string modelPath(const std::string& name) {
-  if (name.rfind("models/", 0) == 0) return std::string(FREP_SOURCE_DIR) + "/assets/" + name + ".hf";
+  if (name.rfind("models/", 0) == 0)
+    return std::string(FREP_SOURCE_DIR) + "/assets/" + name + ".hf";
   return casesDir() + "/" + name + ".hf";
 }
 
@@ -143,7 +144,9 @@ class Agreement : public ::testing::TestWithParam<std::string> {
       samples_.push_back(s);
     }
   }
-  std::vector<double> params() const { return std::vector<double>(std::max(model_.program.aDim, 1), 0.0); }
+  std::vector<double> params() const {
+    return std::vector<double>(std::max(model_.program.aDim, 1), 0.0);
+  }
 
   // Largest change of the point value when each coordinate moves by float rounding; +inf
   // when a neighbour has no value.
@@ -226,7 +229,8 @@ TEST_P(Agreement, IntervalContainsPointValue) {
       if (iv.contains(s.value)) continue;
       if (bad++ < 5)
         ADD_FAILURE() << GetParam() << " box radius " << r << " at (" << s.x[0] << ", " << s.x[1]
-                      << ", " << s.x[2] << "): [" << iv.lo << ", " << iv.hi << "] misses " << s.value;
+                      << ", " << s.x[2] << "): [" << iv.lo << ", " << iv.hi << "] misses "
+                      << s.value;
     }
   EXPECT_EQ(bad, 0);
 }
@@ -256,13 +260,15 @@ TEST_P(Agreement, GradientsMatchCentralDifferences) {
           bwd = (f0 - rb.value) / h;
         }
       }
-      if (ok) ok = std::fabs(g1[k] - g2[k]) <= 1e-4 * (1 + std::fabs(g1[k])) &&
-                   std::fabs(fwd - bwd) <= 1e-3 * (1 + std::fabs(g1[k]));
+      if (ok)
+        ok = std::fabs(g1[k] - g2[k]) <= 1e-4 * (1 + std::fabs(g1[k])) &&
+             std::fabs(fwd - bwd) <= 1e-3 * (1 + std::fabs(g1[k]));
     }
     if (!ok) continue;
     ++smooth;
     GradientResult gr = ge.eval(s.x, params());
-    float x = static_cast<float>(s.x[0]), y = static_cast<float>(s.x[1]), z = static_cast<float>(s.x[2]);
+    float x = static_cast<float>(s.x[0]), y = static_cast<float>(s.x[1]),
+          z = static_cast<float>(s.x[2]);
     float v, gx, gy, gz;
     be.evalGrad(&x, &y, &z, &v, &gx, &gy, &gz, 1);
     const float bg[3] = {gx, gy, gz};

@@ -45,7 +45,9 @@ CmdResult frep(const std::string& args, const std::string& envPrefix = "") {
 }
 CmdResult hfc(const std::string& args) { return run(HFC_BIN, args, ""); }
 
-bool has(const CmdResult& r, const std::string& text) { return r.out.find(text) != std::string::npos; }
+bool has(const CmdResult& r, const std::string& text) {
+  return r.out.find(text) != std::string::npos;
+}
 
 fs::path tempDir(const std::string& name) {
   fs::path d = fs::path(testing::TempDir()) / ("frep_cli_" + name);
@@ -88,24 +90,28 @@ TEST(Cli, HelpOfEveryCommand) {
   };
   const Case cases[] = {
       {"--help", {"render", "compare", "validate", "--version"}},
-      {"render --help", {"MODEL", "-o", "--size", "--method", "--frames", "--backend", "--context",
-                         "--reference", "default: auto"}},
-      {"compare --help", {"A.exr", "--diff", "--max-mask", "--max-depth-rel", "default: 0.0001",
-                          "--color-frac", "default: 0.99"}},
+      {"render --help",
+       {"MODEL", "-o", "--size", "--method", "--frames", "--backend", "--context", "--reference",
+        "default: auto"}},
+      {"compare --help",
+       {"A.exr", "--diff", "--max-mask", "--max-depth-rel", "default: 0.0001", "--color-frac",
+        "default: 0.99"}},
       {"validate --help", {"MODEL", "--save", "--reference", "--context", "--max-normal-deg"}},
   };
   for (const Case& c : cases) {
     CmdResult r = frep(c.args + " 2>/dev/null");  // stdout only
     EXPECT_EQ(r.rc, 0) << c.args << "\n" << r.out;
     EXPECT_TRUE(has(r, "Usage:")) << c.args << "\n" << r.out;
-    for (const std::string& m : c.mentions) EXPECT_TRUE(has(r, m)) << c.args << ": no " << m << "\n" << r.out;
+    for (const std::string& m : c.mentions)
+      EXPECT_TRUE(has(r, m)) << c.args << ": no " << m << "\n" << r.out;
   }
   CmdResult r = frep("render -h");
   EXPECT_EQ(r.rc, 0);
   EXPECT_TRUE(has(r, "--frames")) << r.out;
   r = hfc("--help 2>/dev/null");
   EXPECT_EQ(r.rc, 0) << r.out;
-  for (const char* m : {"Usage:", "MODEL", "--dump", "--eval", "--loop-cap", "default: 100000", "conform"})
+  for (const char* m :
+       {"Usage:", "MODEL", "--dump", "--eval", "--loop-cap", "default: 100000", "conform"})
     EXPECT_TRUE(has(r, m)) << "no " << m << "\n" << r.out;
 }
 
@@ -136,11 +142,13 @@ TEST(Cli, BadValuesNameTheOption) {
       {"render " + q(kSphere) + " --size 64xbig", "--size: 'big' is not an integer"},
       {"render " + q(kSphere) + " --method sideways", "--method: unknown method 'sideways'"},
       {"render " + q(kSphere) + " --param 1,two", "--param: 'two' is not a finite number"},
-      {"render " + q(kSphere) + " --context vulkan", "--context: expected auto|egl|egl-device|osmesa"},
+      {"render " + q(kSphere) + " --context vulkan",
+       "--context: expected auto|egl|egl-device|osmesa"},
       {"render", "MODEL is required"},
       {"compare a.exr b.exr --max-color much", "--max-color: 'much' is not a number"},
       {"compare a.exr b.exr --depth-frac 2", "--depth-frac: expected a value in [0, 1], got 2"},
-      {"validate " + q(kSphere) + " --max-normal-deg -1", "--max-normal-deg: expected a value >= 0"},
+      {"validate " + q(kSphere) + " --max-normal-deg -1",
+       "--max-normal-deg: expected a value >= 0"},
       {"validate " + q(kSphere) + " --backend gpu", "unknown option --backend"},
   };
   for (const Case& c : cases) {
@@ -183,10 +191,12 @@ TEST(Cli, BadOutputNameIsRefusedBeforeRendering) {
 TEST(Cli, BadSceneValueNamesFileAndLine) {
   fs::path d = tempDir("badscene");
   write(d / "bad.scene", "# a scene\nsize = 64x64\ncamera.fov = wide\n");
-  CmdResult r = frep("render " + q(kSphere) + " --scene " + q(d / "bad.scene") + " -o " + q(d / "out.png"));
+  CmdResult r =
+      frep("render " + q(kSphere) + " --scene " + q(d / "bad.scene") + " -o " + q(d / "out.png"));
   EXPECT_EQ(r.rc, 1);
-  EXPECT_NE(r.out.find((d / "bad.scene").string() + ":3: camera.fov: 'wide' is not a finite number"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find((d / "bad.scene").string() + ":3: camera.fov: 'wide' is not a finite number"),
+      std::string::npos)
       << r.out;
   EXPECT_FALSE(fs::exists(d / "out.png"));
 }
@@ -206,7 +216,8 @@ TEST(Cli, SceneBesideTheModelIsUsedAutomatically) {
 Frame sphereFrame(int w, int h) {
   Frame f;
   f.resize(w, h);
-  for (size_t i = 0; i < f.pixels(); ++i) f.hit[i] = (i % 5) != 0, f.depth[i] = 3, f.normal[3 * i + 1] = 1;
+  for (size_t i = 0; i < f.pixels(); ++i)
+    f.hit[i] = (i % 5) != 0, f.depth[i] = 3, f.normal[3 * i + 1] = 1;
   return f;
 }
 
@@ -219,11 +230,13 @@ TEST(Cli, CompareExitCodesAndDiff) {
   EXPECT_NE(same.out.find("PASS"), std::string::npos);
   for (size_t i = 0; i < b.pixels(); i += 2) b.depth[i] = 3.01f;  // half the pixels off by 0.3%
   writeExr(b, (d / "b.exr").string());
-  CmdResult diff = frep("compare " + q(d / "a.exr") + " " + q(d / "b.exr") + " --diff " + q(d / "d.png"));
+  CmdResult diff =
+      frep("compare " + q(d / "a.exr") + " " + q(d / "b.exr") + " --diff " + q(d / "d.png"));
   EXPECT_EQ(diff.rc, 1) << diff.out;
   EXPECT_NE(diff.out.find("FAIL"), std::string::npos);
   EXPECT_TRUE(fs::exists(d / "d.png"));
-  CmdResult loose = frep("compare " + q(d / "a.exr") + " " + q(d / "b.exr") + " --max-depth-rel 0.01");
+  CmdResult loose =
+      frep("compare " + q(d / "a.exr") + " " + q(d / "b.exr") + " --max-depth-rel 0.01");
   EXPECT_EQ(loose.rc, 0) << loose.out;
   CmdResult missing = frep("compare " + q(d / "a.exr") + " " + q(d / "none.exr"));
   EXPECT_EQ(missing.rc, 2) << missing.out;
@@ -241,7 +254,8 @@ TEST(Cli, ModelErrorsAreReportedWithPosition) {
 
 TEST(Cli, AnalyticRefusalNamesTheCulpritOnceWithoutFallback) {
   fs::path d = tempDir("analytic");
-  write(d / "wavy.hf", "my_model(x[3], a[1])\n{\n  my_model = 9 - x[1]^2 - x[2]^2 - x[3]^2 + sin(x[1]);\n}\n");
+  write(d / "wavy.hf",
+        "my_model(x[3], a[1])\n{\n  my_model = 9 - x[1]^2 - x[2]^2 - x[3]^2 + sin(x[1]);\n}\n");
   CmdResult r = frep("render " + q(d / "wavy.hf") + " --method analytic -o " + q(d / "out.png"));
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.out.find("non-polynomial operation 'sin' at 3:"), std::string::npos) << r.out;
@@ -283,11 +297,13 @@ const char* kBackend = "gpu";
 
 TEST(Cli, RendersTheSphereToExrAndPng) {
   fs::path d = tempDir("sphere");
-  CmdResult r = frep("render " + q(kSphere) + " --size 64x64 --backend " + kBackend + " -o " + q(d / "s.exr"));
+  CmdResult r = frep("render " + q(kSphere) + " --size 64x64 --backend " + kBackend + " -o " +
+                     q(d / "s.exr"));
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("method: approx"), std::string::npos) << r.out;
   checkSphere(d / "s.exr", 64);
-  r = frep("render " + q(kSphere) + " --size 48x32 --backend " + kBackend + " -o " + q(d / "s.png"));
+  r = frep("render " + q(kSphere) + " --size 48x32 --backend " + kBackend + " -o " +
+           q(d / "s.png"));
   ASSERT_EQ(r.rc, 0) << r.out;
   Image png = readImage((d / "s.png").string());
   EXPECT_EQ(png.width, 48);
@@ -300,7 +316,8 @@ TEST(Cli, FramesEndsWithOneTimingLine) {
   ASSERT_EQ(r.rc, 0) << r.out;
   std::string last = r.out.substr(0, r.out.find_last_not_of('\n') + 1);
   last = last.substr(last.rfind('\n') + 1);
-  EXPECT_TRUE(std::regex_match(last, std::regex(R"(frames=3 median_ms=[0-9.]+ fps=[0-9.]+ device=.+)")))
+  EXPECT_TRUE(
+      std::regex_match(last, std::regex(R"(frames=3 median_ms=[0-9.]+ fps=[0-9.]+ device=.+)")))
       << last;
   EXPECT_EQ(r.out.find("frames="), r.out.rfind("frames="));  // exactly one such line
 }

@@ -140,9 +140,9 @@ TEST(Compare, SizeMismatchThrows) {
 
 TEST(Compare, DiffImageMarksDisagreements) {
   Frame a = disc(100, 30), b = a;
-  b.hit[at(b, 50, 50)] = 0;               // interior: red
-  b.hit[at(b, 80, 50)] = 1;               // silhouette: yellow
-  b.depth[at(b, 40, 50)] = 11;            // depth: blue
+  b.hit[at(b, 50, 50)] = 0;     // interior: red
+  b.hit[at(b, 80, 50)] = 1;     // silhouette: yellow
+  b.depth[at(b, 40, 50)] = 11;  // depth: blue
   Frame d = diffImage(a, b);
   auto rgb = [&](int x, int y) {
     size_t i = at(d, x, y);

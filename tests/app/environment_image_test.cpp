@@ -5,9 +5,9 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 #include "image/environment_loader.h"
 #include "render/environment.h"

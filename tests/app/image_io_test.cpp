@@ -21,7 +21,8 @@ Frame syntheticFrame(int w, int h) {
     f.depth[i] = hit ? 10.0f + 0.001f * i : INFINITY;
     f.steps[i] = static_cast<float>(i % 17);
     for (int k = 0; k < 3; ++k) f.normal[3 * i + k] = hit ? std::sin(0.1f * i + k) : 0.0f;
-    for (int k = 0; k < 4; ++k) f.color[4 * i + k] = static_cast<float>((i * 7 + k * 13) % 256) / 255.0f;
+    for (int k = 0; k < 4; ++k)
+      f.color[4 * i + k] = static_cast<float>((i * 7 + k * 13) % 256) / 255.0f;
   }
   return f;
 }
@@ -50,8 +51,10 @@ TEST(ImageIo, ExrLayersRoundTripExactly) {
   EXPECT_EQ(g.hit, f.hit);
   EXPECT_EQ(g.steps, f.steps);
   for (size_t i = 0; i < f.pixels(); ++i) {
-    if (std::isinf(f.depth[i])) EXPECT_TRUE(std::isinf(g.depth[i])) << i;
-    else EXPECT_EQ(g.depth[i], f.depth[i]) << i;
+    if (std::isinf(f.depth[i]))
+      EXPECT_TRUE(std::isinf(g.depth[i])) << i;
+    else
+      EXPECT_EQ(g.depth[i], f.depth[i]) << i;
   }
   EXPECT_EQ(filesIn(d), 1u);  // no temporary file left
 }
@@ -92,7 +95,8 @@ TEST(ImageIo, FailedWritesLeaveNoFile) {
   EXPECT_THROW(writePng(empty, (d / "empty.png").string()), ImageError);
   EXPECT_THROW(writeFrame(syntheticFrame(2, 2), (d / "x.tiff").string()), ImageError);
   EXPECT_EQ(filesIn(d), 0u);
-  EXPECT_THROW(writeExr(syntheticFrame(2, 2), (d / "no" / "such" / "dir.exr").string()), ImageError);
+  EXPECT_THROW(writeExr(syntheticFrame(2, 2), (d / "no" / "such" / "dir.exr").string()),
+               ImageError);
   EXPECT_THROW(writePng(syntheticFrame(2, 2), (d / "no" / "dir.png").string()), ImageError);
   EXPECT_EQ(filesIn(d), 0u);
 }

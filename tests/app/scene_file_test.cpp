@@ -126,21 +126,28 @@ TEST(SceneFile, EnvironmentIsRelativeToTheSceneFile) {
 
 TEST(SceneFile, ErrorsNameFileAndLine) {
   EXPECT_EQ(errorOf("size = 64x64\nfoo = 1\n"), "test.scene:2: unknown key 'foo'");
-  EXPECT_EQ(errorOf("\n\ncamera.fov = wide\n"), "test.scene:3: camera.fov: 'wide' is not a finite number");
-  EXPECT_EQ(errorOf("size = 64\n"), "test.scene:1: size: expected a size WxH (e.g. 256x256), got '64'");
+  EXPECT_EQ(errorOf("\n\ncamera.fov = wide\n"),
+            "test.scene:3: camera.fov: 'wide' is not a finite number");
+  EXPECT_EQ(errorOf("size = 64\n"),
+            "test.scene:1: size: expected a size WxH (e.g. 256x256), got '64'");
   EXPECT_EQ(errorOf("size = 0x64\n"), "test.scene:1: size: value 0 is out of range [1, 16384]");
   EXPECT_EQ(errorOf("method = fast\n"),
             "test.scene:1: method: unknown method 'fast' (expected approx|analytic|interval|auto)");
-  EXPECT_EQ(errorOf("camera.eye = 1 2\n"), "test.scene:1: camera.eye: expected 3 numbers (x y z), got '1 2'");
+  EXPECT_EQ(errorOf("camera.eye = 1 2\n"),
+            "test.scene:1: camera.eye: expected 3 numbers (x y z), got '1 2'");
   EXPECT_EQ(errorOf("camera.eye\n"), "test.scene:1: missing '=' after 'camera.eye'");
   EXPECT_EQ(errorOf("camera.eye =\n"), "test.scene:1: camera.eye: missing value");
   EXPECT_EQ(errorOf("= 3\n"), "test.scene:1: missing key before '='");
-  EXPECT_EQ(errorOf("light = 1 2 3 4\n"), "test.scene:1: light: expected x y z [r g b], got '1 2 3 4'");
+  EXPECT_EQ(errorOf("light = 1 2 3 4\n"),
+            "test.scene:1: light: expected x y z [r g b], got '1 2 3 4'");
   EXPECT_EQ(errorOf("material.color = 1 0 2\n"),
             "test.scene:1: material.color: colour component 2 is out of range [0, 1]");
-  EXPECT_EQ(errorOf("normals = sobel\n"), "test.scene:1: normals: expected gradient|central, got 'sobel'");
-  EXPECT_EQ(errorOf("method.step = 0\n"), "test.scene:1: method.step: value 0 is out of range (0, 1e+06]");
-  EXPECT_EQ(errorOf("method.max_steps = 2.5\n"), "test.scene:1: method.max_steps: '2.5' is not an integer");
+  EXPECT_EQ(errorOf("normals = sobel\n"),
+            "test.scene:1: normals: expected gradient|central, got 'sobel'");
+  EXPECT_EQ(errorOf("method.step = 0\n"),
+            "test.scene:1: method.step: value 0 is out of range (0, 1e+06]");
+  EXPECT_EQ(errorOf("method.max_steps = 2.5\n"),
+            "test.scene:1: method.max_steps: '2.5' is not an integer");
   EXPECT_EQ(errorOf("shadows = maybe\n"), "test.scene:1: shadows: expected on|off, got 'maybe'");
   EXPECT_EQ(errorOf("param = 1,nan\n"), "test.scene:1: param: 'nan' is not a finite number");
   EXPECT_EQ(errorOf("camera = manual\n"), "test.scene:1: camera: expected 'auto', got 'manual'");

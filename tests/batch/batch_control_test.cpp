@@ -78,7 +78,8 @@ TEST(BatchControl, LoopsWithPerLaneTripCounts) {
   const Program p = dataLoop();
   for (int c : {16, 128, 512}) {
     batch::forceChunk(c);
-    EXPECT_EQ(expectBatchMatchesPoint(p, randomPoints(777, 3.f, 3), "nested loops", 1e-4, 1e-4), 777);
+    EXPECT_EQ(expectBatchMatchesPoint(p, randomPoints(777, 3.f, 3), "nested loops", 1e-4, 1e-4),
+              777);
   }
   batch::forceChunk(0);
   BatchEvaluator be(p);

@@ -19,12 +19,14 @@ bool centralGrad(const PointEvaluator& pe, const double x[3], double g[3]) {
   return true;
 }
 
-void expectGradMatches(const Program& p, const Points& pts, const std::string& what, int minCompared) {
+void expectGradMatches(const Program& p, const Points& pts, const std::string& what,
+                       int minCompared) {
   BatchEvaluator be(p);
   PointEvaluator pe(p);
   const int n = pts.n();
   std::vector<float> v(n), gx(n), gy(n), gz(n), v2(n);
-  be.evalGrad(pts.x.data(), pts.y.data(), pts.z.data(), v.data(), gx.data(), gy.data(), gz.data(), n);
+  be.evalGrad(pts.x.data(), pts.y.data(), pts.z.data(), v.data(), gx.data(), gy.data(), gz.data(),
+              n);
   be.eval(pts.x.data(), pts.y.data(), pts.z.data(), v2.data(), n);
   int compared = 0, bad = 0;
   for (int i = 0; i < n; ++i) {
@@ -36,8 +38,8 @@ void expectGradMatches(const Program& p, const Points& pts, const std::string& w
     double scale = 1 + std::fabs(g[0]) + std::fabs(g[1]) + std::fabs(g[2]);
     for (int k = 0; k < 3; ++k)
       if (std::fabs(got[k] - g[k]) > 2e-3 * scale && bad++ < 5)
-        ADD_FAILURE() << what << " d/dx" << k + 1 << " at (" << x[0] << ", " << x[1] << ", "
-                      << x[2] << "): batch " << got[k] << ", central " << g[k];
+        ADD_FAILURE() << what << " d/dx" << k + 1 << " at (" << x[0] << ", " << x[1] << ", " << x[2]
+                      << "): batch " << got[k] << ", central " << g[k];
   }
   EXPECT_GE(compared, minCompared) << what;
 }
@@ -70,15 +72,19 @@ TEST(BatchGrad, ArithmeticAndTranscendentalOps) {
   ValueId t7 = U(Op::Log, b.add(r2, b.constant(0.5)));
   ValueId t8 = b.add(U(Op::Tanh, x), b.mul(U(Op::Sinh, b.mul(y, b.constant(0.5))), U(Op::Cosh, z)));
   ValueId t9 = b.add(U(Op::Atan, b.mul(x, z)), U(Op::Asin, b.mul(y, b.constant(0.5))));
-  ValueId t10 = b.add(U(Op::Acos, b.mul(z, b.constant(0.5))), U(Op::Log10, b.add(b.sq(y), b.constant(1))));
-  ValueId t11 = b.add(B(Op::Pow, x, b.constant(3)), B(Op::Pow, b.add(r2, b.constant(1)), b.constant(0.75)));
+  ValueId t10 =
+      b.add(U(Op::Acos, b.mul(z, b.constant(0.5))), U(Op::Log10, b.add(b.sq(y), b.constant(1))));
+  ValueId t11 =
+      b.add(B(Op::Pow, x, b.constant(3)), B(Op::Pow, b.add(r2, b.constant(1)), b.constant(0.75)));
   ValueId t12 = b.add(B(Op::Pow, b.add(b.sq(y), b.constant(2)), b.mul(x, b.constant(0.5))),
                       U(Op::Tan, b.mul(z, b.constant(0.4))));
   ValueId t13 = b.add(b.add(B(Op::Max, x, y), B(Op::Min, y, b.neg(x))), U(Op::Abs, x));
-  ValueId t14 = b.add(U(Op::Frac, b.mul(x, b.constant(0.1))), B(Op::Fmod, b.add(x, b.constant(7)), b.constant(2.5)));
+  ValueId t14 = b.add(U(Op::Frac, b.mul(x, b.constant(0.1))),
+                      B(Op::Fmod, b.add(x, b.constant(7)), b.constant(2.5)));
   ValueId sel = b.select(B(Op::Gt, z, b.constant(0)), b.mul(x, z), b.sq(y));
   ValueId all = t1;
-  for (ValueId t : {t2, t3, t4, t5, t6, t7, t8, t9, t10, t11, t12, t13, t14, sel}) all = b.add(all, t);
+  for (ValueId t : {t2, t3, t4, t5, t6, t7, t8, t9, t10, t11, t12, t13, t14, sel})
+    all = b.add(all, t);
   p.result = b.zeroSetHint(all, b.sq(all));
   expectGradMatches(p, smoothPoints(600), "many ops", 400);
 }

@@ -18,7 +18,8 @@ void noteOps(const Program& p) {
   for (const Instr& in : p.code) covered().insert(static_cast<int>(in.op));
 }
 
-int check(const Program& p, const std::string& what, const Points& pts, std::vector<float> params = {}) {
+int check(const Program& p, const std::string& what, const Points& pts,
+          std::vector<float> params = {}) {
   EXPECT_EQ(verifyProgram(p), "") << what;
   noteOps(p);
   return expectBatchMatchesPoint(p, pts, what, 1e-4, 1e-5, params);
@@ -91,7 +92,8 @@ void powerRules() {
   Program p;
   Builder b(p);
   ValueId ex = b.unary(Op::Round, b.mul(b.input(1), b.constant(2.0)));
-  p.result = b.add(b.binary(Op::Pow, b.input(0), ex), b.binary(Op::Pow, b.constant(1.7), b.input(1)));
+  p.result =
+      b.add(b.binary(Op::Pow, b.input(0), ex), b.binary(Op::Pow, b.constant(1.7), b.input(1)));
   EXPECT_GT(check(p, "x^round(2y) + 1.7^y", pts), 500);
   Program q;
   Builder c(q);

@@ -29,7 +29,10 @@ inline Points randomPoints(int n, float r = 3.f, unsigned seed = 1) {
     float x = u(rng), y = u(rng), z = u(rng);
     switch (i % 11) {
       case 3: y = x; break;
-      case 5: x = std::round(x); y = std::round(y); break;
+      case 5:
+        x = std::round(x);
+        y = std::round(y);
+        break;
       case 7: x = std::floor(x) + 0.5f; break;
       case 9: x = 0.f; break;
       default: break;

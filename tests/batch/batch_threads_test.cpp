@@ -81,8 +81,10 @@ TEST(BatchThreads, SimultaneousFirstCallsAgreeWithThePointEvaluator) {
       continue;
     }
     ASSERT_EQ(got, pid);
-    if (WIFSIGNALED(status)) ++crashed;
-    else if (WEXITSTATUS(status) != 0) ++failed;
+    if (WIFSIGNALED(status))
+      ++crashed;
+    else if (WEXITSTATUS(status) != 0)
+      ++failed;
   }
   EXPECT_EQ(crashed, 0) << "processes killed by a signal";
   EXPECT_EQ(failed, 0) << "processes with wrong values";

@@ -41,8 +41,8 @@ TEST(RFunctionPrecision, LargeAndSmallOperandsKeepTheSmallOnesDigits) {
       // a few float roundings of the result itself, not of the larger operand
       const long double allowed = 4 * std::ldexp(1.0L, -23) * std::fabs(want) + 1e-30L;
       EXPECT_LE(std::fabs(out[i] - want), allowed)
-          << opInfo(op).name << "(" << xs[i] << ", " << ys[i] << "): batch " << out[i]
-          << ", exact " << static_cast<double>(want);
+          << opInfo(op).name << "(" << xs[i] << ", " << ys[i] << "): batch " << out[i] << ", exact "
+          << static_cast<double>(want);
     }
   }
 }

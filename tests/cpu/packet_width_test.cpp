@@ -9,8 +9,8 @@
 #include "cpu/approx_kernel.h"
 #include "cpu/embree_device.h"
 #include "cpu/user_geometry.h"
-#include "render/renderer.h"
 #include "render/camera.h"
+#include "render/renderer.h"
 #include "tests/renderer/sphere_fixtures.h"
 
 namespace frep::cpu::test {
@@ -53,8 +53,10 @@ std::vector<Result> traceN(RTCScene scene, TraceContext& tc, const Rays& rays,
       size_t i = base + j;
       // Every third lane of the first packet is switched off: it must stay untouched.
       valid[j] = (base == 0 && j % 3 == 2) ? 0 : -1;
-      rh.ray.org_x[j] = rays.o[i][0], rh.ray.org_y[j] = rays.o[i][1], rh.ray.org_z[j] = rays.o[i][2];
-      rh.ray.dir_x[j] = rays.d[i][0], rh.ray.dir_y[j] = rays.d[i][1], rh.ray.dir_z[j] = rays.d[i][2];
+      rh.ray.org_x[j] = rays.o[i][0], rh.ray.org_y[j] = rays.o[i][1],
+      rh.ray.org_z[j] = rays.o[i][2];
+      rh.ray.dir_x[j] = rays.d[i][0], rh.ray.dir_y[j] = rays.d[i][1],
+      rh.ray.dir_z[j] = rays.d[i][2];
       rh.ray.tnear[j] = 0.0f;
       rh.ray.tfar[j] = INFINITY;
       rh.ray.time[j] = 0.0f;

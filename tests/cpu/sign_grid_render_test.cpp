@@ -9,8 +9,8 @@
 #include <string>
 
 #include "cpu/cpu_renderer.h"
-#include "render/scene_file.h"
 #include "hfc/compile.h"
+#include "render/scene_file.h"
 
 namespace frep::cpu::test {
 namespace {
@@ -34,10 +34,12 @@ void expectSame(const Frame& a, const Frame& b, const std::string& what) {
     hits += a.hit[i] != 0.0f;
     bool same = a.hit[i] == b.hit[i] && (a.hit[i] == 0.0f || a.depth[i] == b.depth[i]);
     for (int k = 0; k < 3; ++k) same = same && a.normal[3 * i + k] == b.normal[3 * i + k];
-    for (int k = 0; k < 4; ++k) same = same && std::fabs(a.color[4 * i + k] - b.color[4 * i + k]) <= 1e-6f;
+    for (int k = 0; k < 4; ++k)
+      same = same && std::fabs(a.color[4 * i + k] - b.color[4 * i + k]) <= 1e-6f;
     if (!same && ++mismatches <= 3)
       ADD_FAILURE() << what << ": pixel " << i << " depth " << a.depth[i] << " vs " << b.depth[i]
-                    << ", hit " << a.hit[i] << " vs " << b.hit[i] << ", steps " << a.steps[i] << " vs " << b.steps[i];
+                    << ", hit " << a.hit[i] << " vs " << b.hit[i] << ", steps " << a.steps[i]
+                    << " vs " << b.steps[i];
   }
   EXPECT_EQ(mismatches, 0) << what;
   EXPECT_GT(hits, static_cast<long>(a.pixels() / 50)) << what << ": too few hits to mean anything";

@@ -8,12 +8,14 @@
 #include <string>
 
 #include "cpu/cpu_renderer.h"
-#include "render/scene_file.h"
 #include "hfc/compile.h"
+#include "render/scene_file.h"
 
 namespace frep::cpu::test {
 
-inline std::string assetPath(const std::string& rel) { return std::string(FREP_ASSETS_DIR) + "/" + rel; }
+inline std::string assetPath(const std::string& rel) {
+  return std::string(FREP_ASSETS_DIR) + "/" + rel;
+}
 
 // Compiles assets/<model>; ok false (with the diagnostics in *error) on failure.
 inline bool compileAsset(const std::string& model, hfc::Program& out, std::string* error) {

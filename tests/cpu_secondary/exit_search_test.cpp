@@ -38,7 +38,8 @@ TEST(ExitSearch, GlassSphereAgreesAcrossMethods) {
       if (ref.hit[i] == 0.0f) continue;
       ++hits;
       float worst = 0;
-      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::fabs(f.color[4 * i + k] - ref.color[4 * i + k]));
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::fabs(f.color[4 * i + k] - ref.color[4 * i + k]));
       if (worst > 0.02f) ++off;
     }
     EXPECT_GT(hits, 400);

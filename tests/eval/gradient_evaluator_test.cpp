@@ -14,7 +14,8 @@ namespace {
 
 using test::ModelBuilder;
 
-// Two smooth, non-trivial functions of x: u = 0.3 + 0.5 x1 + 0.2 x2 x3, w = 0.7 x2 - 0.4 x3 + 0.1 x1^2.
+// Two smooth, non-trivial functions of x: u = 0.3 + 0.5 x1 + 0.2 x2 x3, w = 0.7 x2 - 0.4 x3 + 0.1
+// x1^2.
 struct Args {
   ValueId u, w, t;
 };
@@ -33,9 +34,12 @@ Program opModel(Op op) {
   Args a = smoothArgs(m);
   int ar = opInfo(op).arity;
   ValueId r;
-  if (ar == 1) r = m.b.unary(op, a.u);
-  else if (ar == 2) r = m.b.binary(op, a.u, a.w);
-  else r = m.b.select(a.t, a.u, a.w);
+  if (ar == 1)
+    r = m.b.unary(op, a.u);
+  else if (ar == 2)
+    r = m.b.binary(op, a.u, a.w);
+  else
+    r = m.b.select(a.t, a.u, a.w);
   return m.finish(r);
 }
 

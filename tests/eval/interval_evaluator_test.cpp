@@ -67,7 +67,9 @@ TEST(IntervalEval, EveryPureOpContainsPointValues) {
     ModelBuilder m;
     ValueId a = m.b.mul(m.x(0), m.b.constant(0.37)), b = m.b.mul(m.x(1), m.b.constant(1e-6));
     int ar = opInfo(op).arity;
-    ValueId r = ar == 1 ? m.b.unary(op, a) : ar == 2 ? m.b.binary(op, a, b) : m.b.select(b, a, m.x(2));
+    ValueId r = ar == 1   ? m.b.unary(op, a)
+                : ar == 2 ? m.b.binary(op, a, b)
+                          : m.b.select(b, a, m.x(2));
     EXPECT_GT(checkContainment(m.finish(r), 3.0, 101 + k), 50);
   }
 }
@@ -223,7 +225,8 @@ TEST(IntervalEval, StuckLoopStopsEarly) {
 TEST(IntervalEval, Arrays) {
   ModelBuilder m;
   int v = m.b.newArray("v", 3);
-  for (int k = 0; k < 3; ++k) m.b.storeIndexed(v, 3, m.b.constant(k + 1), m.b.constant(10.0 * (k + 1)));
+  for (int k = 0; k < 3; ++k)
+    m.b.storeIndexed(v, 3, m.b.constant(k + 1), m.b.constant(10.0 * (k + 1)));
   m.b.storeIndexed(v, 3, m.x(1), m.b.constant(-5));
   Program p = m.finish(m.b.loadIndexed(v, 3, m.x(0)));
   Interval box[3] = {{0.6, 2.4}, {2.7, 3.2}, {0, 0}};  // reads v[1..2]; writes v[3]

@@ -29,9 +29,12 @@ inline Program opProgram(Op op) {
   int ar = opInfo(op).arity;
   ValueId a = m.x(0), b = m.x(1), c = m.x(2);
   ValueId r;
-  if (ar == 1) r = m.b.unary(op, a);
-  else if (ar == 2) r = m.b.binary(op, a, b);
-  else r = m.b.select(a, b, c);
+  if (ar == 1)
+    r = m.b.unary(op, a);
+  else if (ar == 2)
+    r = m.b.binary(op, a, b);
+  else
+    r = m.b.select(a, b, c);
   return m.finish(r);
 }
 

@@ -48,7 +48,8 @@ std::vector<ModelCase> loadCases() {
     }
     out.push_back(std::move(c));
   }
-  std::sort(out.begin(), out.end(), [](const ModelCase& a, const ModelCase& b) { return a.name < b.name; });
+  std::sort(out.begin(), out.end(),
+            [](const ModelCase& a, const ModelCase& b) { return a.name < b.name; });
   return out;
 }
 
@@ -113,8 +114,8 @@ void checkModels(const std::vector<ModelCase>& cases, Counts& n) {
           PointResult v = e1.eval(y, params);
           if (v.status != EvalStatus::Ok || std::isnan(v.value)) continue;
           ++intervalChecks;
-          ASSERT_TRUE(r.contains(v.value)) << "h=" << h << " value " << v.value << " not in [" << r.lo << ", "
-                                           << r.hi << "]";
+          ASSERT_TRUE(r.contains(v.value))
+              << "h=" << h << " value " << v.value << " not in [" << r.lo << ", " << r.hi << "]";
         }
       }
       // Gradient vs central differences where both one-sided differences agree. The origin

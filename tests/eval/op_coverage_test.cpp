@@ -81,12 +81,15 @@ struct Case {
 Case structuralCase(Op op) {
   ModelBuilder m;
   switch (op) {
-    case Op::Const: return {m.finish(m.b.constant(2.5)), [](double, double, double) { return 2.5; }};
+    case Op::Const:
+      return {m.finish(m.b.constant(2.5)), [](double, double, double) { return 2.5; }};
     case Op::Input:
     case Op::LoadVar:
-    case Op::StoreVar: return {m.finish(m.b.mul(m.x(0), m.x(2))), [](double a, double, double c) { return a * c; }};
+    case Op::StoreVar:
+      return {m.finish(m.b.mul(m.x(0), m.x(2))), [](double a, double, double c) { return a * c; }};
     case Op::Param:
-      return {m.finish(m.b.add(m.x(0), m.b.param(0))), [](double a, double, double) { return a + 4.0; }};
+      return {m.finish(m.b.add(m.x(0), m.b.param(0))),
+              [](double a, double, double) { return a + 4.0; }};
     case Op::LoadIdx:
     case Op::StoreIdx: {
       int v = m.b.newArray("v", 2);
@@ -119,16 +122,50 @@ Case structuralCase(Op op) {
       m.b.endLoop();
       return {m.finish(m.b.load(s)), [](double, double b, double) { return 3 * b; }};
     }
-    case Op::Neg: case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow:
-    case Op::Square: case Op::Sqrt: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sin:
-    case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Atan2:
-    case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Abs: case Op::Min: case Op::Max:
-    case Op::Floor: case Op::Ceil: case Op::Trunc: case Op::Frac: case Op::Round: case Op::Fmod:
-    case Op::ROr: case Op::RAnd: case Op::RSub:
-    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::EqEps: case Op::NeEps:
-    case Op::And: case Op::Or: case Op::Not: case Op::Select:
-    case Op::ZeroSetHint:
-      return {};  // pure ops: pureFormulas()
+    case Op::Neg:
+    case Op::Add:
+    case Op::Sub:
+    case Op::Mul:
+    case Op::Div:
+    case Op::Pow:
+    case Op::Square:
+    case Op::Sqrt:
+    case Op::Exp:
+    case Op::Log:
+    case Op::Log10:
+    case Op::Sin:
+    case Op::Cos:
+    case Op::Tan:
+    case Op::Asin:
+    case Op::Acos:
+    case Op::Atan:
+    case Op::Atan2:
+    case Op::Sinh:
+    case Op::Cosh:
+    case Op::Tanh:
+    case Op::Abs:
+    case Op::Min:
+    case Op::Max:
+    case Op::Floor:
+    case Op::Ceil:
+    case Op::Trunc:
+    case Op::Frac:
+    case Op::Round:
+    case Op::Fmod:
+    case Op::ROr:
+    case Op::RAnd:
+    case Op::RSub:
+    case Op::Lt:
+    case Op::Le:
+    case Op::Gt:
+    case Op::Ge:
+    case Op::EqEps:
+    case Op::NeEps:
+    case Op::And:
+    case Op::Or:
+    case Op::Not:
+    case Op::Select:
+    case Op::ZeroSetHint: return {};  // pure ops: pureFormulas()
   }
   return {};
 }
@@ -189,7 +226,8 @@ TEST(OpCoverage, NonArithmeticOpsAreRejectedByName) {
       hfPureOp(op, 1, 2, 3, err);
       ADD_FAILURE() << "hfPureOp returned";
     } catch (const std::logic_error& e) {
-      EXPECT_NE(std::string(e.what()).find(std::string("'") + opInfo(op).name + "'"), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find(std::string("'") + opInfo(op).name + "'"),
+                std::string::npos)
           << e.what();
     }
     EXPECT_THROW(iv::pureOp(op, iv::point(1), iv::point(2), iv::point(3)), std::logic_error);

@@ -231,7 +231,8 @@ TEST(PointEval, ArraysIndexRoundingAndRange) {
   // array v[3]; v[1]=10; v[2]=20; v[3]=30; result = v[x1]
   ModelBuilder m;
   int v = m.b.newArray("v", 3);
-  for (int k = 0; k < 3; ++k) m.b.storeIndexed(v, 3, m.b.constant(k + 1), m.b.constant(10 * (k + 1)));
+  for (int k = 0; k < 3; ++k)
+    m.b.storeIndexed(v, 3, m.b.constant(k + 1), m.b.constant(10 * (k + 1)));
   Program p = m.finish(m.b.loadIndexed(v, 3, m.x(0)));
   EXPECT_EQ(value(p, {1, 0, 0}), 10.0);
   EXPECT_EQ(value(p, {1.6, 0, 0}), 20.0);

@@ -26,7 +26,8 @@ struct Gen {
     switch (pick(6)) {
       case 0: return m.b.constant(pick(7) - 3 + 0.5 * pick(2));
       case 1: return m.b.param(pick(2));
-      case 2: return m.b.load(scalars[pick(12) == 0 ? 2 + pick(2) : pick(2)]);  // rarely uninitialised
+      case 2:
+        return m.b.load(scalars[pick(12) == 0 ? 2 + pick(2) : pick(2)]);  // rarely uninitialised
       case 3:
         if (pick(4) == 0) return m.b.loadIndexed(arr, 3, m.b.constant(1 + pick(3)));
         return m.b.load(scalars[pick(2)]);
@@ -36,13 +37,16 @@ struct Gen {
   ValueId expr(int depth) {
     if (depth <= 0 || pick(4) == 0) return leaf();
     // The first entries never trap; the last ones (sqrt, log / div, pow) are drawn rarely.
-    static const Op un[] = {Op::Neg, Op::Sin, Op::Abs, Op::Square, Op::Round, Op::Tanh, Op::Sqrt, Op::Log};
-    static const Op bin[] = {Op::Add, Op::Sub, Op::Mul, Op::Min, Op::Max, Op::ROr, Op::RAnd,
-                             Op::RSub, Op::Lt, Op::EqEps, Op::And, Op::Fmod, Op::Atan2, Op::Div, Op::Pow};
+    static const Op un[] = {Op::Neg,   Op::Sin,  Op::Abs,  Op::Square,
+                            Op::Round, Op::Tanh, Op::Sqrt, Op::Log};
+    static const Op bin[] = {Op::Add, Op::Sub,  Op::Mul,   Op::Min, Op::Max,
+                             Op::ROr, Op::RAnd, Op::RSub,  Op::Lt,  Op::EqEps,
+                             Op::And, Op::Fmod, Op::Atan2, Op::Div, Op::Pow};
     int k = pick(10);
     bool trap = pick(8) == 0;
     if (k < 3) return m.b.unary(un[trap ? 6 + pick(2) : pick(6)], expr(depth - 1));
-    if (k < 9) return m.b.binary(bin[trap ? 13 + pick(2) : pick(13)], expr(depth - 1), expr(depth - 1));
+    if (k < 9)
+      return m.b.binary(bin[trap ? 13 + pick(2) : pick(13)], expr(depth - 1), expr(depth - 1));
     return m.b.select(expr(depth - 1), expr(depth - 1), expr(depth - 1));
   }
   void stmts(int depth, int count) {
@@ -51,7 +55,8 @@ struct Gen {
       if (k < 5 || depth <= 0) {
         m.b.store(scalars[pick(4)], expr(3));
       } else if (k < 6) {
-        ValueId idx = pick(2) ? m.b.constant(1 + pick(3)) : m.b.add(m.b.unary(Op::Abs, m.x(0)), m.b.constant(1));
+        ValueId idx = pick(2) ? m.b.constant(1 + pick(3))
+                              : m.b.add(m.b.unary(Op::Abs, m.x(0)), m.b.constant(1));
         m.b.storeIndexed(arr, 3, idx, expr(2));
       } else if (k < 9) {
         m.b.beginIf(m.b.binary(Op::Gt, expr(2), expr(1)));

@@ -16,11 +16,16 @@ namespace hfc::test {
 inline bool fakeSignatures(std::string_view n, std::vector<ArgKind>* p) {
   using K = ArgKind;
   std::vector<K> sig;
-  if (n == "sin" || n == "sqrt" || n == "sign") sig = {K::Real};
-  else if (n == "max" || n == "min") sig = {K::Real, K::Real};
-  else if (n == "hfsphere") sig = {K::Array, K::Array, K::Real};
-  else if (n == "hfshift3d") sig = {K::Array, K::Real, K::Real, K::Real};
-  else return false;
+  if (n == "sin" || n == "sqrt" || n == "sign")
+    sig = {K::Real};
+  else if (n == "max" || n == "min")
+    sig = {K::Real, K::Real};
+  else if (n == "hfsphere")
+    sig = {K::Array, K::Array, K::Real};
+  else if (n == "hfshift3d")
+    sig = {K::Array, K::Real, K::Real, K::Real};
+  else
+    return false;
   if (p) *p = sig;
   return true;
 }

@@ -40,15 +40,17 @@ TEST(Lexer, LowerCasesNamesAndReservesWords) {
 
 TEST(Lexer, DoubleMinusIsAComment) {
   auto p = lexText("v = b--c\n;");
-  EXPECT_EQ(kinds(p.tokens), (std::vector<Tok>{Tok::Ident, Tok::Assign, Tok::Ident, Tok::Semicolon, Tok::End}));
+  EXPECT_EQ(kinds(p.tokens),
+            (std::vector<Tok>{Tok::Ident, Tok::Assign, Tok::Ident, Tok::Semicolon, Tok::End}));
   EXPECT_EQ(p.tokens[3].loc.line, 2);
 }
 
 TEST(Lexer, OperatorsAndPositions) {
   auto p = lexText("p /= b <= c >= d\t< e > f ^ | & \\ ~ @");
-  std::vector<Tok> want = {Tok::Ident, Tok::NotEq, Tok::Ident, Tok::LessEq, Tok::Ident, Tok::GreaterEq, Tok::Ident,
-                           Tok::Less,  Tok::Ident, Tok::Greater, Tok::Ident, Tok::Caret, Tok::Bar, Tok::Amp,
-                           Tok::Backslash, Tok::Tilde, Tok::At, Tok::End};
+  std::vector<Tok> want = {Tok::Ident,     Tok::NotEq, Tok::Ident, Tok::LessEq, Tok::Ident,
+                           Tok::GreaterEq, Tok::Ident, Tok::Less,  Tok::Ident,  Tok::Greater,
+                           Tok::Ident,     Tok::Caret, Tok::Bar,   Tok::Amp,    Tok::Backslash,
+                           Tok::Tilde,     Tok::At,    Tok::End};
   EXPECT_EQ(kinds(p.tokens), want);
   EXPECT_EQ(p.tokens[7].loc.col, 18);  // the tab counts as one column
   EXPECT_FALSE(p.diags->hasErrors());
@@ -86,7 +88,9 @@ TEST(Lexer, CarriageReturnIsAcceptedWithCrlfWarning) {
   EXPECT_FALSE(p.diags->hasErrors());
   int warnings = 0;
   for (const Diagnostic& d : p.diags->diagnostics())
-    if (d.severity == Diagnostic::Severity::Warning && d.message.find("[crlf]") != std::string::npos) ++warnings;
+    if (d.severity == Diagnostic::Severity::Warning &&
+        d.message.find("[crlf]") != std::string::npos)
+      ++warnings;
   EXPECT_EQ(warnings, 1);  // once per file
   ASSERT_EQ(p.module.objects.size(), 1u);
 }

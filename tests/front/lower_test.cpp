@@ -89,8 +89,9 @@ TEST(Lower, ConditionsAndLoops) {
   std::string ifelse = wrap("if x[1] > 0 then v = 1; else v = -1; endif; my_model = v;");
   EXPECT_EQ(evalAt(ifelse, {2, 0, 0}).value, 1.0);
   EXPECT_EQ(evalAt(ifelse, {-2, 0, 0}).value, -1.0);
-  std::string loop = wrap("sm = 0; i = 1; while i <= x[1] loop j = 1; while (j <= i) loop sm = sm + 1; "
-                          "j = j + 1; endloop; i = i + 1; endloop; my_model = sm;");
+  std::string loop = wrap(
+      "sm = 0; i = 1; while i <= x[1] loop j = 1; while (j <= i) loop sm = sm + 1; "
+      "j = j + 1; endloop; i = i + 1; endloop; my_model = sm;");
   EXPECT_EQ(evalAt(loop, {3, 0, 0}).value, 6.0);
   EXPECT_EQ(evalAt(loop, {4, 0, 0}).value, 10.0);
 }
@@ -98,7 +99,8 @@ TEST(Lower, ConditionsAndLoops) {
 TEST(Lower, LoopCapStopsRunawayLoops) {
   CompileOptions o;
   o.loopCap = 50;
-  CompiledModel m = compileSource(wrap("v = 0; while 1 loop v = v + 1; endloop; my_model = v;"), "t.hf", o);
+  CompiledModel m =
+      compileSource(wrap("v = 0; while 1 loop v = v + 1; endloop; my_model = v;"), "t.hf", o);
   ASSERT_TRUE(m.ok) << errors(m);
   PointEvaluator ev(m.program);
   std::vector<double> x = {0, 0, 0}, a = {0};
@@ -114,19 +116,23 @@ TEST(Lower, RunTimeErrorsAreReported) {
   EXPECT_EQ(evalAt(wrap("if x[1] > 0 then v = 1; endif; my_model = v;"), {-1, 0, 0}).status,
             EvalStatus::DomainError);
   EXPECT_EQ(evalAt(wrap("v = v + 1; my_model = v;"), {0, 0, 0}).status, EvalStatus::DomainError);
-  EXPECT_EQ(evalAt(wrap("array c[2]; c[1] = 1; my_model = c[2];"), {0, 0, 0}).status, EvalStatus::DomainError);
+  EXPECT_EQ(evalAt(wrap("array c[2]; c[1] = 1; my_model = c[2];"), {0, 0, 0}).status,
+            EvalStatus::DomainError);
 }
 
 TEST(Lower, ArraysAndParameters) {
-  std::string t = "my_model(x[3], a[3]) { array c[3]; c = [1, -2, +3]; i = 1; c[i+1] = c[2] * 10; "
-                  "my_model = c[1] + c[2] + c[3] + a[2] * 1000 + a[x[1]] * 100000; }";
+  std::string t =
+      "my_model(x[3], a[3]) { array c[3]; c = [1, -2, +3]; i = 1; c[i+1] = c[2] * 10; "
+      "my_model = c[1] + c[2] + c[3] + a[2] * 1000 + a[x[1]] * 100000; }";
   PointResult r = evalAt(t, {3, 0, 0}, {5, 7, 9});
   ASSERT_EQ(r.status, EvalStatus::Ok) << r.error;
   EXPECT_EQ(r.value, 1 - 20 + 3 + 7000 + 900000);
 }
 
 TEST(Lower, AttributesStartFromZeroAtEveryPoint) {
-  std::string t = "my_model(x[3], a[1], s[3]) { if x[1] > 0 then s[1] = 7; endif; s[3] = s[3] + 1; my_model = s[1]; }";
+  std::string t =
+      "my_model(x[3], a[1], s[3]) { if x[1] > 0 then s[1] = 7; endif; s[3] = s[3] + 1; my_model = "
+      "s[1]; }";
   CompiledModel m = build(t);
   ASSERT_TRUE(m.ok) << errors(m);
   PointEvaluator ev(m.program);
@@ -138,7 +144,8 @@ TEST(Lower, AttributesStartFromZeroAtEveryPoint) {
   ASSERT_EQ(r2.attrs.size(), 3u);
   EXPECT_EQ(r2.attrs[0], 0.0);
   EXPECT_EQ(r2.attrs[2], 1.0);
-  PointResult lit = evalAt("my_model(x[3], a[1], s[2]) { s = [1, 2]; my_model = s[2]; }", {0, 0, 0});
+  PointResult lit =
+      evalAt("my_model(x[3], a[1], s[2]) { s = [1, 2]; my_model = s[2]; }", {0, 0, 0});
   EXPECT_EQ(lit.value, 2.0);
   EXPECT_EQ(lit.attrs, (std::vector<double>{1, 2}));
 }
@@ -146,31 +153,40 @@ TEST(Lower, AttributesStartFromZeroAtEveryPoint) {
 TEST(Lower, ObjectCallsCopyArgumentsAndReturnS) {
   std::string t =
       "Mv(x[3], a[2], s[2]) { d = hfShift3D(x, 10, 0, 0); s[2] = a[2]; Mv = x[1] + a[1]; }\n"
-      "my_model(x[3], a[1], s[2]) { array p[2]; p = [100, 5]; v = Mv(x, p, s); my_model = v*1000 + x[1]; }";
+      "my_model(x[3], a[1], s[2]) { array p[2]; p = [100, 5]; v = Mv(x, p, s); my_model = v*1000 + "
+      "x[1]; }";
   PointResult r = evalAt(t, {1, 0, 0});
   ASSERT_EQ(r.status, EvalStatus::Ok) << r.error;
-  EXPECT_EQ(r.value, (1 - 10 + 100) * 1000 + 1);  // the callee's shift is not seen by the caller
+  EXPECT_EQ(r.value, (1 - 10 + 100) * 1000 + 1);    // the callee's shift is not seen by the caller
   EXPECT_EQ(r.attrs, (std::vector<double>{0, 5}));  // s copied back
-  std::string noS = "C(x[3], a[1]) { s[1] = 4; C = 1; } my_model(x[3], a[1]) { v = C(x, a); my_model = v + s[1]; }";
+  std::string noS =
+      "C(x[3], a[1]) { s[1] = 4; C = 1; } my_model(x[3], a[1]) { v = C(x, a); my_model = v + s[1]; "
+      "}";
   EXPECT_EQ(evalAt(noS, {0, 0, 0}).value, 5.0);
-  std::string twice = "Sph(x[3], a[1]) { Sph = a[1]^2 - x[1]^2 - x[2]^2 - x[3]^2; }\n"
-                      "my_model(x[3], a[1]) { array r[1]; r[1] = 2; my_model = Sph(x, r) + Sph(x, a); }";
+  std::string twice =
+      "Sph(x[3], a[1]) { Sph = a[1]^2 - x[1]^2 - x[2]^2 - x[3]^2; }\n"
+      "my_model(x[3], a[1]) { array r[1]; r[1] = 2; my_model = Sph(x, r) + Sph(x, a); }";
   EXPECT_EQ(evalAt(twice, {1, 0, 0}, {3}).value, (4 - 1) + (9 - 1));
 }
 
 TEST(Lower, SpaceMapsRewriteTheirArgumentInPlace) {
   EXPECT_EQ(evalAt(wrap("d = hfShift3D(x, 10, 0, 0); my_model = x[1];"), {1, 2, 3}).value, -9.0);
-  EXPECT_EQ(evalAt(wrap("v = x[1] + hfShift3D(x, 10, 0, 0); my_model = v + x[1];"), {1, 2, 3}).value, (1 + 1) + -9.0);
+  EXPECT_EQ(
+      evalAt(wrap("v = x[1] + hfShift3D(x, 10, 0, 0); my_model = v + x[1];"), {1, 2, 3}).value,
+      (1 + 1) + -9.0);
 }
 
 TEST(Lower, LibraryCalls) {
-  EXPECT_EQ(evalAt(wrap("array c[3]; c = [0, 0, 0]; my_model = hfSphere(x, c, 5);"), {1, 2, 0}).value, 20.0);
+  EXPECT_EQ(
+      evalAt(wrap("array c[3]; c = [0, 0, 0]; my_model = hfSphere(x, c, 5);"), {1, 2, 0}).value,
+      20.0);
   EXPECT_EQ(value("max(x[1], x[2]) + min(x[1], x[2])*10"), 12.0);
   EXPECT_EQ(value("sign(-3)"), 1.0);  // the reference's sign() always returns 1
 }
 
 TEST(Lower, IrCarriesSourcePositions) {
-  CompiledModel m = build("my_model(x[3], a[1])\n{\n  v = x[1] + 1;\n  my_model = sqrt(v);\n}\n", false);
+  CompiledModel m =
+      build("my_model(x[3], a[1])\n{\n  v = x[1] + 1;\n  my_model = sqrt(v);\n}\n", false);
   ASSERT_TRUE(m.ok) << errors(m);
   bool add = false, sqrtAt4 = false;
   for (const Instr& in : m.program.code) {
@@ -197,7 +213,9 @@ TEST(Lower, SlotRoles) {
 }
 
 TEST(Compile, ObjectSelection) {
-  std::string t = "a1(x[3], a[1]) { a1 = 1; } my_model(x[3], a[1]) { my_model = 2; } zz(x[3], a[1]) { zz = 3; }";
+  std::string t =
+      "a1(x[3], a[1]) { a1 = 1; } my_model(x[3], a[1]) { my_model = 2; } zz(x[3], a[1]) { zz = 3; "
+      "}";
   EXPECT_EQ(build(t).program.objectName, "my_model");
   EXPECT_EQ(build(t, true, "ZZ").program.objectName, "zz");
   std::string u = "a1(x[3], a[1]) { a1 = 1; } other(x[3], a[1]) { other = 2; }";

@@ -21,8 +21,7 @@ std::string show(const Module& m, ExprId id) {
       return b;
     }
     case ExprKind::Scalar: return e.name;
-    case ExprKind::Element:
-    {
+    case ExprKind::Element: {
       std::string r = e.array.kind == ArrayRef::Kind::X ? "x" : "arr";
       r.append("[").append(show(m, e.a)).append("]");
       return r;
@@ -32,7 +31,12 @@ std::string show(const Module& m, ExprId id) {
     case ExprKind::Compare:
     case ExprKind::Logic: {
       std::string r = "(";
-      r.append(show(m, e.a)).append(" ").append(1, e.op).append(" ").append(show(m, e.b)).append(")");
+      r.append(show(m, e.a))
+          .append(" ")
+          .append(1, e.op)
+          .append(" ")
+          .append(show(m, e.b))
+          .append(")");
       return r;
     }
     case ExprKind::Not: return "(not " + show(m, e.a) + ")";
@@ -98,13 +102,15 @@ TEST(Parser, Conditions) {
 
 TEST(Parser, ConditionMayNotStartWithParenthesisedArithmetic) {
   EXPECT_EQ(firstErrorLine(wrap("v = 0;\nif (x[1]+1)*2 > 3 then v = 1; endif; my_model = v;")), 2);
-  EXPECT_EQ(firstErrorLine(wrap("v = 0;\nif ((x[1]+1)*2 > 3) then v = 1; endif; my_model = v;")), 2);
+  EXPECT_EQ(firstErrorLine(wrap("v = 0;\nif ((x[1]+1)*2 > 3) then v = 1; endif; my_model = v;")),
+            2);
 }
 
 TEST(Parser, ObjectStructure) {
   auto p = parseText(
       "Sph(x[3], a[3]) { Sph = a[1]; }\n"
-      "my_model(x[3], a[1], s[2]) { array c[3], d[2.6]; c = [1, -2, +3]; d[1] = 1; d[2] = 2; d[3] = 3;\n"
+      "my_model(x[3], a[1], s[2]) { array c[3], d[2.6]; c = [1, -2, +3]; d[1] = 1; d[2] = 2; d[3] "
+      "= 3;\n"
       " v = Sph(x, d); s[1] = v; if v > 0 then w = 1; else w = 2; endif;\n"
       " while w < 3 loop w = w + 1; endloop; my_model = v + w; }");
   ASSERT_FALSE(p.diags->hasErrors()) << p.firstError() << " line " << p.errorLines()[0];
@@ -145,9 +151,12 @@ TEST(Parser, ReferenceRejections) {
       {"my_model(x[3], a[1]) { my_model = 1e05; }", 1, 35},
       {"my_model(x[3], a[1]) { w = v; v = 1; my_model = w; }", 1, 28},
       {"my_model(x[3], a[1]) { s = 1; my_model = s; }", 1, 28},
-      {"my_model(x[3], a[1]) { v = 0; if 3 > 2 xor 1 > 2 then v = 1; endif; my_model = v; }", 1, 40},
+      {"my_model(x[3], a[1]) { v = 0; if 3 > 2 xor 1 > 2 then v = 1; endif; my_model = v; }", 1,
+       40},
       {"Sph(x[3], a[2]) { Sph = a[1]; } my_model(x[3], a[1]) { my_model = Sph(x, a); }", 1, 74},
-      {"Col(x[3], a[1], s[3]) { Col = 1; } my_model(x[3], a[1], s[3]) { v = Col(x, a); my_model = v; }", 1, 77},
+      {"Col(x[3], a[1], s[3]) { Col = 1; } my_model(x[3], a[1], s[3]) { v = Col(x, a); my_model = "
+       "v; }",
+       1, 77},
       {"Sphere([x[3], a[1]) { Sphere = 1; }", 1, 8},
       {"my_model(x[3], a[1]) { v = 1; array c[3]; my_model = v; }", 1, 31},
       {"my_model(x[3], a[1]) { x[1] = 2; my_model = 1; }", 1, 24},
@@ -184,7 +193,8 @@ TEST(Parser, ScalarExistsFromItsLeftHandSide) {
 
 TEST(Parser, SeveralErrorsPerFile) {
   auto p = parseText(
-      "my_model(x[3], a[1])\n{\n  v = ;\n  w = q;\n  if x[1] > then v = 1; endif;\n  u = 007;\n  my_model = v;\n}\n");
+      "my_model(x[3], a[1])\n{\n  v = ;\n  w = q;\n  if x[1] > then v = 1; endif;\n  u = 007;\n  "
+      "my_model = v;\n}\n");
   EXPECT_EQ(p.errorLines(), (std::vector<int>{3, 4, 5, 6}));
 }
 

@@ -67,7 +67,8 @@ std::vector<std::string> corpus() {
     std::ifstream in(n, std::ios::binary);
     std::ostringstream ss;
     ss << in.rdbuf();
-    if (ss.str().size() < 20000) c.push_back(ss.str());  // the big generated ones add time, not shapes
+    if (ss.str().size() < 20000)
+      c.push_back(ss.str());  // the big generated ones add time, not shapes
   }
   return c;
 }
@@ -76,7 +77,9 @@ std::vector<std::string> corpus() {
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
   size_t i = 0;
-  auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; };
+  auto word = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.';
+  };
   while (i < s.size()) {
     size_t j = i + 1;
     if (word(s[i]))
@@ -89,9 +92,11 @@ std::vector<std::string> split(const std::string& s) {
 
 std::string mutate(const std::string& src, std::mt19937& rng) {
   std::vector<std::string> t = split(src);
-  static const char* kInsert[] = {"(", ")", "[", "]", "{", "}", ";", ",", "=", "-", "--", "^", "if", "then",
-                                  "endif", "while", "loop", "endloop", "array", "x", "a", "s", "1e05", "007",
-                                  "\r", "\"", "my_model", "not", "xor", "hfSphere", "sqrt", "9999999999", "\t"};
+  static const char* kInsert[] = {
+      "(",     ")",   "[",        "]",    "{",          "}",     ";",     ",",    "=",
+      "-",     "--",  "^",        "if",   "then",       "endif", "while", "loop", "endloop",
+      "array", "x",   "a",        "s",    "1e05",       "007",   "\r",    "\"",   "my_model",
+      "not",   "xor", "hfSphere", "sqrt", "9999999999", "\t"};
   int n = 1 + static_cast<int>(rng() % 4);
   for (int k = 0; k < n && !t.empty(); ++k) {
     size_t i = rng() % t.size(), j = rng() % t.size();
@@ -100,7 +105,9 @@ std::string mutate(const std::string& src, std::mt19937& rng) {
       case 1: t.insert(t.begin() + static_cast<long>(i), t[i]); break;
       case 2: std::swap(t[i], t[j]); break;
       case 3: t[i] = kInsert[rng() % (sizeof kInsert / sizeof kInsert[0])]; break;
-      case 4: t.insert(t.begin() + static_cast<long>(i), std::string(1, static_cast<char>(rng() % 256))); break;
+      case 4:
+        t.insert(t.begin() + static_cast<long>(i), std::string(1, static_cast<char>(rng() % 256)));
+        break;
       case 5: t.resize(i + 1); break;  // truncation
     }
   }
@@ -114,13 +121,15 @@ std::string mutate(const std::string& src, std::mt19937& rng) {
 TEST(Robustness, MutatedModelsNeverCrashTheCompiler) {
   std::vector<std::string> c = corpus();
   unsigned seed = 12345;
-  if (const char* e = std::getenv("HFC_ROBUSTNESS_SEED")) seed = static_cast<unsigned>(std::atoi(e));
+  if (const char* e = std::getenv("HFC_ROBUSTNESS_SEED"))
+    seed = static_cast<unsigned>(std::atoi(e));
   std::mt19937 rng(seed);
   int accepted = 0, rejected = 0;
   CompileOptions opts;
   opts.loopCap = 100;
   int iterations = 3000;  // HFC_ROBUSTNESS_ITERATIONS overrides, for longer local runs
-  if (const char* e = std::getenv("HFC_ROBUSTNESS_ITERATIONS")) iterations = std::max(1, std::atoi(e));
+  if (const char* e = std::getenv("HFC_ROBUSTNESS_ITERATIONS"))
+    iterations = std::max(1, std::atoi(e));
   for (int iter = 0; iter < iterations; ++iter) {
     const std::string& base = c[static_cast<size_t>(iter) % c.size()];
     std::string text = mutate(base, rng);

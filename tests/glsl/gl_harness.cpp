@@ -52,12 +52,16 @@ void main() {
 
 std::string infoLog(GLuint obj, bool program) {
   GLint n = 0;
-  if (program) glGetProgramiv(obj, GL_INFO_LOG_LENGTH, &n);
-  else glGetShaderiv(obj, GL_INFO_LOG_LENGTH, &n);
+  if (program)
+    glGetProgramiv(obj, GL_INFO_LOG_LENGTH, &n);
+  else
+    glGetShaderiv(obj, GL_INFO_LOG_LENGTH, &n);
   std::string s(n > 0 ? n : 0, '\0');
   if (n > 0) {
-    if (program) glGetProgramInfoLog(obj, n, nullptr, s.data());
-    else glGetShaderInfoLog(obj, n, nullptr, s.data());
+    if (program)
+      glGetProgramInfoLog(obj, n, nullptr, s.data());
+    else
+      glGetShaderInfoLog(obj, n, nullptr, s.data());
   }
   while (!s.empty() && s.back() == '\0') s.pop_back();
   return s;
@@ -79,8 +83,8 @@ GLuint compile(GLenum type, const std::string& src, std::string* log) {
 }
 
 EGLDisplay openDisplay() {
-  auto getPlatformDisplay =
-      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!getPlatformDisplay) return EGL_NO_DISPLAY;
   EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   if (d != EGL_NO_DISPLAY && eglInitialize(d, nullptr, nullptr)) return d;
@@ -111,15 +115,19 @@ GlHarness::GlHarness() {
   }
   display_ = d;
   const EGLint cfgAttrs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                            EGL_NONE};
+                             EGL_NONE};
   EGLConfig cfg;
   EGLint n = 0;
   if (!eglBindAPI(EGL_OPENGL_API) || !eglChooseConfig(d, cfgAttrs, &cfg, 1, &n) || n < 1) {
     error_ = "no EGL config for OpenGL";
     return;
   }
-  const EGLint ctxAttrs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                             EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+  const EGLint ctxAttrs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                             4,
+                             EGL_CONTEXT_MINOR_VERSION,
+                             5,
+                             EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                             EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                              EGL_NONE};
   EGLContext c = eglCreateContext(d, cfg, EGL_NO_CONTEXT, ctxAttrs);
   if (c == EGL_NO_CONTEXT || !eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, c)) {
@@ -185,7 +193,8 @@ bool GlHarness::evaluate(const hfc::GlslModel& m, const std::vector<std::array<f
   glUniform3fv(glGetUniformLocation(prog, "u_pts"), kMaxPoints, flat.data());
   glUniform1f(glGetUniformLocation(prog, "u_h"), h);
   GLint la = glGetUniformLocation(prog, "hf_a");
-  if (la >= 0 && !params.empty()) glUniform1fv(la, static_cast<GLsizei>(params.size()), params.data());
+  if (la >= 0 && !params.empty())
+    glUniform1fv(la, static_cast<GLsizei>(params.size()), params.data());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   std::vector<float> px(4 * n * kRows);
   glReadPixels(0, 0, n, kRows, GL_RGBA, GL_FLOAT, px.data());

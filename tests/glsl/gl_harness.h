@@ -28,7 +28,7 @@ class GlHarness {
     std::array<float, 4> gradient{};  // d/dx, d/dy, d/dz, value
     float lo = 0, hi = 0;             // hf_interval over [p - h, p + h]
     bool capHit = false;
-    float lo0 = 0, hi0 = 0;           // hf_interval(p, p): bounds the float rounding at p
+    float lo0 = 0, hi0 = 0;  // hf_interval(p, p): bounds the float rounding at p
   };
   // Evaluates every form at the points (at most 64); false with *log on compile/link failure.
   bool evaluate(const hfc::GlslModel& m, const std::vector<std::array<float, 3>>& pts,

@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -95,7 +95,8 @@ TEST(GlslConformance, EveryModelCompilesAndMatches) {
     for (const ExpectPoint& e : expect) {
       if (!e.ok || (prog.xDim > 3 && e.x[3] != 0.0)) continue;
       if (static_cast<int>(pts.size()) == GlHarness::kMaxPoints) break;
-      pts.push_back({static_cast<float>(e.x[0]), static_cast<float>(e.x[1]), static_cast<float>(e.x[2])});
+      pts.push_back(
+          {static_cast<float>(e.x[0]), static_cast<float>(e.x[1]), static_cast<float>(e.x[2])});
       used.push_back(&e);
     }
     if (pts.empty()) pts.push_back({0, 0, 0});
@@ -128,15 +129,17 @@ TEST(GlslConformance, EveryModelCompilesAndMatches) {
           << ", reference " << e.f;
       // hf_interval over the box of half-width 0.01 around the point encloses f there
       EXPECT_TRUE(out[i].lo <= e.f && e.f <= out[i].hi)
-          << "interval [" << out[i].lo << ", " << out[i].hi << "] misses " << e.f << " at (" << e.x[0]
-          << ", " << e.x[1] << ", " << e.x[2] << ")";
+          << "interval [" << out[i].lo << ", " << out[i].hi << "] misses " << e.f << " at ("
+          << e.x[0] << ", " << e.x[1] << ", " << e.x[2] << ")";
       for (size_t k = 0; k < std::min<size_t>(3, e.s.size()); ++k)
         EXPECT_LE(std::fabs(out[i].attrs[k] - e.s[k]), 1e-4 * std::max(1.0, std::fabs(e.s[k])))
             << "s[" << k + 1 << "] at (" << e.x[0] << ", " << e.x[1] << ", " << e.x[2] << ")";
     }
   }
-  std::printf("%d models, %d points checked on %s; %d rejected by the front end, %d large ones "
-              "not compiled\n", models, points, gl().renderer().c_str(), frontEndRejects, skippedLarge);
+  std::printf(
+      "%d models, %d points checked on %s; %d rejected by the front end, %d large ones "
+      "not compiled\n",
+      models, points, gl().renderer().c_str(), frontEndRejects, skippedLarge);
   EXPECT_GE(models + skippedLarge, 70);  // 72 value cases in the corpus of 90
 }
 

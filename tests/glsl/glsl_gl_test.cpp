@@ -30,9 +30,9 @@ GlHarness& gl() {
   return h;
 }
 
-#define REQUIRE_GL()                                                             \
-  do {                                                                           \
-    if (!gl().ok()) GTEST_SKIP() << "no GL 4.5 context: " << gl().error();       \
+#define REQUIRE_GL()                                                       \
+  do {                                                                     \
+    if (!gl().ok()) GTEST_SKIP() << "no GL 4.5 context: " << gl().error(); \
   } while (0)
 
 std::vector<Pt> testPoints(int n, unsigned seed, float range) {
@@ -83,11 +83,11 @@ void checkProgram(const hfc::Program& prog, const std::vector<double>& params,
     const double slack = std::max(0.0, static_cast<double>(o.hi0) - o.lo0);
     EXPECT_LE(o.lo0, r.value + 1e-6 * std::max(1.0, std::fabs(r.value)));
     EXPECT_GE(o.hi0, r.value - 1e-6 * std::max(1.0, std::fabs(r.value)));
-    EXPECT_LE(std::fabs(o.value - r.value), 1e-4 * std::max(1.0, std::fabs(r.value)) + slack) << "value at " << x << "," << y << "," << z << ": gpu "
-                                              << o.value << " cpu " << r.value;
+    EXPECT_LE(std::fabs(o.value - r.value), 1e-4 * std::max(1.0, std::fabs(r.value)) + slack)
+        << "value at " << x << "," << y << "," << z << ": gpu " << o.value << " cpu " << r.value;
     for (size_t k = 0; k < std::min<size_t>(3, r.attrs.size()); ++k)
-      EXPECT_TRUE(near(o.attrs[k], r.attrs[k], 1e-4)) << "s[" << k + 1 << "] gpu " << o.attrs[k]
-                                                      << " cpu " << r.attrs[k];
+      EXPECT_TRUE(near(o.attrs[k], r.attrs[k], 1e-4))
+          << "s[" << k + 1 << "] gpu " << o.attrs[k] << " cpu " << r.attrs[k];
     // gradient: value and central differences of the double evaluator
     EXPECT_LE(std::fabs(o.gradient[3] - r.value), 1e-4 * std::max(1.0, std::fabs(r.value)) + slack)
         << "gradient's value";
@@ -121,7 +121,9 @@ TEST(GlslGl, ContextIsGl45) {
   REQUIRE_GL();
   std::printf("GL_RENDERER: %s\n", gl().renderer().c_str());
   std::string log;
-  EXPECT_NE(gl().compileFragment("#version 450 core\nout vec4 c; void main() { c = vec4(1.0); }\n", &log), 0u)
+  EXPECT_NE(
+      gl().compileFragment("#version 450 core\nout vec4 c; void main() { c = vec4(1.0); }\n", &log),
+      0u)
       << log;
 }
 
@@ -154,7 +156,9 @@ TEST(GlslGl, IntervalIsTightOnASphere) {
   glsltest::TestProgram t = glsltest::sphereProgram();
   std::vector<GlHarness::PointOut> out;
   std::string log;
-  ASSERT_TRUE(gl().evaluate(hfc::emitGlsl(t.program), {{0.5f, 0.5f, 0.5f}}, {1.5f}, 0.01f, &out, &log)) << log;
+  ASSERT_TRUE(
+      gl().evaluate(hfc::emitGlsl(t.program), {{0.5f, 0.5f, 0.5f}}, {1.5f}, 0.01f, &out, &log))
+      << log;
   // f = 2.25 - |p|^2 over [0.49, 0.51]^3: [2.25 - 3*0.51^2, 2.25 - 3*0.49^2]
   EXPECT_NEAR(out[0].lo, 2.25 - 3 * 0.51 * 0.51, 1e-4);
   EXPECT_NEAR(out[0].hi, 2.25 - 3 * 0.49 * 0.49, 1e-4);
@@ -196,7 +200,9 @@ TEST(GlslGl, DriverErrorIsMappedToTheHfLine) {
   std::string log;
   EXPECT_EQ(gl().compileFragment(glsltest::evalShaderSource(m), &log), 0u);
   std::string mapped = hfc::mapShaderLog(m, log, glsltest::evalShaderFirstLine());
-  EXPECT_NE(mapped.find("control.hf:9:"), std::string::npos) << "log:\n" << log << "\nmapped:\n" << mapped;
+  EXPECT_NE(mapped.find("control.hf:9:"), std::string::npos) << "log:\n"
+                                                             << log << "\nmapped:\n"
+                                                             << mapped;
 }
 
 // R-functions of one large and one small operand keep the small one's digits in the value and
@@ -204,9 +210,10 @@ TEST(GlslGl, DriverErrorIsMappedToTheHfLine) {
 // with a far-away piece to the larger operand's rounding error, 2^-10 at 8000).
 TEST(GlslGl, RFunctionsKeepTheSmallOperandsDigits) {
   REQUIRE_GL();
-  const std::vector<Pt> pts = {{-8000.f, 1e-3f, 0.f},  {-8000.f, -1e-3f, 0.f}, {8000.f, 3.7e-4f, 0.f},
-                               {8000.f, -2.2e-5f, 0.f}, {1e-3f, -3.0e5f, 0.f},  {-1e-3f, 3.0e5f, 0.f},
-                               {-1.5f, 0.25f, 0.f},     {2.5f, -0.75f, 0.f}};
+  const std::vector<Pt> pts = {{-8000.f, 1e-3f, 0.f},  {-8000.f, -1e-3f, 0.f},
+                               {8000.f, 3.7e-4f, 0.f}, {8000.f, -2.2e-5f, 0.f},
+                               {1e-3f, -3.0e5f, 0.f},  {-1e-3f, 3.0e5f, 0.f},
+                               {-1.5f, 0.25f, 0.f},    {2.5f, -0.75f, 0.f}};
   for (hfc::Op op : {hfc::Op::ROr, hfc::Op::RAnd, hfc::Op::RSub}) {
     hfc::Program p;
     hfc::Builder b(p);
@@ -220,13 +227,16 @@ TEST(GlslGl, RFunctionsKeepTheSmallOperandsDigits) {
     ASSERT_TRUE(gl().evaluate(m, pts, {}, 0.01f, &out, &log)) << log;
     for (size_t i = 0; i < pts.size(); ++i) {
       const long double a = pts[i][0], c = pts[i][1], r = std::sqrt(a * a + c * c);
-      const long double want = op == hfc::Op::ROr ? a + c + r : op == hfc::Op::RAnd ? a + c - r : a - c - r;
+      const long double want = op == hfc::Op::ROr    ? a + c + r
+                               : op == hfc::Op::RAnd ? a + c - r
+                                                     : a - c - r;
       // a few roundings of the result itself (GLSL allows sqrt and division some ulps)
       const double allowed = 16 * std::ldexp(1.0, -23) * std::fabs(static_cast<double>(want));
       EXPECT_LE(std::fabs(out[i].value - want), allowed)
           << hfc::opInfo(op).name << "(" << a << ", " << c << "): value " << out[i].value;
       EXPECT_LE(std::fabs(out[i].gradient[3] - want), allowed)
-          << hfc::opInfo(op).name << "(" << a << ", " << c << "): gradient's value " << out[i].gradient[3];
+          << hfc::opInfo(op).name << "(" << a << ", " << c << "): gradient's value "
+          << out[i].gradient[3];
     }
   }
 }

@@ -59,8 +59,8 @@ void checkGolden(const std::string& name, const std::string& emitted) {
   std::string la, lb;
   int line = 1;
   while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
-  FAIL() << name << ".glsl differs at line " << line << ":\n  golden: " << la << "\n  now:    " << lb
-         << "\n(FREP_UPDATE_GOLDEN=1 regenerates after an intended change)";
+  FAIL() << name << ".glsl differs at line " << line << ":\n  golden: " << la
+         << "\n  now:    " << lb << "\n(FREP_UPDATE_GOLDEN=1 regenerates after an intended change)";
 }
 
 TEST(GlslGolden, HandBuiltPrograms) {

@@ -129,16 +129,16 @@ TestProgram allOpsProgram() {
     m.line(line++);
     acc = b.add(acc, t);
   };
-  for (Op op : {Op::Sqrt, Op::Exp, Op::Log, Op::Log10, Op::Sin, Op::Cos, Op::Tan, Op::Asin,
-                Op::Acos, Op::Atan, Op::Sinh, Op::Cosh, Op::Tanh, Op::Abs, Op::Floor, Op::Ceil,
-                Op::Trunc, Op::Frac, Op::Round, Op::Square, Op::Neg, Op::Not})
+  for (Op op : {Op::Sqrt,  Op::Exp,  Op::Log,   Op::Log10,  Op::Sin,  Op::Cos, Op::Tan,   Op::Asin,
+                Op::Acos,  Op::Atan, Op::Sinh,  Op::Cosh,   Op::Tanh, Op::Abs, Op::Floor, Op::Ceil,
+                Op::Trunc, Op::Frac, Op::Round, Op::Square, Op::Neg,  Op::Not})
     addTerm(b.unary(op, op == Op::Floor || op == Op::Ceil || op == Op::Trunc || op == Op::Round ||
                                 op == Op::Frac
                             ? b.mul(v, m.c(2.7))
                             : u));
-  for (Op op : {Op::Add, Op::Sub, Op::Mul, Op::Div, Op::Pow, Op::Atan2, Op::Min, Op::Max,
-                Op::Fmod, Op::ROr, Op::RAnd, Op::RSub, Op::Lt, Op::Le, Op::Gt, Op::Ge,
-                Op::EqEps, Op::NeEps, Op::And, Op::Or})
+  for (Op op : {Op::Add, Op::Sub,  Op::Mul,   Op::Div,   Op::Pow,  Op::Atan2, Op::Min,
+                Op::Max, Op::Fmod, Op::ROr,   Op::RAnd,  Op::RSub, Op::Lt,    Op::Le,
+                Op::Gt,  Op::Ge,   Op::EqEps, Op::NeEps, Op::And,  Op::Or})
     addTerm(b.binary(op, v, u));
   addTerm(b.binary(Op::Pow, w, m.c(3)));
   addTerm(b.binary(Op::Pow, v, m.c(-2)));

@@ -28,7 +28,8 @@ TEST(GpuContext, EglDevice) { expectWorking("egl-device"); }
 TEST(GpuContext, OsmesaModule) { expectWorking("osmesa"); }
 TEST(GpuContext, AutoPicksAHeadlessPath) {
   std::unique_ptr<Context> c = createContext(ContextKind::Auto);
-  EXPECT_TRUE(c->kind() == "egl" || c->kind() == "egl-device" || c->kind() == "osmesa") << c->kind();
+  EXPECT_TRUE(c->kind() == "egl" || c->kind() == "egl-device" || c->kind() == "osmesa")
+      << c->kind();
 }
 
 TEST(GpuContext, SwitchingBetweenContextsRebindsTheLoader) {

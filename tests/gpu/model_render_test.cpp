@@ -6,9 +6,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "render/scene_file.h"
 #include "gpu/gpu_renderer.h"
 #include "hfc/compile.h"
+#include "render/scene_file.h"
 
 namespace frep::gpu {
 namespace {

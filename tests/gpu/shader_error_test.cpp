@@ -33,7 +33,10 @@ TEST(GpuShaderError, ReportsTheHfLine) {
 TEST(GpuShaderError, HookInjectsAFailure) {
   GpuOptions o;
   o.context = gpu::ContextKind::Egl;
-  o.glslHook = [](hfc::GlslModel& m) { m.code += "this is not glsl;\n"; m.lineMap.push_back(3); };
+  o.glslHook = [](hfc::GlslModel& m) {
+    m.code += "this is not glsl;\n";
+    m.lineMap.push_back(3);
+  };
   try {
     makeGpuRendererFromGlsl(test::sphereGlsl(), o);
     FAIL() << "compiled";

@@ -46,7 +46,8 @@ void expectMatchesClosedForm(const Frame& f, const Scene& s, float normalTol) {
       }
       ++hits;
       EXPECT_NEAR(f.depth[i], t, 1e-3f) << "pixel " << x << "," << y;
-      for (int k = 0; k < 3; ++k) EXPECT_NEAR(f.normal[3 * i + k], n[k], normalTol) << x << "," << y;
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(f.normal[3 * i + k], n[k], normalTol) << x << "," << y;
       EXPECT_GE(f.steps[i], 1.0f);
     }
   EXPECT_GT(hits, s.width * s.height / 40);
@@ -105,7 +106,8 @@ TEST(GpuSphere, LoopCapHitsAreCounted) {
   for (int y = 0; y < s.height; ++y)
     for (int x = 0; x < s.width; ++x) {
       float t0, t1;
-      inBox += clipToBox(cf.eye, primaryDirection(cf, x, y, s.width, s.height), s.boxMin, s.boxMax, t0, t1);
+      inBox += clipToBox(cf.eye, primaryDirection(cf, x, y, s.width, s.height), s.boxMin, s.boxMax,
+                         t0, t1);
     }
   EXPECT_GT(inBox, 0);
   EXPECT_EQ(info.loopCapHits, inBox);

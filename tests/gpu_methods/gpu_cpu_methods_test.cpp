@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "cpu/cpu_renderer.h"
 #include "app/compare.h"
-#include "render/scene_file.h"
+#include "cpu/cpu_renderer.h"
 #include "hfc/compile.h"
+#include "render/scene_file.h"
 #include "tests/renderer/backend.h"
 
 namespace frep {
@@ -38,9 +38,12 @@ void expectAgree(const std::string& name, Method method, const char* expectUsed)
   CompareResult r = compareFrames(g, c, t);
   // The size is chosen so that the share of depths allowed past their bound is pixels, not none.
   EXPECT_GE((1 - t.depthFrac) * r.bothHit, 2.0) << r.bothHit << " pixels hit in both";
-  std::printf("[%s/%s] GPU vs CPU 128x128:\n%s", name.c_str(), expectUsed, formatReport(r, t).c_str());
-  EXPECT_TRUE(r.maskOk) << r.maskDiff << " mask disagreements, " << r.maskDiffSilhouette << " on silhouettes";
-  EXPECT_TRUE(r.depthOk) << r.depthOver << " pixels over the depth bound (worst " << r.depth.value << ")";
+  std::printf("[%s/%s] GPU vs CPU 128x128:\n%s", name.c_str(), expectUsed,
+              formatReport(r, t).c_str());
+  EXPECT_TRUE(r.maskOk) << r.maskDiff << " mask disagreements, " << r.maskDiffSilhouette
+                        << " on silhouettes";
+  EXPECT_TRUE(r.depthOk) << r.depthOver << " pixels over the depth bound (worst " << r.depth.value
+                         << ")";
   EXPECT_TRUE(r.normalOk) << r.normalOver << " pixels over the normal bound";
   EXPECT_EQ(r.nonFinite, 0);
 }

@@ -10,10 +10,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "cpu/cpu_renderer.h"
 #include "app/compare.h"
-#include "render/scene_file.h"
+#include "cpu/cpu_renderer.h"
 #include "hfc/compile.h"
+#include "render/scene_file.h"
 #include "tests/renderer/backend.h"
 
 namespace frep {
@@ -69,7 +69,9 @@ TEST_P(GpuVsCpuSecondary, Agree) {
 
 INSTANTIATE_TEST_SUITE_P(Models, GpuVsCpuSecondary,
                          testing::Values("cup", "metamorphosis", "fractal", "noise_csg", "shikki"),
-                         [](const testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
+                         [](const testing::TestParamInfo<const char*>& i) {
+                           return std::string(i.param);
+                         });
 
 }  // namespace
 }  // namespace frep

@@ -15,8 +15,10 @@ TEST(LibAttributes, SetColorWritesOnlyInside) {
     ASSERT_EQ(r.status, EvalStatus::Ok) << r.error;
     EXPECT_EQ(r.value, 1.0);
     ASSERT_EQ(r.attrs.size(), 3u);
-    if (f >= 0) EXPECT_EQ(r.attrs, (V{0.1, 0.2, 0.3}));
-    else EXPECT_EQ(r.attrs, (V{0, 0, 0}));
+    if (f >= 0)
+      EXPECT_EQ(r.attrs, (V{0.1, 0.2, 0.3}));
+    else
+      EXPECT_EQ(r.attrs, (V{0, 0, 0}));
   }
 }
 
@@ -31,13 +33,20 @@ V unionRef(double f1, double f2, V out, const V& c1, const V& c2, int op, double
   u = f1 + f2 + std::sqrt(f1 * f1 + f2 * f2);
   if (u > -1e-6) {
     for (size_t i = 0; i < out.size(); ++i) {
-      if (f1 >= 0 && f2 < 0) out[i] = c1[i];
-      else if (f2 >= 0 && f1 < 0) out[i] = c2[i];
-      else if (op == 0) out[i] = c1[i];
-      else if (op == 1) out[i] = c2[i];
-      else if (op == 2) out[i] = c1[i] + c2[i];
-      else if (op == 3) out[i] = std::min(c1[i], c2[i]);
-      else if (op == 4) out[i] = std::max(c1[i], c2[i]);
+      if (f1 >= 0 && f2 < 0)
+        out[i] = c1[i];
+      else if (f2 >= 0 && f1 < 0)
+        out[i] = c2[i];
+      else if (op == 0)
+        out[i] = c1[i];
+      else if (op == 1)
+        out[i] = c2[i];
+      else if (op == 2)
+        out[i] = c1[i] + c2[i];
+      else if (op == 3)
+        out[i] = std::min(c1[i], c2[i]);
+      else if (op == 4)
+        out[i] = std::max(c1[i], c2[i]);
     }
   }
   return out;

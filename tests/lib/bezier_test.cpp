@@ -29,7 +29,8 @@ TEST(LibBezier, VolumeMatchesFormula) {
     double B = 0;
     for (int i = 0; i < l; ++i)
       for (int j = 0; j < m; ++j)
-        for (int q = 0; q < n; ++q) B += bern(i, l - 1, u) * bern(j, m - 1, v) * bern(q, n - 1, t) * w[i * m * n + j * n + q];
+        for (int q = 0; q < n; ++q)
+          B += bern(i, l - 1, u) * bern(j, m - 1, v) * bern(q, n - 1, t) * w[i * m * n + j * n + q];
     double xt = (p[0] - box[0]) * (box[3] - p[0]), yt = (p[1] - box[1]) * (box[4] - p[1]),
            zt = (p[2] - box[2]) * (box[5] - p[2]);
     EXPECT_TRUE(near(got, rint2(rint2(rint2(xt, yt), zt), B)));

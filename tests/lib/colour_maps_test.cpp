@@ -18,7 +18,8 @@ V lookUpRef(double t, int nOut, const V& attrs, const V& map, bool smooth) {
     if (t >= map[i] && t < map[i + 1]) {
       double l = (t - map[i]) / (map[i + 1] - map[i]);
       for (int j = 0; j < nOut; ++j)
-        out[j] = smooth ? (1 - l) * attrs[nOut * i + j] + l * attrs[nOut * (i + 1) + j] : attrs[nOut * i + j];
+        out[j] = smooth ? (1 - l) * attrs[nOut * i + j] + l * attrs[nOut * (i + 1) + j]
+                        : attrs[nOut * i + j];
       return out;
     }
   for (int j = 0; j < nOut; ++j) out[j] = attrs[nOut * (n - 1) + j];
@@ -34,7 +35,8 @@ TEST(LibColourMaps, LookUpTables) {
     for (bool smooth : {false, true}) {
       LibCall k(3, 3);
       k.real(t).s().array(attrs, "attrs").array(map, "map");
-      PointResult res = evalAt(k.build(smooth ? "hfa_smoothlookuptable" : "hfa_lookuptable"), {0, 0, 0});
+      PointResult res =
+          evalAt(k.build(smooth ? "hfa_smoothlookuptable" : "hfa_lookuptable"), {0, 0, 0});
       ASSERT_EQ(res.status, EvalStatus::Ok) << res.error;
       EXPECT_EQ(res.value, 1.0);
       V want = lookUpRef(t, 3, attrs, map, smooth);
@@ -75,9 +77,12 @@ V hsvToRgb(double h, double s, double v) {
   while (h < 0) h += 360;
   while (h > 360) h -= 360;
   double r, g, b;
-  if (h < 120) r = (120 - h) / 60, g = h / 60, b = 0;
-  else if (h < 240) r = 0, g = (240 - h) / 60, b = (h - 120) / 60;
-  else r = (h - 240) / 60, g = 0, b = (360 - h) / 60;
+  if (h < 120)
+    r = (120 - h) / 60, g = h / 60, b = 0;
+  else if (h < 240)
+    r = 0, g = (240 - h) / 60, b = (h - 120) / 60;
+  else
+    r = (h - 240) / 60, g = 0, b = (360 - h) / 60;
   r = std::min(r, 1.0), g = std::min(g, 1.0), b = std::min(b, 1.0);
   return {(1 - s + s * r) * v, (1 - s + s * g) * v, (1 - s + s * b) * v};
 }
@@ -111,7 +116,8 @@ namespace hfc::test {
 namespace {
 
 V splineRef(const V& knot, int n, double x, double xmin, double xmax) {
-  static const double cr[4][4] = {{-0.5, 1.5, -1.5, 0.5}, {1.0, -2.5, 2.0, -0.5}, {-0.5, 0.0, 0.5, 0.0}, {0.0, 1.0, 0.0, 0.0}};
+  static const double cr[4][4] = {
+      {-0.5, 1.5, -1.5, 0.5}, {1.0, -2.5, 2.0, -0.5}, {-0.5, 0.0, 0.5, 0.0}, {0.0, 1.0, 0.0, 0.0}};
   int size = static_cast<int>(knot.size()) / n;
   V s(n);
   x = (x - xmin) / (xmax - xmin);
@@ -159,7 +165,8 @@ namespace {
 
 double gardnerN(double x, double y, double z, double ph, double a2) {
   double sx = std::sin(a2 * x), sy = std::sin(a2 * y), sz = std::sin(a2 * z), a1d = 1 / 1.17;
-  double S = (sx + a1d * std::sin(a2 * x / 1.35 + ph * sz)) * (sy + a1d * std::sin(a2 * y / 1.35 + ph * sx)) *
+  double S = (sx + a1d * std::sin(a2 * x / 1.35 + ph * sz)) *
+             (sy + a1d * std::sin(a2 * y / 1.35 + ph * sx)) *
              (sz + a1d * std::sin(a2 * z / 1.35 + ph * sy));
   double c = 2.17 / 1.17, cmin = std::pow(-c, 3), cmax = -cmin;
   return (S - cmin) / (cmax - cmin);
@@ -187,7 +194,8 @@ TEST(LibColourMaps, CirclesAndCrackles) {
     for (int j = 0; j < 3; ++j) EXPECT_TRUE(near(res.attrs[j], want[j]));
     // crackles
     double freq = r.uni(0.5, 3), ph = (std::fabs(p[0]) + std::fabs(p[1]) + std::fabs(p[2])) / 3;
-    double sum = (-1 + 2 * gardnerN(p[0], p[0], p[2], ph, freq)) + (-1 + 2 * gardnerN(p[1], p[1], p[0], ph, freq)) +
+    double sum = (-1 + 2 * gardnerN(p[0], p[0], p[2], ph, freq)) +
+                 (-1 + 2 * gardnerN(p[1], p[1], p[0], ph, freq)) +
                  (-1 + 2 * gardnerN(p[2], p[2], p[1], ph, freq));
     int ci = static_cast<int>((sum - std::floor(sum)) * 1000.0);
     double cv = (1 + std::sin(ci * 2.0 * M_PI / 1000.0)) / 2;

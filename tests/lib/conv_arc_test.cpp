@@ -23,20 +23,27 @@ V applyRot(const Rot& r, const V& v) {
   return o;
 }
 double term(const V& q, double r, double S, double th) {
-  double a = 2 * r * S * S, d2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2], b = 1 + r * r * S * S + S * S * d2;
-  double p2 = -std::pow(r, 4) * std::pow(S, 4) + 2 * r * r * S * S * (S * S * (d2 - 2 * q[2] * q[2]) - 1) -
+  double a = 2 * r * S * S, d2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2],
+         b = 1 + r * r * S * S + S * S * d2;
+  double p2 = -std::pow(r, 4) * std::pow(S, 4) +
+              2 * r * r * S * S * (S * S * (d2 - 2 * q[2] * q[2]) - 1) -
               (1 + S * S * d2) * (1 + S * S * d2);
   double p1 = std::sqrt(std::fabs(p2)), p3 = p1 * p2, x = q[0], y = q[1];
   double f1 = (b * y) / (x * p2 * (a * x - b)) +
-              (a * (x * x + y * y) * std::sin(th) - b * y) / (x * p2 * (a * (x * std::cos(th) + y * std::sin(th)) - b));
+              (a * (x * x + y * y) * std::sin(th) - b * y) /
+                  (x * p2 * (a * (x * std::cos(th) + y * std::sin(th)) - b));
   double w = (a * x + b) * std::tan(th / 2), f2;
-  if (p2 < 0) f2 = 2 * b * (std::atan(-a * y / p1) + std::atan((a * y - w) / p1)) / p3;
-  else f2 = 2 * b * (std::atanh(a * y / p1) + std::atanh((w - a * y) / p1)) / p3;
+  if (p2 < 0)
+    f2 = 2 * b * (std::atan(-a * y / p1) + std::atan((a * y - w) / p1)) / p3;
+  else
+    f2 = 2 * b * (std::atanh(a * y / p1) + std::atanh((w - a * y) / p1)) / p3;
   return f1 + f2;
 }
-double arcRef(const V& p, const V& c, double r, double& theta, const V& axis, double& angle, double S, double T) {
+double arcRef(const V& p, const V& c, double r, double& theta, const V& axis, double& angle,
+              double S, double T) {
   angle += 1e-6;
-  double i = axis[0] + 1e-6, j = axis[1] + 1e-6, k = axis[2] + 1e-6, len = std::sqrt(i * i + j * j + k * k);
+  double i = axis[0] + 1e-6, j = axis[1] + 1e-6, k = axis[2] + 1e-6,
+         len = std::sqrt(i * i + j * j + k * k);
   if (len < 1e-6) len = 1e-6;
   Rot R = rot(i / len, j / len, k / len, std::cos(kRd * -angle), std::sin(kRd * -angle));
   V d = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
@@ -45,7 +52,9 @@ double arcRef(const V& p, const V& c, double r, double& theta, const V& axis, do
   if (theta > 180) {
     double over = (theta - 180) * kRd;
     theta = 180;
-    f += term(applyRot(rot(0, 0, 1, std::cos(kRd * -180.0), std::sin(kRd * -180.0)), applyRot(R, d)), r, S, over);
+    f +=
+        term(applyRot(rot(0, 0, 1, std::cos(kRd * -180.0), std::sin(kRd * -180.0)), applyRot(R, d)),
+             r, S, over);
   }
   f += term(applyRot(R, d), r, S, theta * kRd);
   return f - T;
@@ -61,7 +70,12 @@ TEST(LibConvArc, MatchesTranscriptionAndMutatesArrays) {
     double thRef = theta, angRef = angle;
     double want = arcRef(p, c, r, thRef, axis, angRef, S, T);
     LibCall k;
-    k.x().array(c, "center").array({r}, "radius").array({theta}, "theta").array(axis, "axis").array({angle}, "angle");
+    k.x()
+        .array(c, "center")
+        .array({r}, "radius")
+        .array({theta}, "theta")
+        .array(axis, "axis")
+        .array({angle}, "angle");
     k.array({S}, "S").real(T);
     Program& prog = k.build("hfconvarc");
     PointResult res = evalAt(prog, p);

@@ -72,7 +72,8 @@ TEST(LibConvolutionShapes, VertexOrderAndMesh) {
     k.x().array(verts, "vect").array(tris, "tri").array({0.8, 1.3}, "S").real(0.2);
     double mesh = valueAt(k.build("hfconvmesh"), p);
     V t1(verts.begin(), verts.begin() + 9);
-    V t2 = {verts[6], verts[7], verts[8], verts[9], verts[10], verts[11], verts[0], verts[1], verts[2]};
+    V t2 = {verts[6],  verts[7], verts[8], verts[9], verts[10],
+            verts[11], verts[0], verts[1], verts[2]};
     double want = callTri(t1, {0.8}, 0, p) + callTri(t2, {1.3}, 0, p) - 0.2;
     EXPECT_TRUE(near(mesh, want, 1e-9));
   }

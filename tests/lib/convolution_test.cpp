@@ -34,7 +34,8 @@ TEST(LibConvolution, PointsLinesCurves) {
   Rng r;
   for (int it = 0; it < 200; ++it) {
     int n = 1 + it % 3;
-    V pts = r.vec(3 * (n + 1), -3, 3), ends = r.vec(3 * n, -3, 3), S = r.vec(n, 0.5, 2), p = r.vec(3, -4, 4);
+    V pts = r.vec(3 * (n + 1), -3, 3), ends = r.vec(3 * n, -3, 3), S = r.vec(n, 0.5, 2),
+      p = r.vec(3, -4, 4);
     double T = r.uni(0, 0.5);
     double fp = 0, fl = 0, fc = 0;
     for (int i = 0; i < n; ++i) {
@@ -58,7 +59,8 @@ TEST(LibConvolution, LineR) {
     V bg = r.vec(3 * n, -3, 3), en = r.vec(3 * n, -3, 3), p = r.vec(3, -4, 4);
     double R = r.uni(0.3, 2), S = R >= 1 ? 1 : 1 / R, f = 0, T = 0;
     for (int i = 0; i < n; ++i) {
-      double ex = en[3 * i] - bg[3 * i], ey = en[3 * i + 1] - bg[3 * i + 1], ez = en[3 * i + 2] - bg[3 * i + 2];
+      double ex = en[3 * i] - bg[3 * i], ey = en[3 * i + 1] - bg[3 * i + 1],
+             ez = en[3 * i + 2] - bg[3 * i + 2];
       double l = std::sqrt(ex * ex + ey * ey + ez * ez);
       double pT2 = 1 + S * S * R * R, qT2 = 1 + S * S * (R * R + l * l), pT = std::sqrt(pT2);
       T = l / (2 * pT2 * qT2) + std::atan(S * l / pT) / (2 * S * pT2 * pT);

@@ -26,8 +26,8 @@ double dellipsoid(const V& p, const V& c, double a, double b, double cc) {
     double P = t + a2, Q = t + b2, R = t + c2;
     double s = P * P * Q * Q * R * R - au * Q * Q * R * R - bv * P * P * R * R - cw * P * P * Q * Q;
     if (std::fabs(s) < 1e-6) break;
-    double ds = 2.0 * (P * Q * R * (Q * R + P * R + P * Q) - au * Q * R * (Q + R) - bv * P * R * (P + R) -
-                       cw * P * Q * (P + Q));
+    double ds = 2.0 * (P * Q * R * (Q * R + P * R + P * Q) - au * Q * R * (Q + R) -
+                       bv * P * R * (P + R) - cw * P * Q * (P + Q));
     t -= s / ds;
   }
   double dx = (a2 * p[0] + t * c[0]) / (t + a2) - p[0];
@@ -44,18 +44,26 @@ TEST(LibDistance, ConesCylinderTori) {
     double R = r.uni(0.3, 3), r0 = r.uni(0.2, 1.5);
     double X = p[0] - c[0], Y = p[1] - c[1], Z = p[2] - c[2];
     double t = std::atan(R);
-    EXPECT_TRUE(near(call("hfdconex", {c}, {R}, p), -(std::sqrt(Z * Z + Y * Y) * std::cos(t) - std::fabs(X) * std::sin(t))));
-    EXPECT_TRUE(near(call("hfdconey", {c}, {R}, p), -(std::sqrt(X * X + Z * Z) * std::cos(t) - std::fabs(Y) * std::sin(t))));
-    EXPECT_TRUE(near(call("hfdconez", {c}, {R}, p), -(std::sqrt(X * X + Y * Y) * std::cos(t) - std::fabs(Z) * std::sin(t))));
+    EXPECT_TRUE(near(call("hfdconex", {c}, {R}, p),
+                     -(std::sqrt(Z * Z + Y * Y) * std::cos(t) - std::fabs(X) * std::sin(t))));
+    EXPECT_TRUE(near(call("hfdconey", {c}, {R}, p),
+                     -(std::sqrt(X * X + Z * Z) * std::cos(t) - std::fabs(Y) * std::sin(t))));
+    EXPECT_TRUE(near(call("hfdconez", {c}, {R}, p),
+                     -(std::sqrt(X * X + Y * Y) * std::cos(t) - std::fabs(Z) * std::sin(t))));
     // distance from p to the line through c with direction u
     double w[3] = {X, Y, Z};
     double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2], cz = u[0] * w[1] - u[1] * w[0];
-    EXPECT_TRUE(near(call("hfdcylinder", {c, u}, {R}, p), R - std::sqrt((cx * cx + cy * cy + cz * cz) / uu)));
+    double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2],
+           cz = u[0] * w[1] - u[1] * w[0];
+    EXPECT_TRUE(near(call("hfdcylinder", {c, u}, {R}, p),
+                     R - std::sqrt((cx * cx + cy * cy + cz * cz) / uu)));
     double Rt = R + 2;
-    EXPECT_TRUE(near(call("hfdtorusx", {c}, {Rt, r0}, p), -(std::hypot(std::hypot(Y, Z) - Rt, X) - r0)));
-    EXPECT_TRUE(near(call("hfdtorusy", {c}, {Rt, r0}, p), -(std::hypot(std::hypot(X, Z) - Rt, Y) - r0)));
-    EXPECT_TRUE(near(call("hfdtorusz", {c}, {Rt, r0}, p), -(std::hypot(std::hypot(X, Y) - Rt, Z) - r0)));
+    EXPECT_TRUE(
+        near(call("hfdtorusx", {c}, {Rt, r0}, p), -(std::hypot(std::hypot(Y, Z) - Rt, X) - r0)));
+    EXPECT_TRUE(
+        near(call("hfdtorusy", {c}, {Rt, r0}, p), -(std::hypot(std::hypot(X, Z) - Rt, Y) - r0)));
+    EXPECT_TRUE(
+        near(call("hfdtorusz", {c}, {Rt, r0}, p), -(std::hypot(std::hypot(X, Y) - Rt, Z) - r0)));
   }
 }
 

@@ -43,7 +43,8 @@ TEST(LibCompile, RotatedLocalArrayFeedsAPrimitive) {
 }
 
 TEST(LibCompile, SentinelForTwoDimensionalX) {
-  auto m = compile("my_model(x[2], a[1]) { array c[3]; c = [0, 0, 0]; my_model = hfSphere(x, c, 1); }");
+  auto m =
+      compile("my_model(x[2], a[1]) { array c[3]; c = [0, 0, 0]; my_model = hfSphere(x, c, 1); }");
   ASSERT_TRUE(m.ok);
   EXPECT_EQ(eval(m, {0.1, 0.2}), -1111111111111.0);
 }
@@ -55,7 +56,8 @@ TEST(LibCompile, PerlinDeviationWarning) {
 }
 
 TEST(LibCompile, LibraryErrorsAreDiagnostics) {
-  auto shortArray = compile("my_model(x[3], a[1]) { array c[2]; c = [0, 0]; my_model = hfSphere(x, c, 1); }");
+  auto shortArray =
+      compile("my_model(x[3], a[1]) { array c[2]; c = [0, 0]; my_model = hfSphere(x, c, 1); }");
   EXPECT_FALSE(shortArray.ok);
   EXPECT_TRUE(hasDiag(shortArray, hfc::Diagnostic::Severity::Error, "'c'"));
   auto zeroSeg = compile(
@@ -66,7 +68,9 @@ TEST(LibCompile, LibraryErrorsAreDiagnostics) {
 }
 
 TEST(LibCompile, AttributesThroughS) {
-  auto m = compile("my_model(x[3], a[1], s[3]) { f = 1 - x[1]*x[1]; d = hfA_SetColor(f, s, 1, 0.5, 0); my_model = f; }");
+  auto m = compile(
+      "my_model(x[3], a[1], s[3]) { f = 1 - x[1]*x[1]; d = hfA_SetColor(f, s, 1, 0.5, 0); my_model "
+      "= f; }");
   ASSERT_TRUE(m.ok);
   hfc::PointEvaluator ev(m.program);
   std::vector<double> a = {0};

@@ -28,7 +28,8 @@ double dblend(double f1, double f2, double r, bool uni) {
 TEST(LibOperations, Blends) {
   Rng r;
   for (int it = 0; it < 400; ++it) {
-    double f1 = r.uni(-3, 3), f2 = r.uni(-3, 3), a0 = r.uni(-1, 1), a1 = r.uni(0.5, 2), a2 = r.uni(0.5, 2);
+    double f1 = r.uni(-3, 3), f2 = r.uni(-3, 3), a0 = r.uni(-1, 1), a1 = r.uni(0.5, 2),
+           a2 = r.uni(0.5, 2);
     double disp = a0 / (1 + (f1 / a1) * (f1 / a1) + (f2 / a2) * (f2 / a2));
     double root = std::sqrt(f1 * f1 + f2 * f2);
     EXPECT_TRUE(near(ops("hfblenduni", {f1, f2, a0, a1, a2}), f1 + f2 + root + disp));

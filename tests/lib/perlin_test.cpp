@@ -62,7 +62,7 @@ TEST(LibPerlin, FixedTablesNoise) {
     V q = {p[0] + 1e-5, p[1], p[2]};
     EXPECT_LT(std::fabs(noiseP(q) - n), 1e-4);
   }
-  EXPECT_GT(maxAbs, 0.2);  // not a constant
+  EXPECT_GT(maxAbs, 0.2);               // not a constant
   EXPECT_EQ(noiseP({3, -7, 12}), 0.0);  // gradient noise vanishes on the lattice
 }
 
@@ -76,7 +76,8 @@ TEST(LibPerlin, Turbulence) {
     double got = valueAt(k.build("hfa_turbulence"), p);
     EXPECT_EQ(k.ctx.warnings.size(), 1u);
     double want = 0;
-    for (double f = freq; f >= 1.0; f /= 2) want += std::fabs(2 * noise({p[0] * f, p[1] * f, p[2] * f}) - 1) / f;
+    for (double f = freq; f >= 1.0; f /= 2)
+      want += std::fabs(2 * noise({p[0] * f, p[1] * f, p[2] * f}) - 1) / f;
     EXPECT_TRUE(near(got, want, 1e-12));
   }
 }

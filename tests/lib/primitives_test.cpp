@@ -85,10 +85,12 @@ TEST(LibPrimitives, BlockAndSuperellipsoid) {
     EXPECT_TRUE(near(prim("hfblock", v, d, p), f));
 
     V c = r.vec(3, -1, 1);
-    double a = r.uni(1, 3), b = r.uni(1, 3), cc = r.uni(1, 3), s1 = r.uni(0.2, 2), s2 = r.uni(0.2, 2);
+    double a = r.uni(1, 3), b = r.uni(1, 3), cc = r.uni(1, 3), s1 = r.uni(0.2, 2),
+           s2 = r.uni(0.2, 2);
     double X = (p[0] - c[0]) / a, Y = (p[1] - c[1]) / b, Z = (p[2] - c[2]) / cc;
-    double want = 1 - std::pow(std::pow(std::fabs(X), 2 / s2) + std::pow(std::fabs(Y), 2 / s2), s2 / s1) -
-                  std::pow(std::fabs(Z), 2 / s1);
+    double want =
+        1 - std::pow(std::pow(std::fabs(X), 2 / s2) + std::pow(std::fabs(Y), 2 / s2), s2 / s1) -
+        std::pow(std::fabs(Z), 2 / s1);
     EXPECT_TRUE(near(prim("hfsuperell", c, {a, b, cc, s1, s2}, p), want));
   }
   EXPECT_EQ(prim("hfblock", {0, 0, 0}, {1, -1, 1}, {0.5, 0.5, 0.5}), kS);

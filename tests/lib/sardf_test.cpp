@@ -13,8 +13,10 @@ double quartic1(double a3, double a2, double a1, double a0) {
   double q = (2 * C2 * C2 * C2 - 9 * C3 * C2 * C1 + 27 * C3 * C3 * C0) / (-27 * C3 * C3 * C3);
   double pe = p * p / 27 * p, w = q / 4 * q - pe, hi;
   if (w < 0) {
-    double a = std::acos(std::max(-1.0, std::min(1.0, q / (2 * std::sqrt(pe))))) / 3, t = std::sqrt(p * 1.33333333333333);
-    hi = std::max(t * std::cos(a) + k, std::max(t * std::cos(a + 2 * M_PI / 3) + k, t * std::cos(a + 4 * M_PI / 3) + k));
+    double a = std::acos(std::max(-1.0, std::min(1.0, q / (2 * std::sqrt(pe))))) / 3,
+           t = std::sqrt(p * 1.33333333333333);
+    hi = std::max(t * std::cos(a) + k,
+                  std::max(t * std::cos(a + 2 * M_PI / 3) + k, t * std::cos(a + 4 * M_PI / 3) + k));
   } else if (w == 0) {
     hi = 2 * std::cbrt(q / 2) + k;
   } else {
@@ -24,7 +26,8 @@ double quartic1(double a3, double a2, double a1, double a0) {
   double b = std::sqrt(hi * hi - a0), m = (a3 * hi - a1) / (2 * b);
   for (double s : {1.0, -1.0}) {
     double B = a3 / 2 + s * m, C = hi + s * b, d = B * B - 4 * C;
-    if (d == 0) roots.push_back(-B / 2);
+    if (d == 0)
+      roots.push_back(-B / 2);
     else if (d > 0) {
       roots.push_back((-B + std::sqrt(d)) / 2);
       roots.push_back((-B - std::sqrt(d)) / 2);
@@ -61,7 +64,8 @@ double uni(double x, double y, double R, double al) {
     return 0;
   }
   if (y <= x + R && y >= x - R) {
-    double b = -2 * x - 4 * R - 2 * y, c = x * x + y * y + R * R + 2 * x * R + 2 * y * R, ds = b * b - 8 * c;
+    double b = -2 * x - 4 * R - 2 * y, c = x * x + y * y + R * R + 2 * x * R + 2 * y * R,
+           ds = b * b - 8 * c;
     return ds >= 0 ? (-b - std::sqrt(ds)) / 4 : 0;
   }
   return y < x - R ? x : y > x + R ? y : 0;
@@ -78,7 +82,8 @@ double inter(double x, double y, double R, double al) {
     if (x <= R || y <= R || (x <= 2 * R && y <= 2 * R && lim >= R * R)) {
       double xx = x * x / (4 * R), yy = y * y / (4 * R);
       if (xx <= y && yy <= x) {
-        double m = quartic1(-4 * std::sqrt(R), -4 * R, 4 * (x + y) * std::sqrt(R), -(x * x + y * y));
+        double m =
+            quartic1(-4 * std::sqrt(R), -4 * R, 4 * (x + y) * std::sqrt(R), -(x * x + y * y));
         return m * m;
       }
       if (xx > y) return y;
@@ -86,7 +91,8 @@ double inter(double x, double y, double R, double al) {
       return 0;
     }
     if (y <= x + R && y >= x - R) {
-      double b = -2 * x + 4 * R - 2 * y, c = x * x + y * y + R * R - 2 * x * R - 2 * y * R, ds = b * b - 8 * c;
+      double b = -2 * x + 4 * R - 2 * y, c = x * x + y * y + R * R - 2 * x * R - 2 * y * R,
+             ds = b * b - 8 * c;
       return ds >= 0 ? (-b + std::sqrt(ds)) / 4 : 0;
     }
     return y < x - R ? y : y > x + R ? x : 0;
@@ -113,17 +119,20 @@ TEST(LibSardf, MatchesTranscription) {
     double x = rng.uni(-3, 3), y = rng.uni(-3, 3), R = rng.uni(0.2, 1.5), al = rng.uni(0.2, 0.7);
     if (it % 7 == 0) y = 0;
     double wu = uni(x, y, R, al), wi = inter(x, y, R, al), ws = inter(x, -y, R, al);
-    EXPECT_TRUE(near(op("hfduni", x, y, R, al), wu, 1e-7)) << x << " " << y << " " << R << " " << al;
-    EXPECT_TRUE(near(op("hfdint", x, y, R, al), wi, 1e-7)) << x << " " << y << " " << R << " " << al;
-    EXPECT_TRUE(near(op("hfdsub", x, y, R, al), ws, 1e-7)) << x << " " << y << " " << R << " " << al;
+    EXPECT_TRUE(near(op("hfduni", x, y, R, al), wu, 1e-7))
+        << x << " " << y << " " << R << " " << al;
+    EXPECT_TRUE(near(op("hfdint", x, y, R, al), wi, 1e-7))
+        << x << " " << y << " " << R << " " << al;
+    EXPECT_TRUE(near(op("hfdsub", x, y, R, al), ws, 1e-7))
+        << x << " " << y << " " << R << " " << al;
   }
 }
 
 TEST(LibSardf, ExactOutsideTheBlend) {
-  EXPECT_EQ(op("hfduni", -2, 1.5, 0.5, 0.5), 1.5);   // quadrant II: the positive one
+  EXPECT_EQ(op("hfduni", -2, 1.5, 0.5, 0.5), 1.5);  // quadrant II: the positive one
   EXPECT_EQ(op("hfduni", 1.5, -2, 0.5, 0.5), 1.5);
   EXPECT_EQ(op("hfdint", -2, 1.5, 0.5, 0.5), -2.0);  // the negative one
-  EXPECT_EQ(op("hfdint", 3, 2.2, 0.5, 0.5), 2.2);   // quadrant I, strip, beyond the band
+  EXPECT_EQ(op("hfdint", 3, 2.2, 0.5, 0.5), 2.2);    // quadrant I, strip, beyond the band
   EXPECT_EQ(op("hfduni", -3, -2.2, 0.5, 0.5), -2.2);
 }
 

@@ -34,12 +34,15 @@ TEST(LibSkeletal, BlobbyMetaballSoft) {
       blob += b[i] * std::exp(-a[i] * q);
       if (d[i] > 0) {
         double rr = std::sqrt(q), rd = rr / d[i];
-        if (rr <= d[i] / 3) mb += b[i] * (1 - 3 * rd * rd);
-        else if (rr < d[i]) mb += 1.5 * b[i] * (1 - rd) * (1 - rd);
+        if (rr <= d[i] / 3)
+          mb += b[i] * (1 - 3 * rd * rd);
+        else if (rr < d[i])
+          mb += 1.5 * b[i] * (1 - rd) * (1 - rd);
       }
       if (std::sqrt(q) <= d[i]) {
         double d2 = d[i] * d[i];
-        soft += 1 - 22 * q / (9 * d2) + 17 * q * q / (9 * d2 * d2) - 4 * q * q * q / (9 * d2 * d2 * d2);
+        soft +=
+            1 - 22 * q / (9 * d2) + 17 * q * q / (9 * d2 * d2) - 4 * q * q * q / (9 * d2 * d2 * d2);
       }
     }
     EXPECT_TRUE(near(call("hfblobby", {x0, y0, z0, a, b}, T, p), blob - T));

@@ -37,11 +37,15 @@ TEST(LibSpaceMaps, AffineMaps) {
     double th = r.uni(-3, 3), C = std::cos(th), S = std::sin(th);
     expectMapped(mapped("hfshift3d", {}, d, p), {p[0] - d[0], p[1] - d[1], p[2] - d[2]});
     expectMapped(mapped("hfscale3d", {}, d, p), {p[0] / d[0], p[1] / d[1], p[2] / d[2]});
-    expectMapped(mapped("hfrotate3dx", {}, {th}, p), {p[0], p[1] * C + p[2] * S, -p[1] * S + p[2] * C});
-    expectMapped(mapped("hfrotate3dy", {}, {th}, p), {-p[2] * S + p[0] * C, p[1], p[2] * C + p[0] * S});
-    expectMapped(mapped("hfrotate3dz", {}, {th}, p), {p[0] * C + p[1] * S, -p[0] * S + p[1] * C, p[2]});
-    expectMapped(mapped("hfstretch3d", {c}, d, p),
-                 {c[0] + (p[0] - c[0]) / d[0], c[1] + (p[1] - c[1]) / d[1], c[2] + (p[2] - c[2]) / d[2]});
+    expectMapped(mapped("hfrotate3dx", {}, {th}, p),
+                 {p[0], p[1] * C + p[2] * S, -p[1] * S + p[2] * C});
+    expectMapped(mapped("hfrotate3dy", {}, {th}, p),
+                 {-p[2] * S + p[0] * C, p[1], p[2] * C + p[0] * S});
+    expectMapped(mapped("hfrotate3dz", {}, {th}, p),
+                 {p[0] * C + p[1] * S, -p[0] * S + p[1] * C, p[2]});
+    expectMapped(
+        mapped("hfstretch3d", {c}, d, p),
+        {c[0] + (p[0] - c[0]) / d[0], c[1] + (p[1] - c[1]) / d[1], c[2] + (p[2] - c[2]) / d[2]});
   }
 }
 
@@ -95,7 +99,8 @@ TEST(LibSpaceMaps, CubicAndExp) {
   Rng r;
   for (int it = 0; it < 100; ++it) {
     V src = r.vec(6, -2, 2), dst = r.vec(6, -2, 2), b = r.vec(6, 1, 3), p = r.vec(3, -3, 3);
-    expectMapped(mapped("hfspacemapcubic", {src, dst, b}, {}, p), spaceMapRef(p, src, dst, b, true));
+    expectMapped(mapped("hfspacemapcubic", {src, dst, b}, {}, p),
+                 spaceMapRef(p, src, dst, b, true));
     expectMapped(mapped("hfspacemapexp", {src, dst, b}, {}, p), spaceMapRef(p, src, dst, b, false));
   }
 }

@@ -26,8 +26,9 @@ TEST(IntervalRay, FindsNearestRoot) {
   Shell s{10.0, 1.0};
   hfc::IntervalRayOptions opt;
   opt.tolerance = 1e-6;
-  auto h = hfc::intervalIntersect([&](double a, double b, double& lo, double& hi) { s.encl(a, b, lo, hi); },
-                                  [&](double t) { return s.value(t); }, 0.0, 40.0, opt);
+  auto h = hfc::intervalIntersect(
+      [&](double a, double b, double& lo, double& hi) { s.encl(a, b, lo, hi); },
+      [&](double t) { return s.value(t); }, 0.0, 40.0, opt);
   ASSERT_TRUE(h.hit);
   EXPECT_NEAR(h.t, 9.0, 1e-5);
   EXPECT_FALSE(h.stackFull);
@@ -41,8 +42,9 @@ TEST(IntervalRay, ThinShellCoarseSignSearchMissesIntervalFinds) {
   EXPECT_FALSE(signSearchHit);
   hfc::IntervalRayOptions opt;
   opt.tolerance = 1e-4;
-  auto h = hfc::intervalIntersect([&](double a, double b, double& lo, double& hi) { s.encl(a, b, lo, hi); },
-                                  [&](double t) { return s.value(t); }, 0.0, 40.0, opt);
+  auto h = hfc::intervalIntersect(
+      [&](double a, double b, double& lo, double& hi) { s.encl(a, b, lo, hi); },
+      [&](double t) { return s.value(t); }, 0.0, 40.0, opt);
   ASSERT_TRUE(h.hit);
   EXPECT_NEAR(h.t, 10.009, 2e-4);
 }
@@ -52,8 +54,9 @@ TEST(IntervalRay, SeekExitFromInside) {
   hfc::IntervalRayOptions opt;
   opt.tolerance = 1e-6;
   opt.seekExit = true;
-  auto h = hfc::intervalIntersect([&](double a, double b, double& lo, double& hi) { s.encl(a, b, lo, hi); },
-                                  [&](double t) { return s.value(t); }, 10.0, 40.0, opt);
+  auto h = hfc::intervalIntersect(
+      [&](double a, double b, double& lo, double& hi) { s.encl(a, b, lo, hi); },
+      [&](double t) { return s.value(t); }, 10.0, 40.0, opt);
   ASSERT_TRUE(h.hit);
   EXPECT_NEAR(h.t, 13.0, 1e-5);
 }
@@ -64,8 +67,9 @@ TEST(IntervalRay, FullStackFallsBackAndIsCounted) {
   opt.tolerance = 1e-9;
   opt.stackDepth = 4;  // far too small for the requested tolerance
   opt.fallbackStep = 0.01;
-  auto h = hfc::intervalIntersect([&](double a, double b, double& lo, double& hi) { s.encl(a, b, lo, hi); },
-                                  [&](double t) { return s.value(t); }, 0.0, 40.0, opt);
+  auto h = hfc::intervalIntersect(
+      [&](double a, double b, double& lo, double& hi) { s.encl(a, b, lo, hi); },
+      [&](double t) { return s.value(t); }, 0.0, 40.0, opt);
   ASSERT_TRUE(h.hit);
   EXPECT_TRUE(h.stackFull);
   EXPECT_NEAR(h.t, 9.0, 1e-6);
@@ -74,8 +78,9 @@ TEST(IntervalRay, FullStackFallsBackAndIsCounted) {
 TEST(IntervalRay, MissReturnsNoHit) {
   Shell s{50.0, 1.0};
   hfc::IntervalRayOptions opt;
-  auto h = hfc::intervalIntersect([&](double a, double b, double& lo, double& hi) { s.encl(a, b, lo, hi); },
-                                  [&](double t) { return s.value(t); }, 0.0, 40.0, opt);
+  auto h = hfc::intervalIntersect(
+      [&](double a, double b, double& lo, double& hi) { s.encl(a, b, lo, hi); },
+      [&](double t) { return s.value(t); }, 0.0, 40.0, opt);
   EXPECT_FALSE(h.hit);
 }
 

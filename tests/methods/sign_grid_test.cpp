@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "render/scene_file.h"
 #include "hfc/batch/batch_evaluator.h"
 #include "hfc/compile.h"
 #include "hfc/eval/evaluators.h"
 #include "hfc/methods/sign_grid.h"
 #include "hfc/methods/span_walk.h"
+#include "render/scene_file.h"
 
 namespace {
 
@@ -50,7 +50,8 @@ class SignGridModels : public ::testing::TestWithParam<ModelCase> {
   void cellOf(const float p[3], int c[3]) const {
     for (int a = 0; a < 3; ++a) {
       const float lo = static_cast<float>(scene_.boxMin[a]);
-      const float size = static_cast<float>((scene_.boxMax[a] - scene_.boxMin[a]) / grid_.dims()[a]);
+      const float size =
+          static_cast<float>((scene_.boxMax[a] - scene_.boxMin[a]) / grid_.dims()[a]);
       c[a] = std::clamp(static_cast<int>(std::floor((p[a] - lo) / size)), 0, grid_.dims()[a] - 1);
     }
   }
@@ -78,7 +79,8 @@ TEST_P(SignGridModels, ProvenSignsHoldAtRandomPoints) {
     double x[3];
     for (int a = 0; a < 3; ++a)
       x[a] = scene_.boxMin[a] + u(rng) * (scene_.boxMax[a] - scene_.boxMin[a]);
-    const float xf[3] = {static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2])};
+    const float xf[3] = {static_cast<float>(x[0]), static_cast<float>(x[1]),
+                         static_cast<float>(x[2])};
     int c[3];
     cellOf(xf, c);
     const hfc::CellSign s = grid_.at(c[0], c[1], c[2]);
@@ -94,8 +96,8 @@ TEST_P(SignGridModels, ProvenSignsHoldAtRandomPoints) {
   }
   batch.eval(xs.data(), ys.data(), zs.data(), f.data(), static_cast<int>(xs.size()));
   for (size_t i = 0; i < xs.size(); ++i)
-    EXPECT_EQ(f[i] >= 0, want[i] == 1) << "float f(" << xs[i] << ", " << ys[i] << ", " << zs[i]
-                                       << ") = " << f[i];
+    EXPECT_EQ(f[i] >= 0, want[i] == 1)
+        << "float f(" << xs[i] << ", " << ys[i] << ", " << zs[i] << ") = " << f[i];
   EXPECT_GT(checked, 200);
 }
 
@@ -107,7 +109,8 @@ TEST_P(SignGridModels, SpansAndRangesCoverEveryUnskippableSample) {
     // a ray from a point on a sphere around the box through a random point inside it
     float target[3], o[3], d[3];
     for (int a = 0; a < 3; ++a)
-      target[a] = static_cast<float>(scene_.boxMin[a] + u(rng) * (scene_.boxMax[a] - scene_.boxMin[a]));
+      target[a] =
+          static_cast<float>(scene_.boxMin[a] + u(rng) * (scene_.boxMax[a] - scene_.boxMin[a]));
     float len = 0;
     for (int a = 0; a < 3; ++a) d[a] = u(rng) - 0.5f, len += d[a] * d[a];
     len = std::sqrt(len);
@@ -144,9 +147,10 @@ TEST_P(SignGridModels, SpansAndRangesCoverEveryUnskippableSample) {
         std::string sp;
         for (int q = 0; q < ns; ++q)
           sp += " [" + std::to_string(spans[2 * q]) + ", " + std::to_string(spans[2 * q + 1]) + "]";
-        EXPECT_TRUE(inSpan) << "ray " << ray << " sample " << k << " t = " << t << " in a cell of sign "
-                            << static_cast<int>(cs) << ", skipping " << static_cast<int>(skip)
-                            << "; t0 = " << t0 << ", t1 = " << t1 << ", spans" << sp;
+        EXPECT_TRUE(inSpan) << "ray " << ray << " sample " << k << " t = " << t
+                            << " in a cell of sign " << static_cast<int>(cs) << ", skipping "
+                            << static_cast<int>(skip) << "; t0 = " << t0 << ", t1 = " << t1
+                            << ", spans" << sp;
         EXPECT_TRUE(inRange) << "ray " << ray << " sample " << k;
         // the neighbours a bracket needs are there too
         if (k > 0) {
@@ -180,11 +184,13 @@ TEST_P(SignGridModels, PacketWalkGivesTheScalarWalksSpans) {
         for (int i = 0; i < n; ++i) {
           float o[3], d[3], len = 0;
           for (int a = 0; a < 3; ++a) {
-            const float lo = static_cast<float>(scene_.boxMin[a]), hi = static_cast<float>(scene_.boxMax[a]);
+            const float lo = static_cast<float>(scene_.boxMin[a]),
+                        hi = static_cast<float>(scene_.boxMax[a]);
             o[a] = lo + (u(rng) * 1.4f - 0.2f) * (hi - lo);  // inside the box or a little outside
             d[a] = u(rng) - 0.5f, len += d[a] * d[a];
           }
-          if (i % 5 == 0) d[i % 3] = 0, len = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];  // axis-parallel
+          if (i % 5 == 0)
+            d[i % 3] = 0, len = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];  // axis-parallel
           len = std::sqrt(len);
           ox[i] = o[0], oy[i] = o[1], oz[i] = o[2];
           dx[i] = d[0] / len, dy[i] = d[1] / len, dz[i] = d[2] / len;
@@ -215,8 +221,8 @@ TEST_P(SignGridModels, PacketWalkGivesTheScalarWalksSpans) {
 TEST(SignGridCells, CellCoordIsTheClampedFloor) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(-80.0f, 80.0f);
-  std::vector<float> xs = {-1e30f, -2.5f, -1.0f, -0.5f, -0.0f, 0.0f, 1e-7f, 0.999999f, 1.0f,
-                           31.0f, 31.5f, 32.0f, 33.0f, 1e30f, INFINITY, -INFINITY};
+  std::vector<float> xs = {-1e30f, -2.5f, -1.0f, -0.5f, -0.0f, 0.0f,  1e-7f,    0.999999f,
+                           1.0f,   31.0f, 31.5f, 32.0f, 33.0f, 1e30f, INFINITY, -INFINITY};
   for (int i = 0; i < 20000; ++i) xs.push_back(u(rng));
   for (int n : {1, 7, 32, 96}) {
     for (float x : xs) {

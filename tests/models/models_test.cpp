@@ -35,7 +35,8 @@ TEST(Models, CompileAndHaveInsidePoints) {
     SCOPED_TRACE(c.file);
     hfc::CompiledModel m = hfc::compileFile(std::string(FREP_MODELS_DIR) + "/" + c.file);
     ASSERT_TRUE(m.ok) << (m.diagnostics.empty() ? "" : hfc::formatDiagnostic(m.diagnostics[0]));
-    for (const hfc::Diagnostic& d : m.diagnostics) EXPECT_NE(d.severity, hfc::Diagnostic::Severity::Error);
+    for (const hfc::Diagnostic& d : m.diagnostics)
+      EXPECT_NE(d.severity, hfc::Diagnostic::Severity::Error);
     hfc::PointEvaluator ev(m.program);
     std::mt19937_64 g(7);
     std::vector<double> a(std::max(1, m.program.aDim), 0.0);
@@ -43,7 +44,8 @@ TEST(Models, CompileAndHaveInsidePoints) {
     int inside = 0, n = 3000;
     for (int i = 0; i < n; ++i) {
       std::vector<double> p(3);
-      for (int k = 0; k < 3; ++k) p[k] = std::uniform_real_distribution<double>(c.lo[k], c.hi[k])(g);
+      for (int k = 0; k < 3; ++k)
+        p[k] = std::uniform_real_distribution<double>(c.lo[k], c.hi[k])(g);
       hfc::PointResult r = ev.eval(p, a);
       ASSERT_EQ(r.status, hfc::EvalStatus::Ok) << r.error;
       ASSERT_TRUE(std::isfinite(r.value));
@@ -67,7 +69,8 @@ TEST(Models, OutsideOnTheBoxFaces) {
     a[0] = c.t;
     for (int i = 0; i < 600; ++i) {
       std::vector<double> p(3);
-      for (int k = 0; k < 3; ++k) p[k] = std::uniform_real_distribution<double>(c.lo[k], c.hi[k])(g);
+      for (int k = 0; k < 3; ++k)
+        p[k] = std::uniform_real_distribution<double>(c.lo[k], c.hi[k])(g);
       int face = i % 6;
       p[face / 2] = face % 2 ? c.hi[face / 2] : c.lo[face / 2];
       hfc::PointResult r = ev.eval(p, a);
@@ -96,7 +99,8 @@ TEST(Models, IntervalAndGradientAgree) {
     a[0] = c.t;
     for (int i = 0; i < 100; ++i) {
       std::vector<double> p(3);
-      for (int k = 0; k < 3; ++k) p[k] = std::uniform_real_distribution<double>(c.lo[k], c.hi[k])(g);
+      for (int k = 0; k < 3; ++k)
+        p[k] = std::uniform_real_distribution<double>(c.lo[k], c.hi[k])(g);
       hfc::PointResult r = pe.eval(p, a);
       ASSERT_EQ(r.status, hfc::EvalStatus::Ok);
       std::vector<hfc::Interval> box(3);

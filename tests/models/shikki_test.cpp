@@ -65,8 +65,10 @@ TEST(ShikkiModel, ColoursOnTheSurface) {
     }
     return f(hi, o.data(), d.data()).attrs;
   };
-  const std::vector<double> red = {0.55, 0.06, 0.04}, black = {0.04, 0.03, 0.03}, gold = {0.83, 0.65, 0.22};
-  auto expectColour = [](const std::vector<double>& got, const std::vector<double>& want, const char* what) {
+  const std::vector<double> red = {0.55, 0.06, 0.04}, black = {0.04, 0.03, 0.03},
+                            gold = {0.83, 0.65, 0.22};
+  auto expectColour = [](const std::vector<double>& got, const std::vector<double>& want,
+                         const char* what) {
     ASSERT_EQ(got.size(), 3u) << what;
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], want[i], 1e-9) << what;
   };

@@ -19,9 +19,7 @@ inline int countOp(const Program& p, Op op) {
   return n;
 }
 
-inline bool sameDouble(double a, double b) {
-  return (std::isnan(a) && std::isnan(b)) || a == b;
-}
+inline bool sameDouble(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
 // Same results at `points` random points in [-range, range]^3 (and a few special points).
 inline void expectSameSemantics(const Program& before, const Program& after, int points = 300,
@@ -39,8 +37,8 @@ inline void expectSameSemantics(const Program& before, const Program& after, int
                                     << r0.error << " vs " << r1.error << "\n"
                                     << printProgram(before) << printProgram(after);
     if (r0.status != EvalStatus::Ok) continue;
-    ASSERT_TRUE(sameDouble(r0.value, r1.value))
-        << r0.value << " vs " << r1.value << "\n" << printProgram(before) << printProgram(after);
+    ASSERT_TRUE(sameDouble(r0.value, r1.value)) << r0.value << " vs " << r1.value << "\n"
+                                                << printProgram(before) << printProgram(after);
     ASSERT_EQ(r0.attrs.size(), r1.attrs.size());
     for (size_t i = 0; i < r0.attrs.size(); ++i) ASSERT_TRUE(sameDouble(r0.attrs[i], r1.attrs[i]));
   }

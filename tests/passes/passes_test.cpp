@@ -78,7 +78,8 @@ TEST(Passes, ConstantFolding) {
 }
 
 TEST(Passes, FoldingKeepsErrors) {
-  for (auto [op, a, b] : {std::tuple{Op::Div, 1.0, 0.0}, {Op::Pow, 0.0, -1.0}, {Op::Pow, -8.0, 0.3}}) {
+  for (auto [op, a, b] :
+       {std::tuple{Op::Div, 1.0, 0.0}, {Op::Pow, 0.0, -1.0}, {Op::Pow, -8.0, 0.3}}) {
     Program p0;
     Builder bd(p0);
     p0.result = bd.binary(op, bd.constant(a), bd.constant(b));
@@ -157,10 +158,10 @@ TEST(Passes, CseRespectsRegions) {
 
 TEST(Passes, DceDropsUnusedValuesButKeepsTraps) {
   ModelBuilder m;
-  m.b.unary(Op::Cos, m.x(0));                     // unused, cannot trap: removed
-  m.b.div(m.b.constant(1), m.x(1));              // unused, may trap: kept (strict)
+  m.b.unary(Op::Cos, m.x(0));        // unused, cannot trap: removed
+  m.b.div(m.b.constant(1), m.x(1));  // unused, may trap: kept (strict)
   int t = m.b.newSlot("t");
-  m.b.store(t, m.b.unary(Op::Sqrt, m.x(2)));     // dead store; sqrt may trap: kept
+  m.b.store(t, m.b.unary(Op::Sqrt, m.x(2)));  // dead store; sqrt may trap: kept
   Program p0 = m.finish(m.x(0));
   Program p = p0;
   optimize(p);

@@ -22,7 +22,11 @@ TEST(RandomPrograms, EachPassPreservesSemantics) {
       {"dce", [](Program& p) { return eliminateDeadCode(p); }},
       {"unroll", [](Program& p) { return unrollLoops(p); }},
       {"ifconvert", [](Program& p) { return convertIfs(p); }},
-      {"optimize", [](Program& p) { optimize(p); return true; }},
+      {"optimize",
+       [](Program& p) {
+         optimize(p);
+         return true;
+       }},
   };
   size_t before = 0, after = 0, okPoints = 0, allPoints = 0;
   for (unsigned seed = 1; seed <= 150; ++seed) {

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <memory>
 
-#include "render/camera.h"
 #include "hfc/methods/analytic.h"
+#include "render/camera.h"
 #include "tests/renderer/assets.h"
 #include "tests/renderer/backend.h"
 #include "tests/renderer/closed_forms.h"

@@ -6,9 +6,9 @@
 
 #include <string>
 
+#include "hfc/compile.h"
 #include "render/scene.h"
 #include "render/scene_file.h"
-#include "hfc/compile.h"
 
 namespace frep::test {
 

@@ -13,8 +13,8 @@
 #include <tuple>
 #include <vector>
 
-#include "render/renderer.h"
 #include "hfc/ir/ir.h"
+#include "render/renderer.h"
 
 namespace frep::test {
 

@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <set>
 
-#include "render/camera.h"
 #include "image/environment_loader.h"
+#include "render/camera.h"
 #include "render/environment.h"
 #include "tests/renderer/assets.h"
 #include "tests/renderer/backend.h"

@@ -9,11 +9,11 @@
 
 #include <cmath>
 
+#include "hfc/ir/ir.h"
 #include "render/camera.h"
 #include "render/frame.h"
 #include "render/scene.h"
 #include "render/vec.h"
-#include "hfc/ir/ir.h"
 
 namespace frep::test {
 

@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <string>
 
-#include "cpu/cpu_renderer.h"
 #include "app/compare.h"
-#include "render/scene_file.h"
+#include "cpu/cpu_renderer.h"
 #include "hfc/compile.h"
+#include "render/scene_file.h"
 #include "tests/renderer/backend.h"
 
 namespace frep::validation {
@@ -67,8 +67,8 @@ TEST_P(GpuVsCpu, LayersAgree) {
   // The size is chosen so that the share of depths allowed past their bound is pixels, not none.
   EXPECT_GE((1 - t.depthFrac) * r.bothHit, 2.0) << r.bothHit << " pixels hit in both";
   std::printf("[%s] GPU vs CPU 128x128:\n%s", GetParam(), formatReport(r, t).c_str());
-  EXPECT_TRUE(r.maskOk) << "hit masks: " << r.maskDiff << " disagreements, "
-                        << r.maskDiffSilhouette << " on silhouettes";
+  EXPECT_TRUE(r.maskOk) << "hit masks: " << r.maskDiff << " disagreements, " << r.maskDiffSilhouette
+                        << " on silhouettes";
   EXPECT_TRUE(r.depthOk) << r.depthOver << " pixels over the depth bound";
   EXPECT_TRUE(r.normalOk) << r.normalOver << " pixels over the normal bound";
   EXPECT_EQ(r.nonFinite, 0);
@@ -89,12 +89,14 @@ TEST_P(GpuVsCpu, AgainstReferenceReported) {
   Frame cpu = renderCpu(m, false);
   CompareThresholds t;
   CompareResult rc = compareFrames(cpu, ref, t);
-  std::printf("[%s] CPU vs reference %dx%d:\n%s", GetParam(), size, size, formatReport(rc, t).c_str());
+  std::printf("[%s] CPU vs reference %dx%d:\n%s", GetParam(), size, size,
+              formatReport(rc, t).c_str());
   RecordProperty("cpu_vs_ref_depth_max", std::to_string(rc.depth.value));
   if (test::backendNamed("gpu").unavailable().empty()) {
     Frame gpu = renderGpu(m);
     CompareResult rg = compareFrames(gpu, ref, t);
-    std::printf("[%s] GPU vs reference %dx%d:\n%s", GetParam(), size, size, formatReport(rg, t).c_str());
+    std::printf("[%s] GPU vs reference %dx%d:\n%s", GetParam(), size, size,
+                formatReport(rg, t).c_str());
     RecordProperty("gpu_vs_ref_depth_max", std::to_string(rg.depth.value));
   }
   EXPECT_EQ(ref.pixels(), cpu.pixels());
@@ -102,7 +104,9 @@ TEST_P(GpuVsCpu, AgainstReferenceReported) {
 
 INSTANTIATE_TEST_SUITE_P(Models, GpuVsCpu,
                          testing::Values("cup", "metamorphosis", "fractal", "noise_csg", "shikki"),
-                         [](const testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
+                         [](const testing::TestParamInfo<const char*>& i) {
+                           return std::string(i.param);
+                         });
 
 }  // namespace
 }  // namespace frep::validation
