@@ -18,7 +18,7 @@ const std::string& noGlContext() {
       gpu::createContext(gpu::ContextKind::Auto);
       return std::string();
     } catch (const gpu::ContextError& e) {
-      return std::string("no GL context: ") + e.what();
+      return std::string(e.what());
     }
   }();
   return why;
@@ -48,7 +48,7 @@ const Backend& backendNamed(const std::string& name) {
 
 void skipUnlessAvailable(const Backend& b) {
   const std::string why = b.unavailable();
-  if (!why.empty()) GTEST_SKIP() << "the " << b.name << " backend cannot render here: " << why;
+  if (!why.empty()) GTEST_SKIP() << "no GL context for the " << b.name << " backend: " << why;
 }
 
 }  // namespace frep::test
