@@ -2,6 +2,7 @@
 // with its exit codes mapped onto frep's: help and --version 0, a usage mistake kUsageExit.
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -26,6 +27,12 @@ std::string extrasMessage(const std::vector<std::string>& extras) {
   return extras.empty() ? "unexpected argument" : "unexpected argument '" + extras.front() + "'";
 }
 
+// A sub-command: its CLI11 declaration and what runs it once its options are parsed.
+struct Command {
+  CLI::App* cli;
+  std::function<int()> run;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -42,9 +49,11 @@ int main(int argc, char** argv) {
   frep::RenderOptions render;
   frep::CompareCommandOptions compare;
   frep::ValidateOptions validate;
-  std::vector<CLI::App*> commands{frep::addRenderCommand(app, render),
-                                  frep::addCompareCommand(app, compare),
-                                  frep::addValidateCommand(app, validate)};
+  const std::vector<Command> commands{
+      {frep::addRenderCommand(app, render), [&] { return frep::runRender(render); }},
+      {frep::addCompareCommand(app, compare), [&] { return frep::runCompare(compare); }},
+      {frep::addValidateCommand(app, validate), [&] { return frep::runValidate(validate); }},
+  };
 
   if (argc < 2) {
     std::cerr << app.help();
@@ -55,9 +64,9 @@ int main(int argc, char** argv) {
     std::cout << app.help();
     return 0;
   }
-  CLI::App* chosen = nullptr;
-  for (CLI::App* c : commands)
-    if (c->get_name() == cmd) chosen = c;
+  const Command* chosen = nullptr;
+  for (const Command& c : commands)
+    if (c.cli->get_name() == cmd) chosen = &c;
   if (!chosen && cmd[0] != '-') {
     std::cerr << "frep: unknown command '" << cmd << "'\n" << app.help();
     return frep::kUsageExit;
@@ -77,9 +86,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (chosen == commands[0]) return frep::runRender(render);
-    if (chosen == commands[1]) return frep::runCompare(compare);
-    return frep::runValidate(validate);
+    return chosen ? chosen->run() : frep::kUsageExit;
   } catch (const frep::UsageError& e) {
     return usageError(where, e.what());
   } catch (const std::exception& e) {
