@@ -7,6 +7,7 @@ add_library(hfc_front
   parser.cpp
   parser_expr.cpp
   ast_dump.cpp
+  vm_parser.cpp
 )
 frep_headers(hfc_front hfc/front)
 target_link_libraries(hfc_front PUBLIC hfc_ir)

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "hfc/front/lexer.h"
+#include "hfc/front/vm_parser.h"
 #include "hfc/lib/library.h"
 #include "hfc/lower/front_end.h"
 #include "hfc/lower/lower.h"
@@ -58,9 +59,26 @@ bool readFileText(const std::string& path, std::string* text, std::string* error
   return true;
 }
 
+// A .vm model (vm_parser.h): its own front end, then the same checks and passes.
+static CompiledModel compileVmSource(const std::string& source, const std::string& fileName,
+                                     const CompileOptions& opts) {
+  CompiledModel out;
+  SourceText src(source, fileName);
+  DiagSink diags(src);
+  if (lowerVm(src, diags, out.program)) {
+    std::string bad = verifyProgram(out.program);
+    if (!bad.empty()) diags.error({}, "internal compiler error (vm lowering): " + bad);
+    if (bad.empty() && opts.optimize) optimize(out.program);
+  }
+  out.ok = !diags.hasErrors();
+  out.diagnostics = diags.take();
+  return out;
+}
+
 CompiledModel compileSource(const std::string& source, const std::string& fileName,
                             const CompileOptions& opts) {
   CompiledModel out;
+  if (isVmPath(fileName)) return compileVmSource(source, fileName, opts);
   FrontEndResult fe = runFrontEnd(source, fileName);
   DiagSink& diags = *fe.diags;
   out.program.file = fileName;

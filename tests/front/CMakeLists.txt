@@ -4,7 +4,7 @@ add_executable(front_tests lexer_test.cpp parser_test.cpp)
 target_link_libraries(front_tests PRIVATE hfc_front GTest::gtest_main)
 gtest_discover_tests(front_tests PROPERTIES LABELS "unit;lang")
 
-add_executable(lower_tests lower_test.cpp robustness_test.cpp)
+add_executable(lower_tests lower_test.cpp robustness_test.cpp vm_front_test.cpp)
 target_link_libraries(lower_tests PRIVATE hfc_lower hfc_eval GTest::gtest_main)
 target_compile_definitions(lower_tests PRIVATE FREP_SHARED_DIR="${FREP_SHARED_DIR}")
 gtest_discover_tests(lower_tests PROPERTIES LABELS "unit;lang")
