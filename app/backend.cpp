@@ -1,7 +1,8 @@
-// The backend options, the two factories and the GPU-to-CPU fallback.
+// The backend options, the two factories, the auto choice and the GPU-to-CPU fallback.
 #include "app/backend.h"
 
 #include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -39,7 +40,8 @@ void addBackendOptions(CLI::App& cmd, BackendChoice& c) {
   addChoice(cmd, "--backend", c.backend,
             {{"auto", Backend::Auto}, {"gpu", Backend::Gpu}, {"cpu", Backend::Cpu}}, "gpu or cpu",
             "renderer: gpu (OpenGL) or cpu (Embree), a failure then being an error; default: "
-            "auto (the GPU, falling back to the CPU with a warning)")
+            "auto (the GPU where the GL device is hardware, the CPU where it is a software "
+            "rasteriser or missing, and the CPU with a warning when the GPU fails)")
       ->type_name("gpu|cpu");
   addContextOption(cmd, c.context);
   cmd.add_flag("--reference", c.reference,
@@ -58,10 +60,11 @@ namespace {
 
 // backend: Gpu or Cpu (Auto is resolved by startRenderer).
 std::unique_ptr<Renderer> makeRenderer(Backend backend, const RenderJob& job,
-                                       const BackendChoice& choice) {
+                                       const BackendChoice& choice, gpu::Context* context) {
   if (backend == Backend::Gpu) {
     GpuOptions o;
     o.context = choice.context;
+    o.externalContext = context;
     return makeGpuRenderer(job.program, job.modelPath, o);
   }
   cpu::CpuOptions o;
@@ -69,15 +72,46 @@ std::unique_ptr<Renderer> makeRenderer(Backend backend, const RenderJob& job,
   return cpu::makeCpuRenderer(job.program, o);
 }
 
-ActiveRenderer start(Backend backend, const RenderJob& job, const BackendChoice& choice) {
+ActiveRenderer start(Backend backend, const RenderJob& job, const BackendChoice& choice,
+                     std::unique_ptr<gpu::Context> context = nullptr) {
   ActiveRenderer a;
   a.backend = backend;
-  a.renderer = makeRenderer(backend, job, choice);
+  a.context = std::move(context);
+  a.renderer = makeRenderer(backend, job, choice, a.context.get());
   a.first = a.renderer->render(job.scene, a.info);
   return a;
 }
 
 }  // namespace
+
+bool isSoftwareGl(const std::string& glRenderer) {
+  std::string r = glRenderer;
+  std::transform(r.begin(), r.end(), r.begin(), [](unsigned char c) { return std::tolower(c); });
+  for (const char* s : {"llvmpipe", "softpipe", "swrast", "software rasterizer"})
+    if (r.find(s) != std::string::npos) return true;
+  return false;
+}
+
+AutoChoice chooseAutoBackend(gpu::ContextKind context) {
+  AutoChoice c;
+  std::unique_ptr<gpu::Context> probe;
+  try {
+    probe = gpu::createContext(context);
+  } catch (const std::exception& e) {
+    c.reason = std::string("no GL context (") + e.what() + ")";
+    return c;
+  }
+  const std::string device = probe->glRenderer() + " (" + probe->kind() + ")";
+  if (isSoftwareGl(probe->glRenderer())) {
+    c.reason = "the GL device is " + device +
+               ", a software rasteriser, on which the CPU backend is the faster";
+    return c;
+  }
+  c.backend = Backend::Gpu;
+  c.reason = "the GL device is " + device + ", hardware";
+  c.context = std::move(probe);
+  return c;
+}
 
 ActiveRenderer startRenderer(const RenderJob& job, const BackendChoice& choice) {
   // A model the analytic method cannot take is refused here, once: it is not a GPU failure,
@@ -88,17 +122,35 @@ ActiveRenderer startRenderer(const RenderJob& job, const BackendChoice& choice) 
     hfc::MethodChoice c = hfc::chooseMethod(job.program, a, hfc::RayMethod::Analytic);
     if (!c.ok) throw AppError("--method analytic: " + c.reason);
   }
-  Backend first = choice.backend == Backend::Auto ? Backend::Gpu : choice.backend;
-  try {
-    return start(first, job, choice);
-  } catch (const std::exception& e) {
-    if (choice.backend != Backend::Auto)
-      throw AppError(std::string(backendName(first)) + " backend: " + e.what());
-    std::cerr << "frep: warning: GPU backend failed: " << e.what()
-              << "\nfrep: warning: falling back to the CPU backend\n";
+  Backend first = choice.backend;
+  std::string why;
+  std::unique_ptr<gpu::Context> context;
+  if (choice.backend == Backend::Auto) {
+    AutoChoice a = chooseAutoBackend(choice.context);
+    first = a.backend;
+    why = a.reason;
+    context = std::move(a.context);
+    std::cout << "backend choice: auto picked " << backendName(first) << ": " << why << "\n";
+    if (first == Backend::Cpu && !context && why.rfind("no GL context", 0) == 0)
+      std::cerr << "frep: warning: GPU backend failed: " << why
+                << "\nfrep: warning: falling back to the CPU backend\n";
+  }
+  if (first == Backend::Gpu) {
+    try {
+      ActiveRenderer a = start(first, job, choice, std::move(context));
+      a.why = why;
+      return a;
+    } catch (const std::exception& e) {
+      if (choice.backend != Backend::Auto)
+        throw AppError(std::string(backendName(first)) + " backend: " + e.what());
+      std::cerr << "frep: warning: GPU backend failed: " << e.what()
+                << "\nfrep: warning: falling back to the CPU backend\n";
+    }
   }
   try {
-    return start(Backend::Cpu, job, choice);
+    ActiveRenderer a = start(Backend::Cpu, job, choice);
+    a.why = why;
+    return a;
   } catch (const std::exception& e) {
     throw AppError(std::string("cpu backend: ") + e.what());
   }

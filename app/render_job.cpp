@@ -1,5 +1,6 @@
 // prepareJob: scene lookup (--scene, else MODEL.scene beside the model or in ../scenes), the
-// overrides (read by the scene file's own parsers), then hfc::compileFile.
+// overrides (read by the scene file's own parsers), then hfc::compileFile, then the auto
+// framing (render/auto_frame.h) when the scene gives no camera.
 #include "app/render_job.h"
 
 #include <cerrno>
@@ -12,6 +13,7 @@
 #include "app/app_error.h"
 #include "app/options.h"
 #include "hfc/compile.h"
+#include "render/auto_frame.h"
 #include "render/scene_file.h"
 
 namespace frep {
@@ -93,6 +95,11 @@ RenderJob prepareJob(const JobOptions& o) {
   if (o.params) job.scene.params = *o.params;
   job.scene.modelPath = job.modelPath;
   job.program = compileModel(job.modelPath, o.object);
+  if (job.scene.camera.autoFrame) {
+    Framing framing = findFraming(job.program, job.scene);
+    applyFraming(job.scene, framing);
+    std::cout << describeFraming(framing) << "\n";
+  }
   if (static_cast<int>(job.scene.params.size()) > job.program.aDim)
     std::cerr << "frep: warning: " << job.scene.params.size()
               << " parameters given, the model uses " << job.program.aDim << " (a["

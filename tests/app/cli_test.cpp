@@ -263,15 +263,24 @@ TEST(Cli, AnalyticRefusalNamesTheCulpritOnceWithoutFallback) {
   EXPECT_FALSE(fs::exists(d / "out.png"));
 }
 
-// The sphere of radius 5 under the default auto-framed camera: hit share, the centre pixel's
-// depth (distance to the box centre minus the radius) and its outward normal.
-void checkSphere(const fs::path& exr, int w) {
+// The sphere of radius 5 under the default auto-framed camera, which frames the box frep
+// render printed ("framing: ..., box (x y z)..(x y z)"): hit share, the centre pixel's depth
+// (distance to the box centre minus the radius) and its outward normal.
+void checkSphere(const fs::path& exr, int w, const std::string& out) {
   Frame f = readExr(exr.string());
   ASSERT_EQ(f.width, w);
   double hits = 0;
   for (float h : f.hit) hits += h;
   Scene s;
   s.width = s.height = w;
+  std::smatch box;
+  const std::string num = "([-0-9.e+]+)";
+  ASSERT_TRUE(std::regex_search(out, box,
+                                std::regex("box \\(" + num + " " + num + " " + num +
+                                           "\\)\\.\\.\\(" + num + " " + num + " " + num + "\\)")))
+      << out;
+  for (int k = 0; k < 3; ++k)
+    s.boxMin[k] = std::stof(box[1 + k].str()), s.boxMax[k] = std::stof(box[4 + k].str());
   CameraFrame cam = cameraFrame(s);
   double dist = std::sqrt(dot(cam.eye, cam.eye));
   double expectShare = M_PI * std::pow(std::tan(std::asin(5 / dist)) / cam.tanHalfFov, 2) / 4;
@@ -301,7 +310,7 @@ TEST(Cli, RendersTheSphereToExrAndPng) {
                      q(d / "s.exr"));
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("method: approx"), std::string::npos) << r.out;
-  checkSphere(d / "s.exr", 64);
+  checkSphere(d / "s.exr", 64, r.out);
   r = frep("render " + q(kSphere) + " --size 48x32 --backend " + kBackend + " -o " +
            q(d / "s.png"));
   ASSERT_EQ(r.rc, 0) << r.out;
@@ -326,14 +335,14 @@ TEST(Cli, DefaultBackendRenders) {
   fs::path d = tempDir("default");
   CmdResult r = frep("render " + q(kSphere) + " --size 32x32 -o " + q(d / "s.exr"));
   ASSERT_EQ(r.rc, 0) << r.out;
-  checkSphere(d / "s.exr", 32);
+  checkSphere(d / "s.exr", 32, r.out);
 }
 
 TEST(Cli, CpuBackendRendersTheSphere) {
   fs::path d = tempDir("cpu");
   CmdResult r = frep("render " + q(kSphere) + " --size 64x64 --backend cpu -o " + q(d / "s.exr"));
   ASSERT_EQ(r.rc, 0) << r.out;
-  checkSphere(d / "s.exr", 64);
+  checkSphere(d / "s.exr", 64, r.out);
 }
 
 // No EGL vendor library (glvnd finds none): the default backend warns and falls back to the
