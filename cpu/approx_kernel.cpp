@@ -38,6 +38,7 @@ struct ApproxKernel::Lane {
 
 ApproxKernel::ApproxKernel(const hfc::Program& program)
     : aDim_(program.aDim), sDim_(program.sDim), eval_(program) {
+  fullOps_ = hfc::evaluationOps(program);
   for (auto* v : {&px_, &py_, &pz_, &f_, &gx_, &gy_, &gz_}) v->resize(kCapacity);
   attrs_.resize(static_cast<size_t>(std::max(sDim_, 1)) * kCapacity);
   for (int k = 0; k < sDim_; ++k) attrPtrs_.push_back(&attrs_[static_cast<size_t>(k) * kCapacity]);
@@ -49,6 +50,24 @@ void ApproxKernel::prepare(const MethodParams& method, const std::vector<double>
   std::vector<float> p(std::max(aDim_, 1), 0.0f);
   for (size_t i = 0; i < p.size() && i < params.size(); ++i) p[i] = static_cast<float>(params[i]);
   eval_.setParams(p);
+  params_ = p;
+  if (cells_) cells_->setParams(p);
+  if (refineCells_) refineCells_->setParams(p);
+}
+
+void ApproxKernel::setCellTapes(const hfc::CellTapes* search, const hfc::CellTapes* refine) {
+  auto use = [&](const hfc::CellTapes* t, const hfc::CellTapes*& held,
+                 std::unique_ptr<hfc::CellTapeEvaluator>& ev) {
+    if (t == held) return;
+    held = t;
+    ev.reset();
+    if (t) {
+      ev = std::make_unique<hfc::CellTapeEvaluator>(*t);
+      ev->setParams(params_);
+    }
+  };
+  use(search, cellTapes_, cells_);
+  use(refine, refineTapes_, refineCells_);
 }
 
 void ApproxKernel::noteLoopCap() {
@@ -69,6 +88,14 @@ void ApproxKernel::eval(int n) {
   stats_.points += n;
   stats_.paddedPoints += paddedLanes(n);
   ++stats_.calls;
+  if (cells_) {
+    const long before = cells_->ops();
+    cells_->eval(px_.data(), py_.data(), pz_.data(), f_.data(), n);
+    stats_.ops += cells_->ops() - before;
+    if (cells_->loopCapHit()) cells_->resetLoopCap();  // counted per ray by the search
+    return;
+  }
+  stats_.ops += static_cast<long>(n) * fullOps_;
   eval_.eval(px_.data(), py_.data(), pz_.data(), f_.data(), n);
   noteLoopCap();
 }
@@ -77,6 +104,16 @@ void ApproxKernel::evalGrad(int n) {
   stats_.points += n;
   stats_.paddedPoints += paddedLanes(n);
   ++stats_.calls;
+  if (refineCells_) {
+    hfc::CellTapeEvaluator& c = *refineCells_;
+    const long before = c.ops();
+    c.evalGrad(px_.data(), py_.data(), pz_.data(), f_.data(), gx_.data(), gy_.data(), gz_.data(),
+               n);
+    stats_.ops += c.ops() - before;
+    if (c.loopCapHit()) c.resetLoopCap();
+    return;
+  }
+  stats_.ops += static_cast<long>(n) * fullOps_;
   eval_.evalGrad(px_.data(), py_.data(), pz_.data(), f_.data(), gx_.data(), gy_.data(), gz_.data(),
                  n);
   noteLoopCap();
@@ -310,6 +347,7 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
   const float *ox = e.ox + base, *oy = e.oy + base, *oz = e.oz + base;
   const float *dx = e.dx + base, *dy = e.dy + base, *dz = e.dz + base;
   float *A = e.a + base, *FA = e.fa + base, *B = e.b + base, *FB = e.fb + base;
+  if (cells_) refineBracketValues(ox, oy, oz, dx, dy, dz, A, FA, B, FB, n);
   for (int q = 0; q < n; ++q) {
     t[q] = A[q];  // Newton from the near end finds the first root of a multi-root bracket
     if (A[q] == B[q]) {
@@ -374,6 +412,34 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
   }
 }
 
+// With pruning, the search's f at the bracket ends came from its sign-only tapes: the values
+// the refinement starts from (the regula falsi step uses them) are taken again from the
+// refinement tapes, which give the full tape's values, so the refined hits are the same.
+void ApproxKernel::refineBracketValues(const float* ox, const float* oy, const float* oz,
+                                       const float* dx, const float* dy, const float* dz,
+                                       const float* a, float* fa, const float* b, float* fb,
+                                       int n) {
+  for (int base = 0; base < n; base += kCapacity / 2) {
+    const int m = std::min(kCapacity / 2, n - base);
+    for (int j = 0; j < m; ++j) {
+      const int q = base + j;
+      px_[2 * j] = ox[q] + a[q] * dx[q], px_[2 * j + 1] = ox[q] + b[q] * dx[q];
+      py_[2 * j] = oy[q] + a[q] * dy[q], py_[2 * j + 1] = oy[q] + b[q] * dy[q];
+      pz_[2 * j] = oz[q] + a[q] * dz[q], pz_[2 * j + 1] = oz[q] + b[q] * dz[q];
+    }
+    hfc::CellTapeEvaluator& c = *refineCells_;
+    const long before = c.ops();
+    c.eval(px_.data(), py_.data(), pz_.data(), f_.data(), 2 * m);
+    stats_.points += 2 * m;
+    stats_.ops += c.ops() - before;
+    for (int j = 0; j < m; ++j) {
+      const int q = base + j;
+      if (a[q] == b[q]) continue;  // hit at t0: no bracket
+      fa[q] = f_[2 * j], fb[q] = f_[2 * j + 1];
+    }
+  }
+}
+
 // The `normals = central` option: central differences with h = 1e-3 per axis.
 void ApproxKernel::centralNormals(EntrySet& e, int base, int n) {
   const int per = kCapacity / 6;
@@ -391,7 +457,12 @@ void ApproxKernel::centralNormals(EntrySet& e, int base, int n) {
         pz_[6 * q + k] = z + (k / 2 == 2 ? h : 0.0f);
       }
     }
-    eval(6 * m);
+    {
+      // the full tape: the six samples may lie in cells with different pruned tapes
+      auto cells = std::move(cells_);
+      eval(6 * m);
+      cells_ = std::move(cells);
+    }
     for (int q = 0; q < m; ++q) {
       const int i = s0 + q;
       const float* v = &f_[6 * q];

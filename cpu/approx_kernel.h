@@ -8,6 +8,7 @@
 
 #include "cpu/ray_batch.h"
 #include "hfc/batch/batch_evaluator.h"
+#include "hfc/methods/cell_tape_evaluator.h"
 #include "hfc/ir/ir.h"
 #include "hfc/methods/sign_grid.h"
 
@@ -26,6 +27,12 @@ class ApproxKernel : public SurfaceKernel {
   // every sample is evaluated): the grid's own walk. The grid must outlive the intersect
   // calls; the hits are the same either way.
   void setSignGrid(const hfc::SignGrid* grid) { grid_ = grid; }
+  // Tape pruning per cell (nullptr: the full tape everywhere): the sign search runs each
+  // point's cell tape with every choice (`search`: same signs), the Newton refinement and the
+  // gradient normals its tape of exact choices only (`refine`: same values); central
+  // differences and colours the full one. The tapes must outlive the intersect calls.
+  void setCellTapes(const hfc::CellTapes* search, const hfc::CellTapes* refine);
+
 
  private:
   struct Lane;  // per-ray search state
@@ -33,6 +40,9 @@ class ApproxKernel : public SurfaceKernel {
   void refine(RayBatch& rays, Lane* lanes);
   void refineSlice(EntrySet& e, int base, int n);
   void centralNormals(EntrySet& e, int base, int n);
+  void refineBracketValues(const float* ox, const float* oy, const float* oz, const float* dx,
+                           const float* dy, const float* dz, const float* a, float* fa,
+                           const float* b, float* fb, int n);
   void eval(int n);      // f at px_/py_/pz_ into f_
   void evalGrad(int n);  // f and gradient
   void noteLoopCap();
@@ -41,6 +51,10 @@ class ApproxKernel : public SurfaceKernel {
   const hfc::SignGrid* grid_ = nullptr;
   int aDim_, sDim_;
   hfc::BatchEvaluator eval_;
+  int fullOps_ = 0;  // ops per point of the full tape (the stats without pruning)
+  std::vector<float> params_;
+  const hfc::CellTapes *cellTapes_ = nullptr, *refineTapes_ = nullptr;
+  std::unique_ptr<hfc::CellTapeEvaluator> cells_, refineCells_;
   std::vector<float> px_, py_, pz_, f_, gx_, gy_, gz_;
   std::vector<float> attrs_;
   std::vector<int> iters_, live_;  // refinement state per entry

@@ -22,6 +22,7 @@
 #include "cpu/skip_proxy.h"
 #include "cpu/tile_renderer.h"
 #include "cpu/user_geometry.h"
+#include "hfc/methods/cell_tapes.h"
 #include "hfc/methods/sign_grid.h"
 #include "image/environment_loader.h"
 #include "render/camera.h"
@@ -83,8 +84,13 @@ class CpuRenderer : public Renderer {
     const hfc::SignGrid* grid = approx && !opts_.reference ? signGridFor(scene) : nullptr;
     // FREP_NO_PROXY (a testing aid): the kernels walk the grid themselves
     const bool useProxy = grid && !std::getenv("FREP_NO_PROXY");
+    const hfc::CellTapes* tapes = grid && scene.method.prune ? cellTapesFor(*grid, true) : nullptr;
+    const hfc::CellTapes* refine = tapes ? cellTapesFor(*grid, false) : nullptr;
     for (size_t i = 0; i < kernels_.size(); ++i) {
-      if (auto* fast = dynamic_cast<ApproxKernel*>(kernels_[i].get())) fast->setSignGrid(grid);
+      if (auto* fast = dynamic_cast<ApproxKernel*>(kernels_[i].get())) {
+        fast->setSignGrid(grid);
+        fast->setCellTapes(tapes, refine);
+      }
       SurfaceKernel* k = approx ? kernels_[i].get() : methodKernels_[i].get();
       k->prepare(scene.method, scene.params);
       k->stats() = {};
@@ -129,6 +135,7 @@ class CpuRenderer : public Renderer {
       sum.paddedPoints += st.paddedPoints;
       sum.searchSteps += st.searchSteps;
       sum.calls += st.calls;
+      sum.ops += st.ops;
     }
     long stackOverflows = 0;
     for (auto& s : searches_) {
@@ -137,11 +144,16 @@ class CpuRenderer : public Renderer {
       stackOverflows += s->stats().stackOverflows;
     }
     info.loopCapHits = sum.loopCapHits;
+    info.points = sum.points;
+    info.ops = sum.ops;
+    info.cells = grid ? grid->stats().cells : 0;
+    info.tapes = tapes ? tapes->stats().classes : 0;
     if (std::getenv("FREP_CPU_STATS"))  // a debugging aid: where the evaluations go
       std::fprintf(stderr,
                    "frep cpu: %ld points (%ld with chunk padding) in %ld evaluator calls, %ld "
-                   "sign-search steps needed, %ld rays stopped at maxSteps\n",
-                   sum.points, sum.paddedPoints, sum.calls, sum.searchSteps, sum.maxStepMisses);
+                   "sign-search steps needed, %ld rays stopped at maxSteps, %ld tape ops\n",
+                   sum.points, sum.paddedPoints, sum.calls, sum.searchSteps, sum.maxStepMisses,
+                   sum.ops);
     info.stackOverflows = stackOverflows;
     info.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -192,6 +204,7 @@ class CpuRenderer : public Renderer {
       gridParams_ = scene.params, gridRes_ = res;
       proxy_.reset();
       exitProxy_.reset();
+      cellTapes_[0].reset(), cellTapes_[1].reset();
       if (!grid_->empty()) {
         proxy_ = std::make_unique<SkipProxy>(device_->get(), *grid_, hfc::CellSign::Outside);
         exitProxy_ = std::make_unique<SkipProxy>(device_->get(), *grid_, hfc::CellSign::Inside);
@@ -209,6 +222,26 @@ class CpuRenderer : public Renderer {
                      proxy_ ? proxy_->faces() : 0L);
     }
     return grid_->empty() ? nullptr : grid_.get();
+  }
+
+  // The pruned tapes of the grid's cells (cell_tapes.h), built on first use per grid: with
+  // every choice (sign search) or the exact ones only (refinement).
+  const hfc::CellTapes* cellTapesFor(const hfc::SignGrid& grid, bool signChoices) {
+    std::unique_ptr<hfc::CellTapes>& t = cellTapes_[signChoices ? 0 : 1];
+    if (!t) {
+      hfc::CellTapeOptions opt;
+      opt.threads = static_cast<int>(kernels_.size());
+      opt.signChoices = signChoices;
+      t = std::make_unique<hfc::CellTapes>(hfc::CellTapes::build(program_, gridParams_, grid, opt));
+      const hfc::CellTapeStats& st = t->stats();
+      if (std::getenv("FREP_CPU_STATS"))
+        std::fprintf(stderr,
+                     "frep cpu: cell tapes (%s): %d distinct, %ld blocks analysed, %d ops full, "
+                     "%.1f mean over undecided cells, %.1f ms\n",
+                     signChoices ? "search" : "refinement", st.classes, st.cellsAnalysed,
+                     st.fullOps, st.meanOpsUndecided, st.milliseconds);
+    }
+    return t.get();
   }
 
   void loadEnvironment(const Scene& scene) {
@@ -238,8 +271,9 @@ class CpuRenderer : public Renderer {
   std::unique_ptr<EmbreeDevice> device_;
   std::unique_ptr<ModelScene> modelScene_;
   std::unique_ptr<hfc::SignGrid> grid_;
-  std::unique_ptr<SkipProxy> proxy_;      // grid_'s entry-search region as Embree faces
-  std::unique_ptr<SkipProxy> exitProxy_;  // and its exit-search region
+  std::unique_ptr<hfc::CellTapes> cellTapes_[2];  // search and refinement tapes of grid_
+  std::unique_ptr<SkipProxy> proxy_;              // grid_'s entry-search region as Embree faces
+  std::unique_ptr<SkipProxy> exitProxy_;          // and its exit-search region
   Vec3 gridBoxMin_{0, 0, 0}, gridBoxMax_{0, 0, 0};
   std::vector<double> gridParams_;
   int gridRes_ = 0;

@@ -62,6 +62,7 @@ struct KernelStats {
   long paddedPoints = 0;   // the same rounded up to the evaluator's chunk sizes
   long searchSteps = 0;    // sign-search steps the method needed (sum of steps)
   long calls = 0;          // evaluator calls
+  long ops = 0;            // ops the evaluated points' tapes ran (pruned tapes: theirs)
 };
 
 class SurfaceKernel {

@@ -18,6 +18,9 @@ struct RenderInfo {
   double milliseconds = 0;   // wall time of the last render call
   long loopCapHits = 0;      // evaluations that stopped at the loop cap
   long stackOverflows = 0;   // interval method: full-stack events
+  // Evaluator work of the frame (--stats): points evaluated, the ops their tapes ran (after
+  // pruning), sign-grid cells and distinct pruned tapes (0 without pruning).
+  long points = 0, ops = 0, cells = 0, tapes = 0;
 };
 
 // Thrown for failures a user should see (no GL context, shader compile error mapped to the

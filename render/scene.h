@@ -48,6 +48,7 @@ struct MethodParams {
   int maxSteps = 4096;      // cap on sign-search steps per ray
   int intervalStack = 32;   // interval bisection stack depth
   int signGrid = 64;        // CPU sign search: sign-grid cells on the box's long side (0 = off)
+  bool prune = true;        // CPU approx: each sign-grid cell runs its own pruned tape
   NormalMode normals = NormalMode::Gradient;
 };
 

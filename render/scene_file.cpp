@@ -162,6 +162,7 @@ const std::map<std::string, Setter>& setters() {
       {"method.max_steps",
        [](Scene& s, auto& v, auto&) { s.method.maxSteps = integer(v, 1, 100000000); }},
       {"method.grid", [](Scene& s, auto& v, auto&) { s.method.signGrid = integer(v, 0, 1024); }},
+      {"method.prune", [](Scene& s, auto& v, auto&) { s.method.prune = flag(v); }},
       {"method.interval_stack",
        [](Scene& s, auto& v, auto&) { s.method.intervalStack = integer(v, 1, 1024); }},
       {"normals",

@@ -1,0 +1,50 @@
+// The batch evaluator over cell tapes (cell_tapes.h): each point runs the pruned program of
+// its cell. Points are grouped by class (a counting sort), each group evaluated with its
+// class's own BatchEvaluator (made on first use) and the results scattered back. Counts the
+// points and the ops the pruned tapes ran (TapePruner::opCount per point). One per thread.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "hfc/methods/cell_tapes.h"
+
+namespace hfc {
+
+class BatchEvaluator;
+
+class CellTapeEvaluator {
+ public:
+  explicit CellTapeEvaluator(const CellTapes& tapes);
+  ~CellTapeEvaluator();
+  void setParams(std::span<const float> params);
+  void eval(const float* xs, const float* ys, const float* zs, float* out, int n);
+  void evalGrad(const float* xs, const float* ys, const float* zs, float* out, float* gx, float* gy,
+                float* gz, int n);
+  bool loopCapHit() const;
+  void resetLoopCap();
+  const CellTapes& tapes() const { return tapes_; }
+  long points() const { return points_; }
+  long ops() const { return ops_; }
+  void resetCounts() { points_ = ops_ = 0; }
+
+ private:
+  BatchEvaluator& evaluator(int cls);
+  // Groups the points by class: order_ holds the point indices class by class, groups_ the
+  // (class, first, count) runs.
+  void group(const float* xs, const float* ys, const float* zs, int n);
+
+  const CellTapes& tapes_;
+  std::vector<float> params_;
+  std::vector<std::unique_ptr<BatchEvaluator>> evals_;
+  std::vector<int> cls_, order_, counts_, touched_;
+  struct Group {
+    int cls, first, count;
+  };
+  std::vector<Group> groups_;
+  std::vector<float> gx_, gy_, gz_, go_[4];
+  long points_ = 0, ops_ = 0;
+};
+
+}  // namespace hfc

@@ -1,0 +1,8 @@
+# Tape pruning per cell: images with pruning on and off agree on every model of assets/models
+# (and the stability suite when present).
+add_executable(prune_render_tests prune_render_test.cpp)
+target_link_libraries(prune_render_tests PRIVATE frep_cpu hfc_lower frep_render GTest::gtest_main)
+frep_headers(prune_render_tests bench/eval/random_model.h)
+target_compile_definitions(prune_render_tests PRIVATE
+  FREP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+gtest_discover_tests(prune_render_tests PROPERTIES LABELS render)

@@ -1,0 +1,139 @@
+// Pruning changes how much the CPU evaluates, not the picture: every model of assets/models
+// (and assets/models/stability when present) rendered with method.prune off and on has the
+// same hit mask, depths within 1e-6 relative, normals within 0.01 degrees and the same colour
+// (docs/ray_methods.md, "Tape pruning per cell", says which of these are bit-identical).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "bench/eval/random_model.h"
+#include "cpu/cpu_renderer.h"
+#include "hfc/compile.h"
+#include "render/scene_file.h"
+
+namespace frep::cpu::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Diff {
+  long hits = 0, maskDiffs = 0, depthDiffs = 0, normalDiffs = 0, colourDiffs = 0;
+  double maxDepthRel = 0, maxAngleDeg = 0, maxColour = 0;
+};
+
+Diff compare(const Frame& a, const Frame& b) {
+  Diff d;
+  for (size_t i = 0; i < a.pixels(); ++i) {
+    d.hits += a.hit[i] != 0.0f;
+    if (a.hit[i] != b.hit[i]) {
+      ++d.maskDiffs;
+      continue;
+    }
+    if (a.hit[i] != 0.0f) {
+      const double rel = std::fabs(double(a.depth[i]) - b.depth[i]) / std::fabs(double(a.depth[i]));
+      d.maxDepthRel = std::max(d.maxDepthRel, rel);
+      d.depthDiffs += rel > 1e-6;
+      double x[3], y[3];
+      for (int k = 0; k < 3; ++k) x[k] = a.normal[3 * i + k], y[k] = b.normal[3 * i + k];
+      const double cx = x[1] * y[2] - x[2] * y[1], cy = x[2] * y[0] - x[0] * y[2],
+                   cz = x[0] * y[1] - x[1] * y[0];
+      const double deg = std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz),
+                                    x[0] * y[0] + x[1] * y[1] + x[2] * y[2]) *
+                         180.0 / M_PI;
+      d.maxAngleDeg = std::max(d.maxAngleDeg, deg);
+      d.normalDiffs += deg > 0.01;
+    }
+    for (int k = 0; k < 4; ++k) {
+      const double c = std::fabs(a.color[4 * i + k] - b.color[4 * i + k]);
+      d.maxColour = std::max(d.maxColour, c);
+      d.colourDiffs += c > 1.0 / 1024;  // the same 8-bit colour, with room for rounding
+    }
+  }
+  return d;
+}
+
+Frame render(const hfc::Program& p, Scene s, bool prune, RenderInfo* out = nullptr) {
+  s.method.prune = prune;
+  auto r = makeCpuRenderer(p, {});
+  RenderInfo info;
+  Frame f = r->render(s, info);
+  if (out) *out = info;
+  return f;
+}
+
+long checkProgram(const hfc::Program& p, Scene s, const std::string& name, int size = 64) {
+  s.width = s.height = size;
+  s.method.method = Method::Approx;
+  s.method.signGrid = 40;
+  RenderInfo infoOff, infoOn;
+  const Frame off = render(p, s, false, &infoOff);
+  const Frame on = render(p, s, true, &infoOn);
+  if (name == "shikki.hf") {  // the pruning took place: many tapes, far fewer ops
+    EXPECT_GT(infoOn.tapes, 10);
+    EXPECT_LT(infoOn.ops * 3, infoOff.ops);
+  }
+  const Diff d = compare(off, on);
+  std::printf("%s: %ld hits, max depth %.2g rel, max normal %.2g deg, max colour %.2g\n",
+              name.c_str(), d.hits, d.maxDepthRel, d.maxAngleDeg, d.maxColour);
+  const std::string model = name;
+  EXPECT_EQ(d.maskDiffs, 0) << model;
+  EXPECT_EQ(d.depthDiffs, 0) << model << " max " << d.maxDepthRel;
+  EXPECT_EQ(d.normalDiffs, 0) << model << " max " << d.maxAngleDeg << " deg";
+  EXPECT_EQ(d.colourDiffs, 0) << model << " max " << d.maxColour;
+  return d.hits;
+}
+
+// required: the model must compile (the stability suite's cases that are meant to be
+// rejected are left out).
+void checkModel(const fs::path& model, const fs::path& sceneFile, bool required = true) {
+  hfc::CompiledModel m = hfc::compileFile(model.string());
+  if (!required && !m.ok) return;
+  ASSERT_TRUE(m.ok) << model;
+  Scene s = fs::exists(sceneFile) ? loadSceneFile(sceneFile.string()) : Scene{};
+  checkProgram(m.program, s, model.filename().string(), required ? 64 : 48);
+}
+
+TEST(PruneRender, SameImagesOnEveryAssetModel) {
+  const fs::path assets(FREP_ASSETS_DIR);
+  int models = 0;
+  for (const auto& e : fs::directory_iterator(assets / "models")) {
+    if (e.path().extension() != ".hf") continue;
+    checkModel(e.path(), assets / "scenes" / (e.path().stem().string() + ".scene"));
+    ++models;
+  }
+  EXPECT_GE(models, 5);
+}
+
+TEST(PruneRender, SameImagesOnTheStabilitySuite) {
+  const fs::path dir = fs::path(FREP_ASSETS_DIR) / "models" / "stability";
+  if (!fs::exists(dir)) return;  // the suite is optional
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".hf") continue;
+    fs::path scene = e.path();
+    scene.replace_extension(".scene");
+    checkModel(e.path(), scene, false);
+  }
+}
+
+// Generated CSG trees of spheres, ellipsoids and blocks (R-functions, min, max): the same
+// hits, depths and normals with and without pruning, in the box +-1.2 seen from the front.
+TEST(PruneRender, SameImagesOnRandomModels) {
+  long hits = 0;
+  for (unsigned seed = 11; seed <= 22; ++seed) {
+    frep::bench::RandomModel gen(seed);
+    hfc::Program p = gen.build(120);
+    Scene s;
+    s.boxMin = Vec3(-1.2f), s.boxMax = Vec3(1.2f);
+    s.camera.eye = Vec3(0.4f, 0.6f, 4.0f), s.camera.target = Vec3(0.0f);
+    s.camera.autoFrame = false;
+    hits += checkProgram(p, s, "random model " + std::to_string(seed), 48);
+  }
+  EXPECT_GT(hits, 200);  // many trees are mostly intersections and differences: few hits
+}
+
+}  // namespace
+}  // namespace frep::cpu::test
