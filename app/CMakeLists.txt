@@ -14,7 +14,11 @@ add_executable(frep
   render_command.cpp
   compare_options.cpp
   compare_command.cpp
-  validate_command.cpp)
+  validate_command.cpp
+  animate_command.cpp
+  animate_frames.cpp
+  animate_progress.cpp
+  animate_video.cpp)
 frep_headers(frep app)
 target_link_libraries(frep PRIVATE frep_compare frep_render frep_image hfc_lower hfc_methods
   frep_gpu frep_cpu CLI11::CLI11)

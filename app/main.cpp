@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/animate_command.h"
 #include "app/commands.h"
 #include "app/options.h"
 
@@ -49,10 +50,12 @@ int main(int argc, char** argv) {
   frep::RenderOptions render;
   frep::CompareCommandOptions compare;
   frep::ValidateOptions validate;
+  frep::AnimateOptions animate;
   const std::vector<Command> commands{
       {frep::addRenderCommand(app, render), [&] { return frep::runRender(render); }},
       {frep::addCompareCommand(app, compare), [&] { return frep::runCompare(compare); }},
       {frep::addValidateCommand(app, validate), [&] { return frep::runValidate(validate); }},
+      {frep::addAnimateCommand(app, animate), [&] { return frep::runAnimate(animate); }},
   };
 
   if (argc < 2) {

@@ -43,6 +43,16 @@ CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
                                         : "the output must end in .png or .exr, got '" + v + "'";
           },
           ""));
+  cmd->add_option_function<std::vector<int>>(
+         "--crop",
+         [&o](const std::vector<int>& v) {
+           o.crop = {v[0], v[1], v[2], v[3]};
+         },
+         "render only the window of W x H pixels at column X, row Y (from the top) of the "
+         "image, with the whole image's camera: crops put together equal the whole render; "
+         "default: the whole image")
+      ->expected(4)
+      ->type_name("X Y W H");
   addInteger(*cmd, "--frames", o.frames, 1, 100000,
              "render N frames of the scene and end with one line frames=N median_ms=M fps=F "
              "device=D; default: one frame, no timing line");
@@ -58,6 +68,15 @@ int runRender(const RenderOptions& o) {
     out = std::filesystem::path(o.job.modelPath).stem().string() + ".png";
 
   RenderJob job = prepareJob(o.job);
+  if (o.crop != PixelWindow{}) {  // --crop given
+    if (!windowFits(o.crop, job.scene.width, job.scene.height))
+      throw UsageError("--crop " + std::to_string(o.crop.x) + " " + std::to_string(o.crop.y) + " " +
+                       std::to_string(o.crop.width) + " " + std::to_string(o.crop.height) +
+                       ": the window must be at least 1x1 and lie inside the " +
+                       std::to_string(job.scene.width) + "x" + std::to_string(job.scene.height) +
+                       " image");
+    job.scene.crop = o.crop;
+  }
   std::cout << "scene: " << (job.scenePath.empty() ? "defaults (no scene file)" : job.scenePath)
             << ", " << job.scene.width << "x" << job.scene.height << "\n";
 

@@ -59,6 +59,11 @@ class CpuRenderer : public Renderer {
       else
         kernels_.push_back(std::make_unique<ApproxKernel>(program_));
     }
+    for (const hfc::Instr& in : program_.code)
+      if (in.op == hfc::Op::Param) {
+        if (in.ia >= static_cast<int>(readsParam_.size())) readsParam_.resize(in.ia + 1, false);
+        readsParam_[in.ia] = true;
+      }
     device_ = std::make_unique<EmbreeDevice>();
     deviceLine_ = std::string("CPU Embree ") + EmbreeDevice::version() + ", " + std::to_string(n) +
                   (n == 1 ? " thread, " : " threads, ") + cpuModelName();
@@ -70,6 +75,9 @@ class CpuRenderer : public Renderer {
     info.device = deviceLine_;
     if (scene.width <= 0 || scene.height <= 0)
       throw RenderError("render: image size must be positive");
+    const PixelWindow window = renderWindow(scene);
+    if (!windowFits(window, scene.width, scene.height))
+      throw RenderError("render: the crop window must lie inside the image");
     const ResolvedMethod& rm = resolve(scene);
     info.methodUsed = methodName(rm.method);
     info.methodReason = rm.reason;
@@ -97,9 +105,10 @@ class CpuRenderer : public Renderer {
       kernels.push_back(k);
     }
     Frame frame;
-    frame.resize(scene.width, scene.height);
+    frame.resize(window.width, window.height);
     FrameJob job;
     job.scene = &scene;
+    job.window = window;
     job.camera = cameraFrame(scene);
     job.rtcScene = modelScene_->get();
     job.frame = &frame;
@@ -112,6 +121,7 @@ class CpuRenderer : public Renderer {
     if (secondary) {
       SecondaryJob sj;
       sj.scene = &scene;
+      sj.window = window;
       sj.camera = job.camera;
       sj.rtcScene = job.rtcScene;
       sj.frame = &frame;
@@ -192,7 +202,7 @@ class CpuRenderer : public Renderer {
     const int res = scene.method.signGrid;
     if (res <= 0) return nullptr;
     if (!grid_ || gridBoxMin_ != scene.boxMin || gridBoxMax_ != scene.boxMax ||
-        gridParams_ != scene.params || gridRes_ != res) {
+        gridParams_ != paramsRead(scene.params) || gridRes_ != res) {
       const double lo[3] = {scene.boxMin[0], scene.boxMin[1], scene.boxMin[2]};
       const double hi[3] = {scene.boxMax[0], scene.boxMax[1], scene.boxMax[2]};
       hfc::SignGridOptions opt;
@@ -201,7 +211,7 @@ class CpuRenderer : public Renderer {
       grid_ = std::make_unique<hfc::SignGrid>(
           hfc::SignGrid::build(program_, scene.params, lo, hi, opt));
       gridBoxMin_ = scene.boxMin, gridBoxMax_ = scene.boxMax;
-      gridParams_ = scene.params, gridRes_ = res;
+      gridParams_ = paramsRead(scene.params), gridRes_ = res;
       proxy_.reset();
       exitProxy_.reset();
       cellTapes_[0].reset(), cellTapes_[1].reset();
@@ -222,6 +232,15 @@ class CpuRenderer : public Renderer {
                      proxy_ ? proxy_->faces() : 0L);
     }
     return grid_->empty() ? nullptr : grid_.get();
+  }
+
+  // The parameters with those the model never reads set to 0: what the sign grid depends on,
+  // so an animation of a parameter the model does not read keeps its grid.
+  std::vector<double> paramsRead(const std::vector<double>& params) const {
+    std::vector<double> v = params;
+    for (size_t i = 0; i < v.size(); ++i)
+      if (i >= readsParam_.size() || !readsParam_[i]) v[i] = 0.0;
+    return v;
   }
 
   // The pruned tapes of the grid's cells (cell_tapes.h), built on first use per grid: with
@@ -275,7 +294,8 @@ class CpuRenderer : public Renderer {
   std::unique_ptr<SkipProxy> proxy_;              // grid_'s entry-search region as Embree faces
   std::unique_ptr<SkipProxy> exitProxy_;          // and its exit-search region
   Vec3 gridBoxMin_{0, 0, 0}, gridBoxMax_{0, 0, 0};
-  std::vector<double> gridParams_;
+  std::vector<double> gridParams_;  // paramsRead of the grid's parameters
+  std::vector<bool> readsParam_;    // by a[] index (0-based): whether the model reads it
   int gridRes_ = 0;
   std::string deviceLine_;
 };

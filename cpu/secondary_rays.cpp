@@ -70,20 +70,22 @@ class BlockShader {
         m_(job.scene->material),
         eps_(secondaryRayOffset(job.scene->method.tolerance)) {}
 
+  // Rows [y0, y1) of the full image, the window's columns of them.
   void shadeRows(int y0, int y1) {
     Frame& fr = *job_.frame;
-    const int w = s_.width;
+    const PixelWindow& win = job_.window;
+    const int w = win.width;
     pix_.clear(), p_.clear(), n_.clear(), d_.clear(), nf_.clear();
     // the primary directions as the first-hit pass computed them (tile_renderer.cpp)
     rowX_.resize(w), rowY_.resize(w);
     for (auto* v : {&rowDx_, &rowDy_, &rowDz_}) v->resize(w);
-    for (int px = 0; px < w; ++px) rowX_[px] = px;
+    for (int px = 0; px < w; ++px) rowX_[px] = win.x + px;
     for (int py = y0; py < y1; ++py) {
       std::fill(rowY_.begin(), rowY_.end(), py);
       primaryDirections(job_.camera, rowX_.data(), rowY_.data(), w, s_.width, s_.height,
                         rowDx_.data(), rowDy_.data(), rowDz_.data());
       for (int px = 0; px < w; ++px) {
-        const size_t i = static_cast<size_t>(py) * w + px;
+        const size_t i = static_cast<size_t>(py - win.y) * w + px;
         if (fr.hit[i] == 0.0f) continue;
         const Vec3 d{rowDx_[px], rowDy_[px], rowDz_[px]};
         const Vec3 o = job_.camera.eye;
@@ -518,8 +520,10 @@ bool wantsSecondaryRays(const Scene& s) {
 }
 
 void shadeSecondary(const std::vector<SecondaryWorker>& workers, const SecondaryJob& job) {
-  const int h = job.scene->height;
-  const int items = (h + kRows - 1) / kRows;
+  // Work items of kRows rows on the full image's grid, clipped to the window.
+  const PixelWindow& win = job.window;
+  const int first = win.y - win.y % kRows, end = win.y + win.height;
+  const int items = (end - first + kRows - 1) / kRows;
   std::atomic<int> next{0};
   std::mutex errorMutex;
   std::exception_ptr error;
@@ -529,7 +533,8 @@ void shadeSecondary(const std::vector<SecondaryWorker>& workers, const Secondary
     try {
       BlockShader shader(*sw, job);
       for (int it = next.fetch_add(1); it < items; it = next.fetch_add(1))
-        shader.shadeRows(it * kRows, std::min(h, (it + 1) * kRows));
+        shader.shadeRows(std::max(win.y, first + it * kRows),
+                         std::min(end, first + (it + 1) * kRows));
     } catch (...) {
       next = items;
       std::lock_guard<std::mutex> lock(errorMutex);

@@ -25,7 +25,8 @@ struct SecondaryJob {
   const Scene* scene = nullptr;
   CameraFrame camera;
   RTCScene rtcScene = nullptr;
-  Frame* frame = nullptr;
+  PixelWindow window;                     // the pixels the frame holds (renderWindow(*scene))
+  Frame* frame = nullptr;                 // sized to the window
   bool modelColor = false;                // program sDim >= 3: colour from s[1..3]
   const EnvironmentMap* env = nullptr;    // empty: the procedural default
   const SkipProxy* entryProxy = nullptr;  // sign-grid proxies (fast approx): entry searches

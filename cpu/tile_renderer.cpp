@@ -23,10 +23,17 @@ namespace frep::cpu {
 namespace {
 constexpr int kTilePixels = kTileSize * kTileSize;
 
-// The pixels [x0, x1) x [y0, y1) of one tile (clipped to the image).
+// The pixels [x0, x1) x [y0, y1) of one tile (clipped to the window); (gx, gy) is the tile's
+// corner on the full image's grid, where its packets start and its ray ids count from.
 struct TileRect {
   int x0, y0, x1, y1;
+  int gx, gy;
 };
+
+// The frame's index of full-image pixel (px, py).
+size_t framePixel(const FrameJob& job, int px, int py) {
+  return static_cast<size_t>(py - job.window.y) * job.window.width + (px - job.window.x);
+}
 
 // What the Embree callbacks fill while a tile is traced, by ray id (the pixel's place in the
 // tile): sign-search steps, the deferred brackets and the proxy's spans.
@@ -74,7 +81,7 @@ void primaryPacket(const FrameJob& job, const TileRect& tile, int bx, int by, RT
                     rh.ray.dir_z);
   for (int j = 0; j < 16; ++j) {
     const int px = pxs[j], py = pys[j];
-    valid[j] = (px < tile.x1 && py < tile.y1) ? -1 : 0;
+    valid[j] = (px >= tile.x0 && px < tile.x1 && py >= tile.y0 && py < tile.y1) ? -1 : 0;
     if (!valid[j]) rh.ray.dir_x[j] = 0, rh.ray.dir_y[j] = 0, rh.ray.dir_z[j] = 1;
     rh.ray.org_x[j] = job.camera.eye[0];
     rh.ray.org_y[j] = job.camera.eye[1];
@@ -83,7 +90,7 @@ void primaryPacket(const FrameJob& job, const TileRect& tile, int bx, int by, RT
     rh.ray.tfar[j] = INFINITY;
     rh.ray.time[j] = 0.0f;
     rh.ray.mask[j] = 0xFFFFFFFFu;
-    rh.ray.id[j] = static_cast<unsigned>((py - tile.y0) * kTileSize + (px - tile.x0));
+    rh.ray.id[j] = static_cast<unsigned>((py - tile.gy) * kTileSize + (px - tile.gx));
     rh.ray.flags[j] = 0;
     rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
@@ -110,7 +117,7 @@ void collectPacket(const FrameJob& job, int bx, int by, const RTCRayHit16& rh, c
   for (int j = 0; j < 16; ++j) {
     if (!valid[j]) continue;
     const int px = bx + j % kPacketSide, py = by + j / kPacketSide;
-    const size_t pix = static_cast<size_t>(py) * s.width + px;
+    const size_t pix = framePixel(job, px, py);
     fr.steps[pix] = static_cast<float>(trace.steps[rh.ray.id[j]]);
     Vec3 d{rh.ray.dir_x[j], rh.ray.dir_y[j], rh.ray.dir_z[j]};
     if (rh.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) {
@@ -177,14 +184,20 @@ void shadeHits(SurfaceKernel& kernel, const FrameJob& job, TileHits& hits) {
 }  // namespace
 
 void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
-  const Scene& s = *job.scene;
-  const int x0 = tx * kTileSize, y0 = ty * kTileSize;
-  const TileRect tile{x0, y0, std::min(x0 + kTileSize, s.width),
-                      std::min(y0 + kTileSize, s.height)};
+  const PixelWindow& w = job.window;
+  const int gx = tx * kTileSize, gy = ty * kTileSize;
+  const TileRect tile{std::max(gx, w.x),
+                      std::max(gy, w.y),
+                      std::min(gx + kTileSize, w.x + w.width),
+                      std::min(gy + kTileSize, w.y + w.height),
+                      gx,
+                      gy};
   TileTrace trace(kernel, job.proxy != nullptr);
   TileHits hits;
-  for (int by = tile.y0; by < tile.y1; by += kPacketSide) {
-    for (int bx = tile.x0; bx < tile.x1; bx += kPacketSide) {
+  for (int by = gy; by < tile.y1; by += kPacketSide) {
+    if (by + kPacketSide <= tile.y0) continue;  // a packet row above the window
+    for (int bx = gx; bx < tile.x1; bx += kPacketSide) {
+      if (bx + kPacketSide <= tile.x0) continue;
       RTCRayHit16 rh;
       alignas(64) int valid[16];
       primaryPacket(job, tile, bx, by, rh, valid);
@@ -203,8 +216,10 @@ void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty) {
 }
 
 void renderAllTiles(const std::vector<SurfaceKernel*>& kernels, const FrameJob& job) {
-  const int tilesX = (job.scene->width + kTileSize - 1) / kTileSize;
-  const int tilesY = (job.scene->height + kTileSize - 1) / kTileSize;
+  const PixelWindow& w = job.window;
+  const int tx0 = w.x / kTileSize, ty0 = w.y / kTileSize;
+  const int tilesX = (w.x + w.width + kTileSize - 1) / kTileSize - tx0;
+  const int tilesY = (w.y + w.height + kTileSize - 1) / kTileSize - ty0;
   const int tiles = tilesX * tilesY;
   std::atomic<int> next{0};
   std::mutex errorMutex;
@@ -215,7 +230,7 @@ void renderAllTiles(const std::vector<SurfaceKernel*>& kernels, const FrameJob& 
     _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
     try {
       for (int t = next.fetch_add(1); t < tiles; t = next.fetch_add(1))
-        renderTile(*kernel, job, t % tilesX, t / tilesX);
+        renderTile(*kernel, job, tx0 + t % tilesX, ty0 + t / tilesX);
     } catch (...) {
       next = tiles;  // the others stop after their current tile
       std::lock_guard<std::mutex> lock(errorMutex);

@@ -21,7 +21,10 @@ struct FrameJob {
   const Scene* scene = nullptr;
   CameraFrame camera;
   RTCScene rtcScene = nullptr;
-  Frame* frame = nullptr;                  // already sized to scene->width x scene->height
+  // The pixels rendered (renderWindow(*scene)); the frame is sized to it. Tiles and packets
+  // stay on the full image's grid, so a pixel is traced as in the whole render.
+  PixelWindow window;
+  Frame* frame = nullptr;                  // already sized to window.width x window.height
   bool modelColor = false;                 // program sDim >= 3: colour from s[1..3]
   const class SkipProxy* proxy = nullptr;  // sign-grid proxy: packets are prefiltered with it
   // Whether hits get their local colour here; false when the secondary pass shades them
@@ -29,10 +32,11 @@ struct FrameJob {
   bool shadeHits = true;
 };
 
-// Renders tile (tx, ty) of the job's frame with one kernel.
+// Renders tile (tx, ty) of the full image (its part inside the job's window) with one kernel.
 void renderTile(SurfaceKernel& kernel, const FrameJob& job, int tx, int ty);
 
-// Renders every tile, on as many threads as there are kernels (one kernel per thread).
+// Renders every tile the window touches, on as many threads as there are kernels (one kernel per
+// thread).
 void renderAllTiles(const std::vector<SurfaceKernel*>& kernels, const FrameJob& job);
 
 }  // namespace frep::cpu

@@ -51,6 +51,9 @@ class GpuRenderer : public Renderer {
   Frame render(const Scene& scene, RenderInfo& info) override {
     auto start = std::chrono::steady_clock::now();
     if (scene.width <= 0 || scene.height <= 0) throw RenderError("image size must be positive");
+    const PixelWindow window = renderWindow(scene);
+    if (!windowFits(window, scene.width, scene.height))
+      throw RenderError("the crop window must lie inside the image");
     context_->makeCurrent();
     gpu::MethodChoice choice = gpu::chooseMethod(scene, program_ ? &*program_ : nullptr, glsl_);
     info.methodUsed = methodName(choice.method);
@@ -61,7 +64,7 @@ class GpuRenderer : public Renderer {
     if (!textures_) textures_ = std::make_unique<gpu::RayTextures>();
     if (secondary.any()) bindEnvironment(scene, chain);
     chain.run(scene, *textures_, opts_.tileSize);
-    Frame f = readBack(scene.width, scene.height, info);
+    Frame f = readBack(window.width, window.height, info);
     if (secondary.any()) info.stackOverflows += secondaryStackFull(secondary);
     auto end = std::chrono::steady_clock::now();
     info.device =

@@ -52,6 +52,13 @@ struct MethodParams {
   NormalMode normals = NormalMode::Gradient;
 };
 
+// A rectangle of the image in pixels, rows counted from the top.
+struct PixelWindow {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool empty() const { return width <= 0 || height <= 0; }
+  bool operator==(const PixelWindow&) const = default;
+};
+
 struct Scene {
   std::string modelPath;
   std::vector<double> params;  // a[1..M]; missing entries are 0
@@ -63,11 +70,24 @@ struct Scene {
   Vec3 background{0.08f, 0.09f, 0.12f};
   Vec3 backgroundTop{0.35f, 0.45f, 0.6f};  // vertical gradient from background to this
   int width = 256, height = 256;
+  // The part of the width x height image a render produces (empty: all of it). Its rays are
+  // the full image's, so windows rendered apart and put together equal the whole render.
+  PixelWindow crop;
   // Secondary rays: off for primary-only renders.
   bool shadows = false;
   int reflectionDepth = 0;
   int refractionDepth = 0;
   std::string environment;  // cube-map image folder or file; empty = procedural
 };
+
+// The window a render of the scene produces: the crop, or the whole image without one.
+inline PixelWindow renderWindow(const Scene& s) {
+  return s.crop.empty() ? PixelWindow{0, 0, s.width, s.height} : s.crop;
+}
+
+// Whether the window is non-empty and lies inside the width x height image.
+inline bool windowFits(const PixelWindow& w, int width, int height) {
+  return !w.empty() && w.x >= 0 && w.y >= 0 && w.x <= width - w.width && w.y <= height - w.height;
+}
 
 }  // namespace frep

@@ -35,7 +35,7 @@ class PassChain {
  public:
   // Compiles the pass now (throws RenderError with the .hf line on failure).
   void add(const PassSpec& spec, const hfc::GlslModel& model);
-  // Runs every pass in order over textures sized to the scene.
+  // Runs every pass in order over textures sized to the scene's window (renderWindow).
   void run(const Scene& scene, RayTextures& textures, int tile);
   size_t size() const { return passes_.size(); }
   FullScreenPass& pass(size_t i) { return *passes_[i]; }

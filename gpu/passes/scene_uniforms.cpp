@@ -13,6 +13,9 @@ void setSceneUniforms(const ShaderProgram& p, const Scene& s) {
   CameraFrame f = cameraFrame(s);
   GLint size = p.location("u_size");
   if (size >= 0) glProgramUniform2i(p.id(), size, s.width, s.height);
+  const PixelWindow w = renderWindow(s);
+  GLint window = p.location("u_window");
+  if (window >= 0) glProgramUniform4i(p.id(), window, w.x, w.y, w.width, w.height);
   p.set("u_eye", f.eye);
   p.set("u_forward", f.forward);
   p.set("u_right", f.right);

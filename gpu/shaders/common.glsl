@@ -1,16 +1,18 @@
 // Shared by every pass: pixel addressing (rows top-down as frep::Frame, GL rows bottom-up),
 // primary rays and box clipping with exactly the formulas of render/camera.h.
 uniform ivec2 u_size;                  // image width, height
+uniform ivec4 u_window;  // the rendered window (x, y from the top, width, height) of the image
 uniform vec3 u_eye, u_forward, u_right, u_up;
 uniform float u_tanHalfFov, u_aspect;
 uniform vec3 u_boxMin, u_boxMax;
 
 const float HF_INF = uintBitsToFloat(0x7F800000u);
 
-// The pixel (px, py) of this fragment, py counting rows from the top.
+// The image pixel (px, py) of this fragment, py counting rows from the top. The targets hold
+// the window only: fragment (gx, gy) is window pixel (gx, height - 1 - gy).
 ivec2 pixelCoord() {
   ivec2 g = ivec2(gl_FragCoord.xy);
-  return ivec2(g.x, u_size.y - 1 - g.y);
+  return ivec2(u_window.x + g.x, u_window.y + u_window.w - 1 - g.y);
 }
 
 // frep::safeNormalize: unchanged when the length is zero.
