@@ -1,7 +1,7 @@
 # frep: interactive ray shading of HyperFun (FRep) models.
 # Modules, one folder each, in layer order: hfc (the compiler; no GL, no Embree), render (the
 # scene and renderer interfaces), image (image files), gpu (OpenGL renderer), cpu (Embree
-# renderer), app (the frep command), then tests and bench.
+# renderer), viewer (the interactive window), app (the frep command), then tests and bench.
 cmake_minimum_required(VERSION 3.25)
 project(frep VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -29,6 +29,6 @@ enable_testing()
 
 add_subdirectory(hfc)
 # In layer order: each folder uses only those before it.
-foreach(mod render image gpu cpu app tests bench)
+foreach(mod render image gpu cpu viewer app tests bench)
   add_subdirectory(${mod})
 endforeach()

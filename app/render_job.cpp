@@ -96,9 +96,10 @@ RenderJob prepareJob(const JobOptions& o) {
   job.scene.modelPath = job.modelPath;
   job.program = compileModel(job.modelPath, o.object);
   if (job.scene.camera.autoFrame) {
-    Framing framing = findFraming(job.program, job.scene);
-    applyFraming(job.scene, framing);
-    std::cout << describeFraming(framing) << "\n";
+    job.framing = findFraming(job.program, job.scene);
+    job.framed = true;
+    applyFraming(job.scene, job.framing);
+    std::cout << describeFraming(job.framing) << "\n";
   }
   if (static_cast<int>(job.scene.params.size()) > job.program.aDim)
     std::cerr << "frep: warning: " << job.scene.params.size()

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hfc/ir/ir.h"
+#include "render/auto_frame.h"
 #include "render/scene.h"
 
 namespace frep {
@@ -32,6 +33,8 @@ struct RenderJob {
   std::string scenePath;  // "" when the defaults are used
   Scene scene;
   hfc::Program program;
+  bool framed = false;  // the auto camera framed the model (scene.box is the framed box)
+  Framing framing;
 };
 
 // Reads the scene, applies the overrides and compiles the model (diagnostics go to stderr).

@@ -176,6 +176,16 @@ const std::map<std::string, Setter>& setters() {
        }},
       {"size", [](Scene& s, auto& v, auto&) { parseSize(v, s.width, s.height); }},
       {"param", [](Scene& s, auto& v, auto&) { s.params = numbers(v); }},
+      {"param.range",
+       [](Scene& s, auto& v, auto&) {
+         std::vector<double> n = numbers(v);
+         if (n.size() != 3 || n[0] != std::floor(n[0]) || n[0] < 1 || n[0] > 1024)
+           throw Bad("expected k lo hi (k a parameter index from 1), got '" + v + "'");
+         if (!(n[1] < n[2])) throw Bad("the range's lo must be below its hi");
+         const int k = static_cast<int>(n[0]);
+         std::erase_if(s.paramRanges, [k](const ParamRange& r) { return r.index == k; });
+         s.paramRanges.push_back({k, n[1], n[2]});
+       }},
       {"shadows", [](Scene& s, auto& v, auto&) { s.shadows = flag(v); }},
       {"reflection_depth", [](Scene& s, auto& v, auto&) { s.reflectionDepth = integer(v, 0, 16); }},
       {"refraction_depth", [](Scene& s, auto& v, auto&) { s.refractionDepth = integer(v, 0, 16); }},

@@ -1,0 +1,37 @@
+// The HUD state from a finished frame, and its log line.
+#include "viewer/hud.h"
+
+#include <cstdio>
+
+namespace frep::viewer {
+
+void HudState::update(const Frame& f, const RenderInfo& info, double s) {
+  scale = s;
+  ms = info.milliseconds;
+  width = f.width, height = f.height;
+  device = info.device;
+  method = info.methodUsed;
+  methodReason = info.methodReason;
+  double n = 0;
+  for (float h : f.hit) n += h > 0.5f;
+  hitShare = f.pixels() ? n / f.pixels() : 0;
+  loopCapHits = info.loopCapHits;
+  stackOverflows = info.stackOverflows;
+  ++frames;
+}
+
+std::string hudLine(const HudState& h) {
+  char b[256];
+  std::snprintf(b, sizeof b, "view: frame %ld scale=%.3f size=%dx%d ms=%.2f fps=%.1f hit=%.2f%%",
+                h.frames, h.scale, h.width, h.height, h.ms, h.ms > 0 ? 1000.0 / h.ms : 0.0,
+                100.0 * h.hitShare);
+  std::string s = b;
+  s += " method=" + h.method;
+  if (!h.methodReason.empty()) s += " (" + h.methodReason + ")";
+  s += " loopcap=" + std::to_string(h.loopCapHits) +
+       " overflow=" + std::to_string(h.stackOverflows) + " backend=" + h.backend +
+       " device=" + h.device;
+  return s;
+}
+
+}  // namespace frep::viewer

@@ -1,0 +1,29 @@
+// The heads-up display: frame time and rate, the scale, the device, the method and why, the
+// share of hit pixels and the warning counts. Drawn by the panel and logged to stderr (one
+// line a frame, `view: frame ...`), which is how scripted tests read the viewer's state.
+#pragma once
+
+#include <string>
+
+#include "render/frame.h"
+#include "render/renderer.h"
+
+namespace frep::viewer {
+
+struct HudState {
+  double scale = 1;
+  double ms = 0;  // the backend's frame time
+  int width = 0, height = 0;
+  std::string backend, device, method, methodReason;
+  double hitShare = 0;
+  long loopCapHits = 0, stackOverflows = 0;
+  long frames = 0;
+  std::string error;  // the last reload's diagnostic, while it stands
+
+  void update(const Frame& f, const RenderInfo& info, double scale);
+};
+
+// "view: frame N scale=S size=WxH ms=M fps=F hit=H% method=... loopcap=L overflow=O device=D"
+std::string hudLine(const HudState& h);
+
+}  // namespace frep::viewer
