@@ -15,13 +15,14 @@ add_executable(frep
   compare_options.cpp
   compare_command.cpp
   validate_command.cpp
+  view_command.cpp
   animate_command.cpp
   animate_frames.cpp
   animate_progress.cpp
   animate_video.cpp)
 frep_headers(frep app)
 target_link_libraries(frep PRIVATE frep_compare frep_render frep_image hfc_lower hfc_methods
-  frep_gpu frep_cpu CLI11::CLI11)
+  frep_gpu frep_cpu frep_viewer CLI11::CLI11)
 
 # `frep --version`: the project version and the commit this build was configured at.
 execute_process(COMMAND git rev-parse --short HEAD

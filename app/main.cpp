@@ -10,6 +10,7 @@
 #include "app/animate_command.h"
 #include "app/commands.h"
 #include "app/options.h"
+#include "app/view_command.h"
 
 namespace {
 
@@ -50,11 +51,13 @@ int main(int argc, char** argv) {
   frep::RenderOptions render;
   frep::CompareCommandOptions compare;
   frep::ValidateOptions validate;
+  frep::ViewOptions view;
   frep::AnimateOptions animate;
   const std::vector<Command> commands{
       {frep::addRenderCommand(app, render), [&] { return frep::runRender(render); }},
       {frep::addCompareCommand(app, compare), [&] { return frep::runCompare(compare); }},
       {frep::addValidateCommand(app, validate), [&] { return frep::runValidate(validate); }},
+      {frep::addViewCommand(app, view), [&] { return frep::runView(view); }},
       {frep::addAnimateCommand(app, animate), [&] { return frep::runAnimate(animate); }},
   };
 

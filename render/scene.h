@@ -59,9 +59,17 @@ struct PixelWindow {
   bool operator==(const PixelWindow&) const = default;
 };
 
+// A model parameter's slider range in the viewer (`param.range = k lo hi`): a[index] in
+// [lo, hi]; parameters without one get -10..10. No effect on a render.
+struct ParamRange {
+  int index = 1;
+  double lo = -10, hi = 10;
+};
+
 struct Scene {
   std::string modelPath;
-  std::vector<double> params;  // a[1..M]; missing entries are 0
+  std::vector<double> params;           // a[1..M]; missing entries are 0
+  std::vector<ParamRange> paramRanges;  // the viewer's slider ranges (repeatable key)
   Vec3 boxMin{-10, -10, -10}, boxMax{10, 10, 10};
   Camera camera;
   std::vector<Light> lights{Light{}};
