@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libembree-dev libtbb-dev libglfw3-dev libosmesa6-dev libegl1-mesa-dev libgl1-mesa-dri
+  libembree-dev libtbb-dev libglfw3-dev libimgui-dev libosmesa6-dev libegl1-mesa-dev libgl1-mesa-dri
   libopenexr-dev libopenimageio-dev openimageio-tools libglm-dev libgtest-dev libbenchmark-dev
   libcli11-dev clang-format python3-glad xvfb xauth
 )
