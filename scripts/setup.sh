@@ -10,6 +10,7 @@ packages=(
   libembree-dev libtbb-dev libglfw3-dev libimgui-dev libosmesa6-dev libegl1-mesa-dev libgl1-mesa-dri
   libopenexr-dev libopenimageio-dev openimageio-tools libglm-dev libgtest-dev libbenchmark-dev
   libcli11-dev clang-format python3-glad xvfb xauth
+  python3-distributed python3-dask python3-tqdm python3-openimageio
 )
 
 missing=()
