@@ -11,6 +11,8 @@ add_executable(frep
   options.cpp
   render_job.cpp
   backend.cpp
+  gpu_budget.cpp
+  memory_budget.cpp
   render_command.cpp
   compare_options.cpp
   compare_command.cpp

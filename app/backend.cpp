@@ -8,10 +8,14 @@
 #include <vector>
 
 #include "app/app_error.h"
+#include "app/gpu_budget.h"
+#include "app/memory_budget.h"
 #include "app/options.h"
 #include "cpu/cpu_renderer.h"
 #include "gpu/gpu_renderer.h"
+#include "hfc/glsl/glsl_emitter.h"
 #include "hfc/methods/method_choice.h"
+#include "render/scene_file.h"
 
 namespace frep {
 
@@ -44,6 +48,10 @@ void addBackendOptions(CLI::App& cmd, BackendChoice& c) {
             "rasteriser or missing, and the CPU with a warning when the GPU fails)")
       ->type_name("gpu|cpu");
   addContextOption(cmd, c.context);
+  addNumber(cmd, "--gpu-budget", c.gpuBudget.compileSeconds, 0.001, 86400,
+            "seconds the GPU backend's first frame (its shader compile) may take; past it "
+            "--backend auto falls back to the CPU, --backend gpu fails; default: 30")
+      ->type_name("S");
   cmd.add_flag("--reference", c.reference,
                "the CPU backend's reference mode (double precision, fine step); implies "
                "--backend cpu; default: off");
@@ -76,6 +84,18 @@ ActiveRenderer start(Backend backend, const RenderJob& job, const BackendChoice&
                      std::unique_ptr<gpu::Context> context = nullptr) {
   ActiveRenderer a;
   a.backend = backend;
+  checkRenderMemory(job.scene);
+  if (backend == Backend::Gpu) {
+    // Within the compile budget (app/gpu_budget.h), on a thread of its own that makes its own
+    // context: the probe's is current on this thread, and a context is current on one only.
+    checkGlslSize(hfc::emitGlsl(job.program).code.size(), choice.gpuBudget);
+    context.reset();
+    auto shared = std::make_shared<const RenderJob>(job);
+    a.renderer = startGpuWithinBudget(
+        [shared, choice] { return makeRenderer(Backend::Gpu, *shared, choice, nullptr); },
+        job.scene, choice.gpuBudget, a.first, a.info);
+    return a;
+  }
   a.context = std::move(context);
   a.renderer = makeRenderer(backend, job, choice, a.context.get());
   a.first = a.renderer->render(job.scene, a.info);
@@ -114,6 +134,15 @@ AutoChoice chooseAutoBackend(gpu::ContextKind context) {
 }
 
 ActiveRenderer startRenderer(const RenderJob& job, const BackendChoice& choice) {
+  // Numbers the renderers cannot trace are refused before either backend sees them (the same
+  // refusal for both: no fallback). Scene files are checked line by line as they are read;
+  // this also covers the overrides and the automatic camera.
+  try {
+    checkScene(job.scene);
+  } catch (const std::invalid_argument& e) {
+    throw AppError(std::string("scene") + (job.scenePath.empty() ? "" : " " + job.scenePath) +
+                   ": " + e.what());
+  }
   // A model the analytic method cannot take is refused here, once: it is not a GPU failure,
   // so falling back to the CPU backend would only repeat the refusal.
   if (job.scene.method.method == Method::Analytic) {
@@ -141,6 +170,12 @@ ActiveRenderer startRenderer(const RenderJob& job, const BackendChoice& choice) 
       a.why = why;
       return a;
     } catch (const std::exception& e) {
+      // An unreadable environment map is the scene's mistake, not the backend's: reported at
+      // the scene line that names it, with no fallback (the CPU would only repeat it).
+      const std::string what = e.what();
+      if (what.rfind("environment: ", 0) == 0 && !job.scenePath.empty())
+        throw AppError(settingLocation(job.scenePath, "environment") + ": " + what);
+      if (dynamic_cast<const AppError*>(&e)) throw;  // not the GPU's failure (memory)
       if (choice.backend != Backend::Auto)
         throw AppError(std::string(backendName(first)) + " backend: " + e.what());
       std::cerr << "frep: warning: GPU backend failed: " << e.what()
@@ -152,6 +187,10 @@ ActiveRenderer startRenderer(const RenderJob& job, const BackendChoice& choice) 
     a.why = why;
     return a;
   } catch (const std::exception& e) {
+    const std::string what = e.what();
+    if (what.rfind("environment: ", 0) == 0 && !job.scenePath.empty())
+      throw AppError(settingLocation(job.scenePath, "environment") + ": " + what);
+    if (dynamic_cast<const AppError*>(&e)) throw;
     throw AppError(std::string("cpu backend: ") + e.what());
   }
 }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "app/gpu_budget.h"
 #include "app/render_job.h"
 #include "gpu/context.h"
 #include "render/renderer.h"
@@ -23,11 +24,12 @@ struct BackendChoice {
   Backend backend = Backend::Auto;
   gpu::ContextKind context = gpu::ContextKind::Auto;  // the GPU backend's GL context path
   bool reference = false;  // CPU reference mode (double precision, fine step)
+  GpuBudget gpuBudget;     // the GPU backend's compile budget (--gpu-budget)
 };
 
 // Adds --context (the headless kinds only: auto, egl, egl-device, osmesa).
 void addContextOption(CLI::App& cmd, gpu::ContextKind& context);
-// Adds --backend, --context and --reference.
+// Adds --backend, --context, --gpu-budget and --reference.
 void addBackendOptions(CLI::App& cmd, BackendChoice& c);
 // What --backend and --reference say together: --reference selects the CPU backend; with
 // --backend gpu it is a UsageError.

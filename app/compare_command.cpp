@@ -20,6 +20,7 @@ CLI::App* addCompareCommand(CLI::App& app, CompareCommandOptions& o) {
 }
 
 int runCompare(const CompareCommandOptions& o) {
+  checkDiffPath(o.compare, {o.pathA, o.pathB});
   Frame a, b;
   try {
     a = readExr(o.pathA);

@@ -2,6 +2,7 @@
 // command line; fractions lie in [0, 1], bounds are >= 0.
 #include "app/compare_options.h"
 
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -55,6 +56,23 @@ void addCompareOptions(CLI::App& cmd, CompareOptions& o) {
   addNumber(cmd, "--color-frac", t.colorFrac, 0, 1,
             withDefault("share of all pixels that must be within the colour bound", t.colorFrac))
       ->type_name("F");
+}
+
+void checkDiffPath(const CompareOptions& o, const std::vector<std::string>& inputs) {
+  if (o.diffPath.empty()) return;
+  if (!isSupportedOutput(o.diffPath))
+    throw UsageError("--diff: the diff image must end in .png or .exr, got '" + o.diffPath + "'");
+  namespace fs = std::filesystem;
+  auto canonical = [](const std::string& p) {
+    std::error_code ec;
+    fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
+    return ec ? fs::path(p).lexically_normal() : c;
+  };
+  const fs::path diff = canonical(o.diffPath);
+  for (const std::string& in : inputs)
+    if (!in.empty() && canonical(in) == diff)
+      throw UsageError("--diff: '" + o.diffPath +
+                       "' is one of the inputs; it would be overwritten");
 }
 
 int reportComparison(const Frame& a, const Frame& b, const CompareOptions& o) {

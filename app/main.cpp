@@ -2,6 +2,7 @@
 // with its exit codes mapped onto frep's: help and --version 0, a usage mistake kUsageExit.
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "app/animate_command.h"
 #include "app/commands.h"
+#include "app/gpu_budget.h"
 #include "app/options.h"
 #include "app/view_command.h"
 
@@ -27,6 +29,15 @@ std::string extrasMessage(const std::vector<std::string>& extras) {
   for (const std::string& a : extras)
     if (a.size() > 1 && a[0] == '-') return "unknown option " + a.substr(0, a.find('='));
   return extras.empty() ? "unexpected argument" : "unexpected argument '" + extras.front() + "'";
+}
+
+// After an abandoned GPU compile (app/gpu_budget.h) the process ends at once with `rc`: the
+// driver's exit handlers would otherwise run under the thread still compiling.
+int endProcess(int rc) {
+  if (!frep::gpuThreadAbandoned()) return rc;
+  std::cout.flush();
+  std::cerr.flush();
+  std::_Exit(rc);
 }
 
 // A sub-command: its CLI11 declaration and what runs it once its options are parsed.
@@ -92,11 +103,11 @@ int main(int argc, char** argv) {
   }
 
   try {
-    return chosen ? chosen->run() : frep::kUsageExit;
+    return endProcess(chosen ? chosen->run() : frep::kUsageExit);
   } catch (const frep::UsageError& e) {
-    return usageError(where, e.what());
+    return endProcess(usageError(where, e.what()));
   } catch (const std::exception& e) {
     std::cerr << "frep: error: " << e.what() << "\n";
-    return 1;
+    return endProcess(1);
   }
 }

@@ -36,6 +36,7 @@ Frame renderOn(Backend backend, const RenderJob& job, BackendChoice choice) {
 }  // namespace
 
 int runValidate(const ValidateOptions& o) {
+  checkDiffPath(o.compare, {o.job.modelPath, o.job.scenePath});
   BackendChoice choice;
   choice.context = o.context;
   RenderJob job = prepareJob(o.job);

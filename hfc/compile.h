@@ -11,10 +11,14 @@
 
 namespace hfc {
 
+// The largest model file compileFile reads by default: 16 MiB.
+constexpr size_t kDefaultMaxSourceBytes = size_t{16} << 20;
+
 struct CompileOptions {
   std::string objectName;         // --object; empty = "my_model", else the first object
   int loopCap = kDefaultLoopCap;  // while-loop iteration cap
   bool optimize = true;           // run the passes of passes.h
+  size_t maxSourceBytes = kDefaultMaxSourceBytes;  // compileFile refuses a larger file
 };
 
 struct CompiledModel {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "image/environment_loader.h"
+#include "image/png_check.h"
 
 namespace frep {
 
@@ -24,6 +25,8 @@ std::string faceFile(const std::filesystem::path& dir, const char* name) {
 
 // Reads a whole image as float RGB (row 0 at the top); width and height out.
 std::vector<float> readRgb(const std::string& path, int& width, int& height, const char* what) {
+  if (std::string bad = pngProblem(path); !bad.empty())
+    throw std::runtime_error(path + ": cannot read " + what + ": " + bad);
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw std::runtime_error(path + ": cannot read " + what + ": " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
@@ -86,6 +89,8 @@ EnvironmentMap loadEnvironmentMap(const std::string& folder) {
   EnvironmentMap env;
   for (int f = 0; f < 6; ++f) {
     const std::string path = faceFile(dir, kFaces[f]);
+    if (std::string bad = pngProblem(path); !bad.empty())
+      throw std::runtime_error(path + ": cannot read environment face: " + bad);
     auto in = OIIO::ImageInput::open(path);
     if (!in) throw std::runtime_error(path + ": cannot read environment face: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();

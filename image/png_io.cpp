@@ -1,5 +1,6 @@
 // PNG output and generic image input through OpenImageIO (its header is costly to compile:
 // it is included here only), plus the extension dispatch of writeFrame.
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 
 #include "image/atomic_file.h"
 #include "image/image_io.h"
+#include "image/png_check.h"
 
 namespace frep {
 
@@ -30,19 +32,25 @@ void writePng(const Frame& frame, const std::string& path) {
       v = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
       rgb[3 * i + k] = static_cast<unsigned char>(std::lround(v * 255.0f));
     }
-  AtomicFile out(path);
+  // Encoded in memory, then written with every write and the close checked: OpenImageIO's
+  // own file output does not report a full disk, which left a truncated file in place.
   auto file = OIIO::ImageOutput::create("png");
   if (!file) throw ImageError(path + ": OpenImageIO has no PNG writer: " + OIIO::geterror());
+  OIIO::Filesystem::IOVecOutput encoded;
   OIIO::ImageSpec spec(frame.width, frame.height, 3, OIIO::TypeDesc::UINT8);
-  bool ok =
-      file->open(out.tempPath(), spec) && file->write_image(OIIO::TypeDesc::UINT8, rgb.data());
+  bool ok = file->set_ioproxy(&encoded) && file->open(path, spec) &&
+            file->write_image(OIIO::TypeDesc::UINT8, rgb.data());
   std::string err = ok ? "" : file->geterror();
   ok = file->close() && ok;
   if (!ok) throw ImageError(path + ": cannot write PNG: " + (err.empty() ? file->geterror() : err));
+  AtomicFile out(path);
+  out.writeAll(encoded.buffer().data(), encoded.buffer().size());
   out.commit();
 }
 
 Image readImage(const std::string& path) {
+  if (std::string bad = pngProblem(path); !bad.empty())
+    throw ImageError(path + ": cannot read image: " + bad);
   auto file = OIIO::ImageInput::open(path);
   if (!file) throw ImageError(path + ": cannot read image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = file->spec();

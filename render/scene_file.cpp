@@ -92,6 +92,25 @@ Vec3 vec3(const std::string& v) {
   return vec3(n, 0);
 }
 
+// A point of the scene (eye, target, box corner, light): each coordinate within
+// kMaxSceneCoordinate, beyond which the renderers' single-precision rays are not valid.
+void checkCoordinates(const std::vector<double>& n, size_t at) {
+  for (size_t i = at; i < at + 3; ++i)
+    if (!(std::fabs(n[i]) <= kMaxSceneCoordinate)) {
+      std::ostringstream m;
+      m << "coordinate " << n[i] << " is out of range [" << -kMaxSceneCoordinate << ", "
+        << kMaxSceneCoordinate << "] (the renderers trace single-precision rays)";
+      throw Bad(m.str());
+    }
+}
+
+Vec3 position(const std::string& v) {
+  std::vector<double> n = numbers(v);
+  if (n.size() != 3) throw Bad("expected 3 numbers (x y z), got '" + v + "'");
+  checkCoordinates(n, 0);
+  return vec3(n, 0);
+}
+
 Vec3 colour(const std::vector<double>& n, size_t at, double hi) {
   for (size_t i = at; i < at + 3; ++i)
     if (n[i] < 0 || n[i] > hi) {
@@ -123,9 +142,9 @@ using Setter = std::function<void(Scene&, const std::string&, const std::string&
 const std::map<std::string, Setter>& setters() {
   static const std::map<std::string, Setter> table = {
       {"camera.eye",
-       [](Scene& s, auto& v, auto&) { s.camera.eye = vec3(v), s.camera.autoFrame = false; }},
+       [](Scene& s, auto& v, auto&) { s.camera.eye = position(v), s.camera.autoFrame = false; }},
       {"camera.target",
-       [](Scene& s, auto& v, auto&) { s.camera.target = vec3(v), s.camera.autoFrame = false; }},
+       [](Scene& s, auto& v, auto&) { s.camera.target = position(v), s.camera.autoFrame = false; }},
       {"camera.up", [](Scene& s, auto& v, auto&) { s.camera.up = vec3(v); }},
       {"camera.fov", [](Scene& s, auto& v, auto&) { s.camera.fovDeg = real(v, 0, 179, true); }},
       {"camera",
@@ -138,12 +157,13 @@ const std::map<std::string, Setter>& setters() {
          std::vector<double> n = numbers(v);
          if (n.size() != 3 && n.size() != 6) throw Bad("expected x y z [r g b], got '" + v + "'");
          Light l;
+         checkCoordinates(n, 0);
          l.position = vec3(n, 0);
          if (n.size() == 6) l.color = colour(n, 3, 100.0);
          s.lights.push_back(l);
        }},
-      {"box.min", [](Scene& s, auto& v, auto&) { s.boxMin = vec3(v); }},
-      {"box.max", [](Scene& s, auto& v, auto&) { s.boxMax = vec3(v); }},
+      {"box.min", [](Scene& s, auto& v, auto&) { s.boxMin = position(v); }},
+      {"box.max", [](Scene& s, auto& v, auto&) { s.boxMax = position(v); }},
       {"material.color", [](Scene& s, auto& v, auto&) { s.material.color = colour(v); }},
       {"material.ambient", [](Scene& s, auto& v, auto&) { s.material.ambient = real(v, 0, 1); }},
       {"material.diffuse", [](Scene& s, auto& v, auto&) { s.material.diffuse = real(v, 0, 1); }},
@@ -175,7 +195,18 @@ const std::map<std::string, Setter>& setters() {
            throw Bad("expected gradient|central, got '" + v + "'");
        }},
       {"size", [](Scene& s, auto& v, auto&) { parseSize(v, s.width, s.height); }},
-      {"param", [](Scene& s, auto& v, auto&) { s.params = numbers(v); }},
+      {"param",
+       [](Scene& s, auto& v, auto&) {
+         // Items are separated by commas or blanks; an empty item between two commas
+         // ("1,,2") is a mistake, not a value to drop.
+         std::string t = trim(v);
+         if (!t.empty() && (t.front() == ',' || t.back() == ','))
+           throw Bad("empty item in '" + v + "'");
+         for (size_t c = t.find(','); c != std::string::npos; c = t.find(',', c + 1))
+           if (trim(t.substr(c + 1, t.find(',', c + 1) - c - 1)).empty())
+             throw Bad("empty item in '" + v + "'");
+         s.params = numbers(v);
+       }},
       {"param.range",
        [](Scene& s, auto& v, auto&) {
          std::vector<double> n = numbers(v);
@@ -232,6 +263,21 @@ void applySceneSetting(Scene& scene, const std::string& key, const std::string& 
 }
 
 void checkScene(const Scene& s) {
+  auto within = [](const char* what, Vec3 p) {
+    std::vector<double> n{p[0], p[1], p[2]};
+    try {
+      checkCoordinates(n, 0);
+    } catch (const Bad& e) {
+      throw Bad(std::string(what) + ": " + e.what());
+    }
+  };
+  within("box.min", s.boxMin);
+  within("box.max", s.boxMax);
+  for (const Light& l : s.lights) within("light", l.position);
+  if (!s.camera.autoFrame) {
+    within("camera.eye", s.camera.eye);
+    within("camera.target", s.camera.target);
+  }
   for (int k = 0; k < 3; ++k)
     if (!(s.boxMin[k] < s.boxMax[k])) throw Bad("box.min must be below box.max on every axis");
   if (!s.camera.autoFrame) {
@@ -240,6 +286,19 @@ void checkScene(const Scene& s) {
     Vec3 c = glm::cross(safeNormalize(f), safeNormalize(s.camera.up));
     if (glm::dot(c, c) < 1e-8f) throw Bad("camera.up is parallel to the view direction");
   }
+  // The camera the renderers build (the automatic one stands back by the box's size over
+  // the field of view): its eye must stay where rays are valid too.
+  CameraFrame f = cameraFrame(s);
+  for (int k = 0; k < 3; ++k)
+    if (!(std::fabs(f.eye[k]) <= kMaxCameraDistance) || !std::isfinite(f.forward[k]) ||
+        !std::isfinite(f.right[k]) || !std::isfinite(f.up[k])) {
+      std::ostringstream m;
+      m << "the camera ("
+        << (s.camera.autoFrame ? "automatic, from the box and camera.fov" : "camera.eye")
+        << ") is out of the renderers' range: eye (" << f.eye[0] << ", " << f.eye[1] << ", "
+        << f.eye[2] << "), limit " << kMaxCameraDistance << " per coordinate";
+      throw Bad(m.str());
+    }
 }
 
 Scene parseScene(const std::string& text, const std::string& fileName, Scene base) {
@@ -281,12 +340,50 @@ Scene parseScene(const std::string& text, const std::string& fileName, Scene bas
   return base;
 }
 
-Scene loadSceneFile(const std::string& path, Scene base) {
+namespace {
+
+std::string readSceneText(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw SceneError(path + ": is a directory, not a scene file");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw SceneError(path + ": cannot read scene file");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parseScene(ss.str(), path, std::move(base));
+  // Read in blocks, never past the limit: an endless input (/dev/zero) fails at once.
+  std::string text;
+  char block[1 << 16];
+  while (f) {
+    f.read(block, sizeof block);
+    text.append(block, static_cast<size_t>(f.gcount()));
+    if (text.size() > kMaxSceneFileBytes)
+      throw SceneError(path + ": is larger than the limit of " +
+                       std::to_string(kMaxSceneFileBytes >> 20) + " MiB for a scene file");
+  }
+  if (f.bad()) throw SceneError(path + ": cannot read scene file");
+  return text;
+}
+
+}  // namespace
+
+Scene loadSceneFile(const std::string& path, Scene base) {
+  return parseScene(readSceneText(path), path, std::move(base));
+}
+
+std::string settingLocation(const std::string& scenePath, const std::string& key) {
+  if (scenePath.empty()) return "";
+  std::string text;
+  try {
+    text = readSceneText(scenePath);
+  } catch (const SceneError&) {
+    return scenePath;
+  }
+  std::istringstream in(text);
+  std::string line;
+  int lineNo = 0, found = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    std::string body = trim(line.substr(0, line.find('#')));
+    if (trim(body.substr(0, body.find('='))) == key) found = lineNo;
+  }
+  return found ? scenePath + ":" + std::to_string(found) : scenePath;
 }
 
 std::string findSceneFor(const std::string& modelPath) {

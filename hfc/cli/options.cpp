@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <climits>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 
@@ -15,7 +16,8 @@ namespace {
 // HFC_VERSION and HFC_GIT_COMMIT come from CMake (the commit is the one configured).
 const char* const kVersion = "hfc (frep " HFC_VERSION ", git " HFC_GIT_COMMIT ")";
 
-// Numbers separated by commas (strtod syntax each); false on an empty or malformed item.
+// Finite numbers separated by commas (strtod syntax each); false on an empty, malformed or
+// non-finite (nan, inf) item.
 bool parseList(const std::string& s, std::vector<double>* out) {
   out->clear();
   size_t p = 0;
@@ -25,7 +27,7 @@ bool parseList(const std::string& s, std::vector<double>* out) {
     std::string item = s.substr(p, e - p);
     char* end = nullptr;
     double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0') return false;
+    if (item.empty() || *end != '\0' || !std::isfinite(v)) return false;
     out->push_back(v);
     p = e + 1;
   }
@@ -42,8 +44,8 @@ void addModelOptions(CLI::App& app, CommandLine& o) {
          "--param",
          [&o](const std::string& v) {
            if (!parseList(v, &o.params))
-             throw CLI::ValidationError("--param",
-                                        "expects numbers separated by commas, got '" + v + "'");
+             throw CLI::ValidationError(
+                 "--param", "expects finite numbers separated by commas, got '" + v + "'");
          },
          "values of a[1],a[2],... for --eval; default: all 0 (so are missing ones)")
       ->type_name("a1,a2,...");

@@ -68,6 +68,7 @@ void Parser::parseObject() {
     callable_[obj.name] = static_cast<int>(m_.objects.size());
   }
   obj_ = nullptr;
+  objectNames_.insert(obj.name);
   m_.objects.push_back(std::move(obj));
   if (pos_ == start) next();  // always progress
 }
@@ -92,11 +93,9 @@ bool Parser::parseHeader(ObjectDecl& obj) {
       fail("'" + cur().text + "' is a library function name and cannot name an object");
     if (kind() != Tok::Ident) fail("body (object) name expected");
     obj.name = cur().text;
-    for (const ObjectDecl& o : m_.objects)
-      if (o.name == obj.name) {
-        diags_.error(cur().loc, "body name is not unique: '" + obj.name + "' is already defined");
-        break;
-      }
+    // A set, not a scan of the objects so far: a file of many objects stays linear.
+    if (objectNames_.count(obj.name))
+      diags_.error(cur().loc, "body name is not unique: '" + obj.name + "' is already defined");
     next();
     expect(Tok::LParen, "left parenthesis '(' expected after the object name");
     expect(Tok::X, "\"x\" expected: the header is NAME(x[N], a[M]) or NAME(x[N], a[M], s[K])");

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <string>
 
 #include "hfc/front/parser.h"
@@ -88,6 +89,7 @@ class Parser {
   std::map<std::string, int> scalars_;   // of obj_
   std::map<std::string, int> arrays_;    // of obj_
   std::map<std::string, int> callable_;  // objects parsed so far
+  std::set<std::string> objectNames_;    // of m_.objects (the uniqueness check)
 };
 
 }  // namespace hfc::detail

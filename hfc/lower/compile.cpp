@@ -1,6 +1,7 @@
 // compile.h: source -> tokens -> AST -> (selected object) IR -> verified, optimised IR.
 #include "hfc/compile.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -47,15 +48,35 @@ int selectObjectOrReport(const Module& m, const std::string& requested, DiagSink
   return -1;
 }
 
-bool readFileText(const std::string& path, std::string* text, std::string* error) {
+bool readFileText(const std::string& path, std::string* text, std::string* error, size_t maxBytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    *error = "'" + path + "' is a directory, not a model file";
+    return false;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     *error = "cannot open file '" + path + "'";
     return false;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  *text = ss.str();
+  // Read in blocks up to one byte past the limit, so that an endless or huge input
+  // (/dev/zero, a runaway generator) stops at the limit instead of filling the memory.
+  text->clear();
+  char block[1 << 16];
+  while (in) {
+    in.read(block, sizeof block);
+    text->append(block, static_cast<size_t>(in.gcount()));
+    if (text->size() > maxBytes) {
+      *error = "'" + path + "' is larger than the limit of " + std::to_string(maxBytes >> 20) +
+               " MiB for a model file";
+      text->clear();
+      return false;
+    }
+  }
+  if (in.bad()) {
+    *error = "cannot read file '" + path + "'";
+    return false;
+  }
   return true;
 }
 
@@ -105,7 +126,7 @@ CompiledModel compileSource(const std::string& source, const std::string& fileNa
 
 CompiledModel compileFile(const std::string& path, const CompileOptions& opts) {
   std::string text, error;
-  if (!readFileText(path, &text, &error)) {
+  if (!readFileText(path, &text, &error, opts.maxSourceBytes)) {
     CompiledModel out;
     Diagnostic d;
     d.file = path;

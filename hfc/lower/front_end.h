@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "hfc/compile.h"
 #include "hfc/front/ast.h"
 #include "hfc/front/diagnostics.h"
 #include "hfc/front/parser.h"
@@ -31,7 +32,9 @@ FrontEndResult runFrontEnd(const std::string& sourceText, const std::string& fil
 // the objects of the file. Returns -1 on error.
 int selectObjectOrReport(const Module& m, const std::string& requested, DiagSink& diags);
 
-// Reads a whole file; false (and *error set) when it cannot be read.
-bool readFileText(const std::string& path, std::string* text, std::string* error);
+// Reads a whole file of at most maxBytes; false (and *error set) when it cannot be read, is a
+// directory or is larger (it is read in blocks and never past maxBytes + one block).
+bool readFileText(const std::string& path, std::string* text, std::string* error,
+                  size_t maxBytes = kDefaultMaxSourceBytes);
 
 }  // namespace hfc
