@@ -18,6 +18,24 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Werror=switch)
 
+# -DFREP_SANITIZE=address,undefined: every target compiled and linked with those sanitizers
+# (scripts/test.sh --sanitize). -DFREP_FUZZ=ON (clang only): the libFuzzer targets of
+# tests/fuzz, with every library instrumented for coverage and ASan+UBSan unless
+# FREP_SANITIZE says otherwise. docs/robustness.md.
+set(FREP_SANITIZE "" CACHE STRING "sanitizers for every target, e.g. address,undefined")
+option(FREP_FUZZ "build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(FREP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  if(NOT FREP_SANITIZE)
+    set(FREP_SANITIZE address,undefined)
+  endif()
+endif()
+if(FREP_SANITIZE)
+  add_compile_options(-fsanitize=${FREP_SANITIZE} -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${FREP_SANITIZE})
+endif()
+
 # Includes are rooted at the repository (#include "hfc/ir/ir.h"), but each target offers only
 # its own headers (frep_headers), so a missing target_link_libraries is a build error.
 include(cmake/frep_headers.cmake)

@@ -11,6 +11,7 @@ packages=(
   libopenexr-dev libopenimageio-dev openimageio-tools libglm-dev libgtest-dev libbenchmark-dev
   libcli11-dev clang-format python3-glad xvfb xauth
   python3-distributed python3-dask python3-tqdm python3-openimageio
+  libpng-dev clang-15 libfuzzer-15-dev glslang-tools
 )
 
 missing=()

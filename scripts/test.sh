@@ -2,8 +2,26 @@
 # Builds frep (scripts/setup.sh: packages, configure, build), checks the C++ style with
 # clang-format (.clang-format) and runs every test. xvfb-run is installed by setup for the
 # tests that open a window.
+#
+# scripts/test.sh --sanitize: instead, an ASan+UBSan build in build-asan/
+# (-DFREP_SANITIZE=address,undefined) and the unit, lang and golden tests and the CPU render
+# tests under it (the GPU ones are left out: Mesa's JIT is not instrumented). Any report
+# fails the run (docs/robustness.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "${1:-}" = "--sanitize" ]; then
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DFREP_SANITIZE=address,undefined
+  ninja -C build-asan
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+    ctest --test-dir build-asan -L 'unit|lang|golden' --output-on-failure -j "$(nproc)"
+  # Leaks are not checked here: the drivers and TBB keep allocations until exit.
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
+    ctest --test-dir build-asan -L render -E '[Gg]pu|GPU|[Vv]alidat|[Ww]indow|[Vv]iew' \
+    --output-on-failure -j "$(nproc)"
+  exit 0
+fi
 scripts/setup.sh
 scripts/check_format.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)"
