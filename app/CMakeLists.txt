@@ -1,6 +1,7 @@
 # app: the `frep` command (build/bin/frep) and frep_compare, the layer comparison that
 # tests call directly.
 find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # the benchmarks' JSON files
 
 add_library(frep_compare compare.cpp)
 frep_headers(frep_compare app/compare.h)
@@ -21,10 +22,22 @@ add_executable(frep
   animate_command.cpp
   animate_frames.cpp
   animate_progress.cpp
-  animate_video.cpp)
+  animate_video.cpp
+  bench_command.cpp
+  bench_common.cpp
+  bench_table1.cpp
+  bench_accuracy.cpp
+  bench_sweep.cpp
+  bench_stability.cpp
+  bench_child.cpp
+  bench_contact_sheet.cpp
+  bench_errors.cpp
+  bench_stats.cpp
+  bench_device.cpp
+  bench_output.cpp)
 frep_headers(frep app)
 target_link_libraries(frep PRIVATE frep_compare frep_render frep_image hfc_lower hfc_methods
-  frep_gpu frep_cpu frep_viewer CLI11::CLI11)
+  frep_gpu frep_cpu frep_viewer CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # `frep --version`: the project version and the commit this build was configured at.
 execute_process(COMMAND git rev-parse --short HEAD
@@ -36,3 +49,8 @@ if(NOT frep_git_result EQUAL 0 OR frep_git_commit STREQUAL "")
 endif()
 set_source_files_properties(main.cpp PROPERTIES COMPILE_DEFINITIONS
   "FREP_VERSION=\"${PROJECT_VERSION}\";FREP_GIT_COMMIT=\"${frep_git_commit}\"")
+# `frep bench`: the stamp's commit, and the source tree's assets/ and chart script.
+set_source_files_properties(bench_device.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FREP_GIT_COMMIT=\"${frep_git_commit}\"")
+set_source_files_properties(bench_common.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FREP_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

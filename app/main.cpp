@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/animate_command.h"
+#include "app/bench_command.h"
 #include "app/commands.h"
 #include "app/gpu_budget.h"
 #include "app/options.h"
@@ -64,12 +65,14 @@ int main(int argc, char** argv) {
   frep::ValidateOptions validate;
   frep::ViewOptions view;
   frep::AnimateOptions animate;
+  frep::BenchOptions bench;
   const std::vector<Command> commands{
       {frep::addRenderCommand(app, render), [&] { return frep::runRender(render); }},
       {frep::addCompareCommand(app, compare), [&] { return frep::runCompare(compare); }},
       {frep::addValidateCommand(app, validate), [&] { return frep::runValidate(validate); }},
       {frep::addViewCommand(app, view), [&] { return frep::runView(view); }},
       {frep::addAnimateCommand(app, animate), [&] { return frep::runAnimate(animate); }},
+      {frep::addBenchCommand(app, bench), [&] { return frep::runBench(bench); }},
   };
 
   if (argc < 2) {

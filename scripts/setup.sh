@@ -9,7 +9,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libembree-dev libtbb-dev libglfw3-dev libimgui-dev libosmesa6-dev libegl1-mesa-dev libgl1-mesa-dri
   libopenexr-dev libopenimageio-dev openimageio-tools libglm-dev libgtest-dev libbenchmark-dev
-  libcli11-dev clang-format python3-glad xvfb xauth
+  libcli11-dev nlohmann-json3-dev clang-format python3-glad python3-matplotlib xvfb xauth
   python3-distributed python3-dask python3-tqdm python3-openimageio
   libpng-dev clang-15 libfuzzer-15-dev glslang-tools
 )
