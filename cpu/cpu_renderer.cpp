@@ -32,6 +32,9 @@ namespace frep::cpu {
 
 namespace {
 
+// Pruning is used when the undecided cells' tapes are at most this share of the full one.
+constexpr double kPruneWorthwhile = 0.7;
+
 std::string cpuModelName() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
@@ -93,6 +96,9 @@ class CpuRenderer : public Renderer {
     // FREP_NO_PROXY (a testing aid): the kernels walk the grid themselves
     const bool useProxy = grid && !std::getenv("FREP_NO_PROXY");
     const hfc::CellTapes* tapes = grid && scene.method.prune ? cellTapesFor(*grid, true) : nullptr;
+    // Too little to prune (the grouping by cell would cost more than it saves): the full tape.
+    if (tapes && tapes->stats().meanOpsUndecided > kPruneWorthwhile * tapes->stats().fullOps)
+      tapes = nullptr;
     const hfc::CellTapes* refine = tapes ? cellTapesFor(*grid, false) : nullptr;
     for (size_t i = 0; i < kernels_.size(); ++i) {
       if (auto* fast = dynamic_cast<ApproxKernel*>(kernels_[i].get())) {

@@ -95,6 +95,13 @@ void checkModel(const fs::path& model, const fs::path& sceneFile, bool required 
   ASSERT_TRUE(m.ok) << model;
   Scene s = fs::exists(sceneFile) ? loadSceneFile(sceneFile.string()) : Scene{};
   checkProgram(m.program, s, model.filename().string(), required ? 64 : 48);
+  const std::string name = model.filename().string();
+  if (name == "cup.hf" || name == "shikki.hf") {  // shadows, reflection, refraction
+    s.shadows = true;
+    s.reflectionDepth = s.refractionDepth = 1;
+    s.material.reflectivity = s.material.transparency = 0.25f;
+    checkProgram(m.program, s, name + " (secondary rays)", 48);
+  }
 }
 
 TEST(PruneRender, SameImagesOnEveryAssetModel) {
