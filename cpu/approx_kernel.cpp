@@ -37,7 +37,11 @@ struct ApproxKernel::Lane {
 };
 
 ApproxKernel::ApproxKernel(const hfc::Program& program)
-    : aDim_(program.aDim), sDim_(program.sDim), eval_(program) {
+    : aDim_(program.aDim),
+      sDim_(program.sDim),
+      hasLoops_(std::any_of(program.code.begin(), program.code.end(),
+                            [](const hfc::Instr& in) { return in.op == hfc::Op::Loop; })),
+      eval_(program) {
   fullOps_ = hfc::evaluationOps(program);
   for (auto* v : {&px_, &py_, &pz_, &f_, &gx_, &gy_, &gz_}) v->resize(kCapacity);
   attrs_.resize(static_cast<size_t>(std::max(sDim_, 1)) * kCapacity);
@@ -70,11 +74,9 @@ void ApproxKernel::setCellTapes(const hfc::CellTapes* search, const hfc::CellTap
   use(refine, refineTapes_, refineCells_);
 }
 
+// The rays a loop cap ends are counted by the search (docs/ray_methods.md, "Loop caps").
 void ApproxKernel::noteLoopCap() {
-  if (eval_.loopCapHit()) {
-    ++stats_.loopCapHits;
-    eval_.resetLoopCap();
-  }
+  if (eval_.loopCapHit()) eval_.resetLoopCap();
 }
 
 // The lanes the batch evaluator runs for n points when its chunk fits (16, 64, ..., 512).
@@ -155,16 +157,23 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void stepPoints(
   }
 }
 
-// Index of the first f[j] >= 0 (NaN counts as outside), or c; with `exit`, of the first
-// f[j] that is not >= 0.
+// Index of the first f[j] > 0 (inside; 0 and NaN count as outside), or c; with `exit`, of
+// the first f[j] that is not > 0.
 __attribute__((target_clones("avx512f", "avx2", "default"))) int firstFound(const float* f, int c,
                                                                             bool exit) {
   for (int b = 0; b < c; b += 16) {
     const int e = std::min(16, c - b);
     unsigned mask = 0;
-    for (int j = 0; j < e; ++j) mask |= static_cast<unsigned>((f[b + j] >= 0.0f) != exit) << j;
+    for (int j = 0; j < e; ++j) mask |= static_cast<unsigned>((f[b + j] > 0.0f) != exit) << j;
     if (mask) return b + __builtin_ctz(mask);
   }
+  return c;
+}
+
+// Index of the first sample whose evaluation stopped at a loop cap, or c.
+int firstLoopCap(const float* f, int c) {
+  for (int j = 0; j < c; ++j)
+    if (hfc::isLoopCapNaN(f[j])) return j;
   return c;
 }
 
@@ -251,6 +260,14 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
         continue;
       }
       const int j = firstFound(f, c, rays.seekExit);
+      // a sample before the first found one stopped at a loop cap: the ray ends there, a miss
+      const int jc = hasLoops_ ? firstLoopCap(f, j) : c;
+      if (jc < j) {
+        ++stats_.loopCapHits;
+        rays.steps[i] = std::max(k0 + jc, 1);
+        L.state = LaneState::Miss;
+        continue;
+      }
       if (j < c) {
         const int k = k0 + j;
         rays.steps[i] = std::max(k, 1);
@@ -396,7 +413,7 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
     int still = 0;
     for (int j = 0; j < nLive; ++j) {
       const int q = live[j];
-      if (g[q] >= 0.0f)
+      if (g[q] > 0.0f)
         B[q] = t[q], FB[q] = g[q];
       else
         A[q] = t[q], FA[q] = g[q];

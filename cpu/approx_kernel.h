@@ -8,8 +8,8 @@
 
 #include "cpu/ray_batch.h"
 #include "hfc/batch/batch_evaluator.h"
-#include "hfc/methods/cell_tape_evaluator.h"
 #include "hfc/ir/ir.h"
+#include "hfc/methods/cell_tape_evaluator.h"
 #include "hfc/methods/sign_grid.h"
 
 namespace frep::cpu {
@@ -33,7 +33,6 @@ class ApproxKernel : public SurfaceKernel {
   // differences and colours the full one. The tapes must outlive the intersect calls.
   void setCellTapes(const hfc::CellTapes* search, const hfc::CellTapes* refine);
 
-
  private:
   struct Lane;  // per-ray search state
   void signSearch(RayBatch& rays, Lane* lanes);
@@ -50,6 +49,7 @@ class ApproxKernel : public SurfaceKernel {
   MethodParams method_;
   const hfc::SignGrid* grid_ = nullptr;
   int aDim_, sDim_;
+  bool hasLoops_ = false;  // the model has while loops: samples may stop at the loop cap
   hfc::BatchEvaluator eval_;
   int fullOps_ = 0;  // ops per point of the full tape (the stats without pruning)
   std::vector<float> params_;

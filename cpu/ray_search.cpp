@@ -17,11 +17,11 @@ namespace frep::cpu {
 namespace {
 constexpr int kChunk = 64;  // sign-search points per batch evaluator call
 
-// Whether f at a sign-search point ends the search: inside for an entry, outside (or no
-// value) for an exit.
+// Whether f at a sign-search point ends the search: inside (f > 0) for an entry, outside
+// (f <= 0 or no value) for an exit.
 template <typename T>
 inline bool found(T f, bool seekExit) {
-  return seekExit ? !(f >= 0) : (f >= 0);
+  return seekExit ? !(f > 0) : (f > 0);
 }
 
 // Step 3 of the approximate method on the bracket [a, b] (found(f(b)), !found(f(a))):

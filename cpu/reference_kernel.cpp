@@ -20,8 +20,11 @@ void ReferenceKernel::prepare(const MethodParams& method, const std::vector<doub
 }
 
 double ReferenceKernel::f(const DVec3& o, const DVec3& d, double t) const {
-  hfc::PointResult r = point_.eval(coords(o + t * d), params_);
-  return r.status == hfc::EvalStatus::Ok ? r.value : NAN;
+  // allocation-free: no message text (a domain error on half of space is common)
+  double v = 0;
+  const hfc::EvalStatus s = point_.evalInto(coords(o + t * d), params_, v, {});
+  if (s == hfc::EvalStatus::LoopCap) capped_ = true;
+  return s == hfc::EvalStatus::Ok ? v : NAN;
 }
 
 void ReferenceKernel::gradAt(const DVec3& o, const DVec3& d, double t, double& value,
@@ -42,16 +45,24 @@ void ReferenceKernel::intersectOne(RayBatch& rays, int i) {
   rays.t[i] = INFINITY;
   rays.nx[i] = rays.ny[i] = rays.nz[i] = 0.0f;
 
+  // docs/ray_methods.md, "Loop caps": a sample stopped at a loop cap ends the ray, a miss
+  capped_ = false;
   double t = t0, a = t0, b = t0, fa = f(o, d, t0), fb = fa;
   bool bracketed = false;  // false: hit at t0, nothing to refine
-  if (fa >= 0.0) {
+  auto endCapped = [&](long k) {
+    rays.steps[i] = static_cast<int>(std::min<long>(std::max(k, 1L), 1L << 30));
+    ++stats_.loopCapHits;
+  };
+  if (capped_) return endCapped(0);
+  if (fa > 0.0) {
     rays.steps[i] = 1;
   } else {
     for (long k = 1;; ++k) {
       const double tk = std::min(t0 + static_cast<double>(k) * step, t1);
       const double fk = f(o, d, tk);
+      if (capped_) return endCapped(k);
       rays.steps[i] = static_cast<int>(std::min<long>(k, 1L << 30));
-      if (fk >= 0.0) {
+      if (fk > 0.0) {
         b = tk, fb = fk, bracketed = true;
         break;
       }
@@ -88,7 +99,7 @@ void ReferenceKernel::intersectOne(RayBatch& rays, int i) {
       }
       t = c;
       gradAt(o, d, t, g, grad);
-      if (g >= 0.0)
+      if (g > 0.0)
         b = t, fb = g;
       else
         a = t, fa = g;

@@ -34,6 +34,7 @@ class ReferenceKernel : public SurfaceKernel {
   hfc::PointEvaluator point_;
   hfc::GradientEvaluator grad_;
   std::vector<double> params_;
+  mutable bool capped_ = false;  // f met a loop cap since the search began
 };
 
 }  // namespace frep::cpu

@@ -36,7 +36,13 @@ void main() {
   float t0, t1, t;
   float steps = 0.0;
   bool hit = clipToBox(o, d, t0, t1) && firstHit(o, d, t0, t1, t, steps);
-  if (hf_loop_cap_hit) steps += steps < 0.0 ? -0.5 : 0.5;
+  // + 0.5: the pixel's ray met a loop cap (approx: its search ended there, as on the CPU)
+#if defined(HF_METHOD_INTERVAL) || defined(HF_METHOD_ANALYTIC)
+  bool capped = hf_loop_cap_hit;
+#else
+  bool capped = hf_search_capped;
+#endif
+  if (capped) steps += steps < 0.0 ? -0.5 : 0.5;
   if (hit) {
     vec3 p = o + t * d;
     vec3 n = surfaceNormal(p);

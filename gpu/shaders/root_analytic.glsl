@@ -197,7 +197,7 @@ bool analyticHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t,
     float segEnd = span;
     for (int r = 0; r < HF_MAX_ROOTS; ++r)
       if (roots[r] > segStart && roots[r] < segEnd) segEnd = roots[r];
-    bool inside = hf_csg_at(q, 0.5 * (segStart + segEnd)) >= 0.0;
+    bool inside = hf_csg_at(q, 0.5 * (segStart + segEnd)) > 0.0;
     if (inside != seekExit) {
       t = t0 + segStart;
       return true;

@@ -4,10 +4,15 @@
 uniform float u_step;      // sign-search step (world units along the ray)
 uniform float u_tol;       // root tolerance in t
 uniform int u_maxSteps;    // cap on sign-search steps
+bool hf_search_capped = false;  // a search of this invocation ended at a loop cap
 
 float hfAlong(vec3 o, vec3 d, float t) { return hf_value(o + t * d); }
 
-// Root in the bracket [a, b] with sgn f(a) < 0 <= sgn f(b) (sgn = -1: the exit of a ray
+// Whether f ends the search (docs/ray_methods.md, "What counts as a surface"): inside is
+// f > 0, so an entry needs f > 0 and an exit f <= 0 or no value (NaN).
+bool foundSide(float f, float sgn) { return sgn > 0.0 ? f > 0.0 : !(f > 0.0); }
+
+// Root in the bracket [a, b] with !foundSide(f(a)), foundSide(f(b)) (sgn = -1: the exit of a ray
 // inside the solid). Newton's candidate and the regula falsi point do not depend on sgn.
 float refineRootDir(vec3 o, vec3 d, float a, float fa, float b, float fb, float sgn) {
   float ratio = (b - a) / u_tol;
@@ -26,7 +31,7 @@ float refineRootDir(vec3 o, vec3 d, float a, float fa, float b, float fb, float 
       if (!(c > a && c < b)) c = 0.5 * (a + b);
     }
     float fc = hfAlong(o, d, c);
-    if (sgn * fc >= 0.0) {
+    if (foundSide(fc, sgn)) {
       b = c;
       fb = fc;
     } else {
@@ -39,7 +44,7 @@ float refineRootDir(vec3 o, vec3 d, float a, float fa, float b, float fb, float 
   return t;
 }
 
-// First crossing along o + t d in [t0, t1]: entry (f from < 0 to >= 0), or with seekExit the
+// First crossing along o + t d in [t0, t1]: entry (f from <= 0 to > 0), or with seekExit the
 // exit (sign roles swapped). steps: sign-search steps. k = 0 is the range start itself
 // (already on the far side: hit at t0, steps = 1). One call site of hf_value for the whole
 // search: Mesa inlines every call, and big models compile slowly.
@@ -47,11 +52,16 @@ bool approxHitDir(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t
   float sgn = seekExit ? -1.0 : 1.0;
   float ta = t0, fa = 0.0, tb = t0, fb = 0.0;
   bool found = false;
+  // docs/ray_methods.md, "Loop caps": a sample whose evaluation stops at a loop cap ends the
+  // ray as a miss (hf_search_capped), so a runaway loop costs one capped evaluation per ray.
+  bool capBefore = hf_loop_cap_hit;
+  hf_loop_cap_hit = false;
   int k = 0;
   for (;; ++k) {
     float tk = k == 0 ? t0 : min(t0 + float(k) * u_step, t1);
     float fk = hfAlong(o, d, tk);
-    if (sgn * fk >= 0.0) {
+    if (hf_loop_cap_hit) break;
+    if (foundSide(fk, sgn)) {
       tb = tk;
       fb = fk;
       found = true;
@@ -62,6 +72,12 @@ bool approxHitDir(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t
     fa = fk;
   }
   t = -1.0;
+  if (hf_loop_cap_hit) {
+    hf_search_capped = true;
+    steps = max(k, 1);
+    return false;
+  }
+  hf_loop_cap_hit = capBefore;
   if (k == 0) {
     t = t0;
     steps = 1;

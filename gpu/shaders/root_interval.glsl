@@ -12,7 +12,7 @@ vec2 encloseSegment(vec3 o, vec3 d, float a, float b) {
   return hf_interval(min(pa, pb), max(pa, pb));
 }
 
-bool insideAt(vec3 o, vec3 d, float t, float sgn) { return sgn * hf_value(o + t * d) >= 0.0; }
+bool insideAt(vec3 o, vec3 d, float t, float sgn) { return foundSide(hf_value(o + t * d), sgn); }
 
 // steps: ranges examined; stackFull: the fallback search ran.
 bool intervalHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t, out int steps,
@@ -32,9 +32,13 @@ bool intervalHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t,
     float a = sa[sp], b = sb[sp];
     ++steps;
     vec2 e = encloseSegment(o, d, a, b);
-    if (seekExit) e = vec2(-e.y, -e.x);
-    if (e.y < 0.0) continue;
-    if (e.x >= 0.0) {
+    // docs/ray_methods.md: inside is f > 0; an empty enclosure (e.x > e.y: no point of the
+    // range has a value) is all outside. none: no point on the sought side; all: every point.
+    bool empty = e.x > e.y;
+    bool none = seekExit ? !empty && e.x > 0.0 : empty || e.y <= 0.0;
+    bool all = seekExit ? empty || e.y <= 0.0 : !empty && e.x > 0.0;
+    if (none) continue;
+    if (all) {
       t = a;
       return true;
     }

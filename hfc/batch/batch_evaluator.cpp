@@ -34,7 +34,10 @@ struct BatchEvaluator::Impl {
 
   const Tape& tape(LirMode m) {
     auto& t = tapes[static_cast<int>(m)];
-    if (!t) t = buildTape(lowerToLir(prog, params, m));
+    if (!t) {
+      t = buildTape(lowerToLir(prog, params, m));
+      t->valueOutputs = m == LirMode::Grad ? 4 : 1;  // the value (and gradient), not s[]
+    }
     return *t;
   }
 

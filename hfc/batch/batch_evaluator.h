@@ -2,12 +2,21 @@
 // arrays, SIMD, masked control flow). What the Embree callbacks and the CPU renderer call.
 #pragma once
 
+#include <bit>
+#include <cstdint>
 #include <memory>
 #include <span>
 
 #include "hfc/ir/ir.h"
 
 namespace hfc {
+
+// What a point whose evaluation stopped at a loop cap gets for its value and gradient: a NaN
+// (no value: outside, as the point evaluator's LoopCap status) with its own payload, so a ray
+// search can tell it from a domain error's NaN (docs/ray_methods.md, "Loop caps").
+inline constexpr uint32_t kLoopCapNaNBits = 0x7fc0ca90u;
+inline float loopCapNaN() { return std::bit_cast<float>(kLoopCapNaNBits); }
+inline bool isLoopCapNaN(float v) { return std::bit_cast<uint32_t>(v) == kLoopCapNaNBits; }
 
 // Batch: n points given as separate coordinate arrays (structure of arrays).
 class BatchEvaluator {

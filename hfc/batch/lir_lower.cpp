@@ -486,6 +486,12 @@ Lir Lowerer::run() {
         Opnd a = ar > 0 ? V(in.a) : Opnd{}, b = ar > 1 ? V(in.b) : Opnd{},
              c = ar > 2 ? V(in.c) : Opnd{};
         val_[i] = arith(lopOf(in.op), a, b, c);
+        // Division by |b| < EPS has no value (NaN), as the point evaluator and the GLSL's
+        // hf_div; a constant divisor is checked here once.
+        if (in.op == Op::Div && !(b.isImm() && std::fabs(b.imm) >= kEps))
+          val_[i] = arith(LOp::Select,
+                          arith(LOp::Ge, arith(LOp::Abs, b, {}, {}), Opnd::constant(kEps), {}),
+                          val_[i], Opnd::constant(std::numeric_limits<double>::quiet_NaN()));
         if (g) gradOf(in, static_cast<int>(i));
         break;
       }

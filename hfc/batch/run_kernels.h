@@ -13,6 +13,7 @@
 #include <limits>
 #include <mutex>
 
+#include "hfc/batch/batch_evaluator.h"
 #include "hfc/batch/run_tape.h"
 #include "hfc/batch/simd_prims.h"
 
@@ -145,7 +146,7 @@ inline vf rSub(vf a, vf b) {
 
 // Runs the tape over one chunk whose registers are already set up.
 template <int CH>
-void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
+void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit, int32_t* capLanes) {
   const TInstr* code = t.code.data();  // ends with the End sentinel (key 0)
   int depth = 0;
   int32_t* M = masks;                          // M + d*CH: lanes active at depth d
@@ -397,7 +398,8 @@ void runChunk(const Tape& t, float* regs, int32_t* masks, bool& capHit) {
     }
     bool leave = !any(acc);
     if (!leave && ++iter[depth] > code[code[in.i0].i0].i1) {
-      capHit = true;
+      capHit = true;  // the lanes still looping have no value
+      for (int j = 0; j < CH; ++j) capLanes[j] |= m[j];
       leave = true;
     }
     if (leave) {
@@ -429,6 +431,7 @@ template <int CH>
 void runTapeCh(const Tape& t, RunArgs& args) {
   static_assert(CH % W == 0, "chunk must be a multiple of the vector width");
   alignas(64) float pad[3][CH];
+  alignas(64) int32_t capLanes[CH] = {};  // lanes stopped at a loop cap in this chunk
   for (int base = 0; base < args.n; base += CH) {
     const int cnt = std::min(CH, args.n - base);
     for (const TInstr& in : t.code) {  // inputs are always at the top of the tape
@@ -447,7 +450,8 @@ void runTapeCh(const Tape& t, RunArgs& args) {
     }
     for (uint16_t r : t.zeroRegs)
       std::memset(args.regs + static_cast<size_t>(r) * CH, 0, CH * sizeof(float));
-    runChunk<CH>(t, args.regs, args.masks, args.capHit);
+    bool capped = false;
+    runChunk<CH>(t, args.regs, args.masks, capped, capLanes);
     for (size_t k = 0; k < t.outputs.size(); ++k) {
       float* o = args.outs[k];
       if (!o) continue;
@@ -457,6 +461,13 @@ void runTapeCh(const Tape& t, RunArgs& args) {
       } else {
         std::memcpy(o + base, args.regs + static_cast<size_t>(to.reg) * CH, cnt * sizeof(float));
       }
+      if (capped && static_cast<int>(k) < t.valueOutputs)
+        for (int j = 0; j < cnt; ++j)
+          if (capLanes[j]) o[base + j] = loopCapNaN();
+    }
+    if (capped) {
+      args.capHit = true;
+      std::fill(capLanes, capLanes + CH, 0);
     }
   }
 }

@@ -88,6 +88,7 @@ struct Tape {
   int maxDepth = 0;  // deepest If/Loop nesting
   int opCount = 0;   // arithmetic instructions (for lane-op figures)
   bool hasControl = false;
+  int valueOutputs = 1;  // the first outputs a loop cap makes NaN (value, gradient; not s[])
   // Interpreter handler address of every instruction, per chunk-size instantiation (filled
   // by the interpreter on first use; a tape belongs to one evaluator, hence one thread).
   mutable std::vector<const void*> handlers[8];

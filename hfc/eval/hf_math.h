@@ -81,9 +81,20 @@ inline double hfPow(double f1, double f2, DomainErr& err) {
 // True when '^' takes the repeated-multiplication branch for exponent f2.
 inline bool hfPowIsIntegral(double f2) { return f2 - std::floor(f2) < kEps; }
 
-inline double hfROr(double a, double b) { return a + b + std::sqrt(a * a + b * b); }
-inline double hfRAnd(double a, double b) { return a + b - std::sqrt(a * a + b * b); }
-inline double hfRSub(double a, double b) { return a - b - std::sqrt(a * a + b * b); }
+// R-functions without cancellation, as the float paths (hfc/batch/run_kernels.h): where the
+// sum and the root nearly cancel, the same value as -2ab/(root - (a+b)) (union) or
+// 2ab/(root + (a+b)) (intersection; difference with -b). So the sign is exact: a union is
+// > 0 exactly where an argument is, and 0 with a 0 argument and a negative one stays <= 0
+// (docs/ray_methods.md: a zero touched without a sign change is no surface).
+inline double hfROr(double a, double b) {
+  const double s = a + b, r = std::sqrt(a * a + b * b);
+  return s >= 0 ? s + r : (-2 * a * b) / (r - s);
+}
+inline double hfRAnd(double a, double b) {
+  const double s = a + b, r = std::sqrt(a * a + b * b);
+  return s <= 0 ? s - r : (2 * a * b) / (r + s);
+}
+inline double hfRSub(double a, double b) { return hfRAnd(a, -b); }
 
 inline double hfTrunc(double a) {
   double ip;

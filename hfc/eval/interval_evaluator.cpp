@@ -75,7 +75,9 @@ struct Run {
     for (int pc = from; pc < to && !capped; ++pc) {
       const Instr& in = p.code[pc];
       switch (in.op) {
-        case Op::Const: val[pc] = iv::point(in.imm); break;
+        case Op::Const:  // a NaN constant (an index the lowering found out of range): no value
+          val[pc] = std::isnan(in.imm) ? iv::empty() : iv::point(in.imm);
+          break;
         case Op::Input:
           val[pc] = in.ia >= 0 && static_cast<size_t>(in.ia) < x.size() ? x[in.ia] : iv::point(0);
           break;

@@ -263,6 +263,7 @@ I atan2(const I& y, const I& x) {
 
 I fmod(const I& a, const I& b) {
   if (anyEmpty(a, b)) return empty();
+  if (b.lo == 0 && b.hi == 0) return empty();   // fmod(a, 0) is NaN everywhere: no value
   if (b.lo <= 0 && b.hi >= 0) return entire();  // fmod(a, 0) is NaN: not enclosable
   if (!std::isfinite(a.lo) || !std::isfinite(a.hi)) {
     double B = std::max(std::fabs(b.lo), std::fabs(b.hi));

@@ -19,10 +19,11 @@ namespace {
 
 void emitFunction(Writer& w, const Program& p, const glsl::Form& form,
                   const glsl::SlotLayout& layout, int loopCap, const std::string& head,
-                  const std::vector<std::string>& tail) {
+                  const std::vector<std::string>& tail, const std::string& prologue = {}) {
   w.setSourceLine(0);
   w.line(head + " {");
   w.indent();
+  if (!prologue.empty()) w.line(prologue);
   glsl::walkBody(p, form, layout, loopCap, w);
   for (const std::string& t : tail) w.line(t);
   w.dedent();
@@ -43,6 +44,12 @@ GlslModel emitGlsl(const Program& p, const GlslOptions& opts) {
   w.line("#define HF_S_DIM " + std::to_string(sDim));
   w.line("uniform float hf_a[HF_A_DIM];");
   w.line("bool hf_loop_cap_hit = false;");
+  // hf_capped: this evaluation stopped at a loop cap, so it has no value (NaN; the interval
+  // form: the whole line), as on the CPU (docs/ray_methods.md, "Loop caps").
+  const bool hasLoop =
+      std::any_of(p.code.begin(), p.code.end(), [](const Instr& in) { return in.op == Op::Loop; });
+  if (hasLoop) w.line("bool hf_capped = false;");
+  const std::string resetCap = hasLoop ? "hf_capped = false;" : "";
   w.block(glsl::kPrelude_value);
   if (opts.emitGradient) w.block(glsl::kPrelude_dual);
   if (opts.emitInterval) w.block(glsl::kPrelude_interval);
@@ -55,9 +62,10 @@ GlslModel emitGlsl(const Program& p, const GlslOptions& opts) {
     std::string v = i < static_cast<int>(p.attrSlots.size()) ? layout.ref(p.attrSlots[i]) : "0.0";
     tail.push_back("s[" + std::to_string(i) + "] = " + v + ";");
   }
-  tail.push_back("return " + result + ";");
+  tail.push_back(hasLoop ? "return hf_capped ? hf_nan() : " + result + ";"
+                         : "return " + result + ";");
   emitFunction(w, p, glsl::valueForm(), layout, loopCap,
-               "float hf_eval(vec3 p, out float s[HF_S_DIM])", tail);
+               "float hf_eval(vec3 p, out float s[HF_S_DIM])", tail, resetCap);
   w.setSourceLine(0);
   w.line("float hf_value(vec3 p) {");
   w.line("  float s[HF_S_DIM];");
@@ -66,10 +74,21 @@ GlslModel emitGlsl(const Program& p, const GlslOptions& opts) {
   w.line("void hf_attrs(vec3 p, out float s[HF_S_DIM]) { hf_eval(p, s); }");
   if (opts.emitGradient)
     emitFunction(w, p, glsl::gradientForm(), layout, loopCap, "vec4 hf_gradient(vec3 p)",
-                 {"return " + result + ";"});
-  if (opts.emitInterval)
+                 {hasLoop ? "return hf_capped ? vec4(hf_nan()) : " + result + ";"
+                          : "return " + result + ";"},
+                 resetCap);
+  if (opts.emitInterval) {
+    // Without branches an op with no value anywhere on the box leaves none for the result.
+    const bool branchFree = std::none_of(p.code.begin(), p.code.end(), [](const Instr& in) {
+      return in.op == Op::If || in.op == Op::Loop || in.op == Op::Select;
+    });
+    const std::string ret = branchFree
+                                ? "return hf_iempty ? vec2(HF_BIG, -HF_BIG) : " + result + ";"
+                            : hasLoop ? "return hf_capped ? vec2(-HF_BIG, HF_BIG) : " + result + ";"
+                                      : "return " + result + ";";
     emitFunction(w, p, glsl::intervalForm(), layout, loopCap, "vec2 hf_interval(vec3 lo, vec3 hi)",
-                 {"return " + result + ";"});
+                 {ret}, "hf_iempty = false; " + resetCap);
+  }
 
   GlslModel m;
   m.code = w.code();

@@ -21,8 +21,8 @@ class IntervalForm final : public Form {
   std::string zero() const override { return "vec2(0.0)"; }
   std::string constant(double v) const override {
     float f = static_cast<float>(v);
-    if (static_cast<double>(f) == v || std::isnan(v) || std::isinf(f))
-      return "vec2(" + floatLiteral(v) + ")";
+    if (std::isnan(v)) return "hf_inoval()";  // an index the lowering found out of range
+    if (static_cast<double>(f) == v || std::isinf(f)) return "vec2(" + floatLiteral(v) + ")";
     // v is not a float: enclose it by its two float neighbours
     float lo = f < v ? f : std::nextafter(f, -INFINITY);
     float hi = f > v ? f : std::nextafter(f, INFINITY);
@@ -30,7 +30,7 @@ class IntervalForm final : public Form {
   }
   std::string input(int i) const override {
     static const char* kAxis[3] = {"vec2(lo.x, hi.x)", "vec2(lo.y, hi.y)", "vec2(lo.z, hi.z)"};
-    return i >= 0 && i < 3 ? kAxis[i] : "vec2(0.0)";
+    return i >= 0 && i < 3 ? kAxis[i] : "hf_inoval()";  // no such coordinate: no value
   }
   std::string param(int i, int aDim) const override {
     return i >= 0 && i < aDim ? "vec2(hf_a[" + std::to_string(i) + "])" : "vec2(0.0)";
@@ -121,9 +121,14 @@ std::string indexRange(Walk& w, int id) {
 
 void IntervalForm::loadIdx(Walk& w, int id) const {
   std::string arr = indexRange(w, id), n = std::to_string(id), v = w.val(id);
+  const Instr& in = w.p.code[id];
   w.out.line("vec2 " + v + " = " + arr + "[k" + n + "lo];");
   w.out.line("for (int k" + n + " = k" + n + "lo + 1; k" + n + " <= k" + n + "hi; ++k" + n + ") " +
              v + " = hf_ihull(" + v + ", " + arr + "[k" + n + "]);");
+  // an index wholly outside the array reads no value (the point forms' NaN)
+  const std::string idx = w.val(in.a), size = std::to_string(in.ib);
+  w.out.line("if (floor(" + idx + ".y + 0.5) < 1.0 || floor(" + idx + ".x + 0.5) > float(" + size +
+             ")) " + v + " = hf_inoval();");
 }
 
 void IntervalForm::storeIdx(Walk& w, int id) const {
@@ -200,7 +205,7 @@ void IntervalForm::endLoop(Walk& w, int loopId) const {
   std::string n = std::to_string(loopId);
   w.out.dedent();
   w.out.line("}");
-  w.out.line("if (!ld" + n + ") hf_loop_cap_hit = true;");
+  w.out.line("if (!ld" + n + ") hf_loop_cap_hit = hf_capped = true;");
   for (int s : w.written[loopId]) {
     std::string x = "lx" + n + "_" + std::to_string(s);
     w.out.line(w.slot(s) + " = ld" + n + " ? " + x + " : (la" + n + " ? hf_ihull(" + x + ", " +

@@ -32,12 +32,12 @@ class ValueForm final : public Form {
       case Op::Add: return infix(a, "+", b);
       case Op::Sub: return infix(a, "-", b);
       case Op::Mul: return infix(a, "*", b);
-      case Op::Div: return infix(a, "/", b);
+      case Op::Div: return call("hf_div", a, b);
       case Op::Pow: return call("hf_pow", a, b);
       case Op::Square: return infix(a, "*", a);
-      case Op::Sqrt: return call("sqrt", a);
+      case Op::Sqrt: return call("hf_sqrt", a);
       case Op::Exp: return call("exp", a);
-      case Op::Log: return call("log", a);
+      case Op::Log: return call("hf_log", a);
       case Op::Log10: return call("hf_log10", a);
       case Op::Sin: return call("sin", a);
       case Op::Cos: return call("cos", a);

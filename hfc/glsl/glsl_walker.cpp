@@ -252,15 +252,23 @@ std::string arrayIndex(const Walk& w, const Instr& in) {
   if (off) idx = std::to_string(off) + " + " + idx;
   return named("m", g) + "[" + idx + "]";
 }
+
+// An index outside the array reads NaN and writes nothing, as the CPU evaluators.
+std::string indexOk(const Walk& w, const Instr& in) {
+  return "hf_index_ok(" + w.form.scalarOf(w.val(in.a)) + ", " + std::to_string(in.ib) + ")";
+}
 }  // namespace
 
 void Form::loadIdx(Walk& w, int id) const {
-  w.out.line(std::string(type()) + " " + w.val(id) + " = " + arrayIndex(w, w.p.code[id]) + ";");
+  const Instr& in = w.p.code[id];
+  const std::string t = type();
+  w.out.line(t + " " + w.val(id) + " = " + indexOk(w, in) + " ? " + arrayIndex(w, in) + " : " + t +
+             "(hf_nan());");
 }
 
 void Form::storeIdx(Walk& w, int id) const {
   const Instr& in = w.p.code[id];
-  w.out.line(arrayIndex(w, in) + " = " + w.val(in.b) + ";");
+  w.out.line("if (" + indexOk(w, in) + ") " + arrayIndex(w, in) + " = " + w.val(in.b) + ";");
 }
 
 void Form::beginIf(Walk& w, int id) const {
@@ -295,7 +303,7 @@ void Form::loopTest(Walk& w, int loopId, int id) const {
 void Form::endLoop(Walk& w, int loopId) const {
   w.out.dedent();
   w.out.line("}");
-  w.out.line("if (!ld" + std::to_string(loopId) + ") hf_loop_cap_hit = true;");
+  w.out.line("if (!ld" + std::to_string(loopId) + ") hf_loop_cap_hit = hf_capped = true;");
 }
 
 }  // namespace hfc::glsl

@@ -120,6 +120,17 @@ class Lowerer {
     if (e.kind != ExprKind::Number) return 0;
     return hfRound(e.value);
   }
+  // A constant index outside 1..size: a run-time domain error at every point (the read has
+  // no value, NaN; the write does nothing), told at compile time.
+  void warnConstIndex(ExprId idx, int size, bool write) {
+    const Expr& e = m_.exprs[idx];
+    if (e.kind != ExprKind::Number) return;
+    const int k = hfRound(e.value);
+    if (k >= 1 && k <= size) return;
+    diags_.warning(
+        e.loc, "index " + std::to_string(k) + " is outside the array (1.." + std::to_string(size) +
+                   "): " + (write ? "the assignment does nothing" : "the value is NaN (no value)"));
+  }
 
   // ---- statements
   void stmt(const Frame& f, StmtId id) {
@@ -136,6 +147,7 @@ class Lowerer {
         int size = arraySize(f, s.array), first = firstSlot(f, s.array);
         int k = constIndex(s.index);
         ValueId idx = kNoValue;
+        warnConstIndex(s.index, size, true);
         if (k < 1 || k > size) idx = expr(f, s.index);
         ValueId v = expr(f, s.value);
         b_.setLoc(s.loc);
@@ -193,6 +205,7 @@ class Lowerer {
           b_.setLoc(e.loc);
           return readElem(f, e.array, k - 1);
         }
+        warnConstIndex(e.a, size, false);
         ValueId idx = expr(f, e.a);
         b_.setLoc(e.loc);
         if (first < 0) {  // cannot happen: the parser gives such an a[] slots

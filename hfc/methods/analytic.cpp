@@ -405,8 +405,9 @@ AnalyticHit analyticIntersect(const AnalyticModel& m, const T o[3], const T d[3]
   std::sort(roots, roots + nRoots);
   h.roots = nRoots;
   auto inside = [&](T s) {
-    for (size_t i = 0; i < L; ++i) values[i] = solve::hornerEval(&q[5 * i], m.leaves[i].degree, s);
-    return combine(m, values) >= T(0);
+    for (size_t i = 0; i < L; ++i)
+      values[i] = solve::hornerSigned(&q[5 * i], m.leaves[i].degree, s);
+    return combine(m, values) > T(0);
   };
   T segStart = 0;
   for (int k = 0; k <= nRoots; ++k) {

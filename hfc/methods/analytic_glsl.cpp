@@ -6,7 +6,10 @@
 #include "hfc/methods/analytic_glsl.h"
 
 #include <algorithm>
+#include <iomanip>
 #include <sstream>
+
+#include "hfc/methods/solvers.h"
 
 namespace hfc {
 
@@ -115,16 +118,29 @@ void emitLeafRoots(std::ostringstream& os, const AnalyticModel& m) {
   os << "  return n;\n}\n";
 }
 
+// solve::signNoise<float>(deg) as a GLSL literal (exact: a small multiple of a power of 2).
+std::string noiseLiteral(int deg) {
+  std::ostringstream os;
+  os << std::scientific << std::setprecision(9) << solve::signNoise<float>(deg);
+  return os.str();
+}
+
 void emitCsgAt(std::ostringstream& os, const AnalyticModel& m) {
   os << "// The CSG function (max/min form) at ray parameter s.\n";
   os << "float hf_csg_at(float q[HF_LEAVES * 5], float s) {\n  float v[HF_LEAVES];\n";
   for (size_t i = 0; i < m.leaves.size(); ++i) {
     int deg = m.leaves[i].degree;
-    os << "  v[" << i << "] = ";
-    // Horner with constant indices
+    // Horner with constant indices, and its rounding bound: 0 within it, as
+    // solve::hornerSigned on the CPU
     std::string h = "q[" + std::to_string(5 * i + deg) + "]";
-    for (int k = deg - 1; k >= 0; --k) h = "(" + h + ") * s + q[" + std::to_string(5 * i + k) + "]";
-    os << h << ";\n";
+    std::string b = "abs(q[" + std::to_string(5 * i + deg) + "])";
+    for (int k = deg - 1; k >= 0; --k) {
+      h = "(" + h + ") * s + q[" + std::to_string(5 * i + k) + "]";
+      b = "(" + b + ") * abs(s) + abs(q[" + std::to_string(5 * i + k) + "])";
+    }
+    os << "  v[" << i << "] = " << h << ";\n";
+    os << "  if (abs(v[" << i << "]) <= " << noiseLiteral(deg) << " * (" << b << ")) v[" << i
+       << "] = 0.0;\n";
   }
   os << "  return hf_csg(v);\n}\n";
 }

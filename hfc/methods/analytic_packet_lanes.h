@@ -10,6 +10,8 @@
 
 #include <cmath>
 
+#include "hfc/methods/solvers.h"
+
 namespace hfc::analytic_packet {
 
 constexpr int kLanes = 16;
@@ -207,10 +209,13 @@ static inline void insideAt(const Model& m, const Restricted& R, const float* __
       case 0: {  // Leaf: Horner at its declared degree
         const int i = m.leafOf[p], deg = m.degree[i];
         const float(*q)[kLanes] = R.q[i];
-        float v[kLanes];
-        FREP_FOR_LANES(j) v[j] = q[deg][j];
-        for (int k = deg - 1; k >= 0; --k) FREP_FOR_LANES(j) v[j] = v[j] * s[j] + q[k][j];
-        FREP_FOR_LANES(j) stack[sp][j] = v[j];
+        // solve::hornerSigned, lane by lane in the same order (0 within the rounding bound)
+        float v[kLanes], b[kLanes];
+        FREP_FOR_LANES(j) v[j] = q[deg][j], b[j] = std::fabs(q[deg][j]);
+        for (int k = deg - 1; k >= 0; --k) FREP_FOR_LANES(j)
+        v[j] = v[j] * s[j] + q[k][j], b[j] = b[j] * std::fabs(s[j]) + std::fabs(q[k][j]);
+        const float noise = hfc::solve::signNoise<float>(deg);
+        FREP_FOR_LANES(j) stack[sp][j] = std::fabs(v[j]) <= noise * b[j] ? 0.0f : v[j];
         ++sp;
         break;
       }
@@ -220,7 +225,7 @@ static inline void insideAt(const Model& m, const Restricted& R, const float* __
       case 4: combineTop<4>(stack, sp); break;
     }
   }
-  FREP_FOR_LANES(j) inside[j] = stack[0][j] >= 0.0f ? 1 : 0;
+  FREP_FOR_LANES(j) inside[j] = stack[0][j] > 0.0f ? 1 : 0;
 }
 
 // analyticIntersect<float> for every lane: the leaves' roots in (0, span), then the segments

@@ -32,8 +32,12 @@ template <class Enclose, class Value>
 IntervalRayHit intervalIntersect(Enclose encl, Value value, double t0, double t1,
                                  const IntervalRayOptions& opt) {
   IntervalRayHit h;
-  const double sgn = opt.seekExit ? -1.0 : 1.0;  // look for sgn*f >= 0
-  auto inside = [&](double t) { return sgn * value(t) >= 0; };
+  // Inside is f > 0 (docs/ray_methods.md): an entry looks for f > 0, an exit for f <= 0 or
+  // no value (NaN).
+  auto inside = [&](double t) {
+    const double f = value(t);
+    return opt.seekExit ? !(f > 0) : f > 0;
+  };
   constexpr int kMaxStack = 64;
   double sa[kMaxStack], sb[kMaxStack];
   const int cap = std::clamp(opt.stackDepth, 2, kMaxStack);
@@ -47,13 +51,13 @@ IntervalRayHit intervalIntersect(Enclose encl, Value value, double t0, double t1
     ++h.pops;
     double lo, hi;
     encl(a, b, lo, hi);
-    if (sgn < 0) {
-      double t = lo;
-      lo = -hi;
-      hi = -t;
-    }
-    if (hi < 0) continue;  // entirely outside (a NaN enclosure is kept and split)
-    if (lo >= 0) {         // entirely inside: the nearest inside point is a
+    // none: no point of the range is on the sought side; all: every point is. An empty
+    // enclosure (lo > hi: no point has a value) is all outside.
+    const bool empty = !(lo <= hi) && !std::isnan(lo) && !std::isnan(hi);
+    const bool none = opt.seekExit ? !empty && lo > 0 : empty || hi <= 0;
+    const bool all = opt.seekExit ? empty || hi <= 0 : !empty && lo > 0;
+    if (none) continue;  // (a NaN enclosure is kept and split)
+    if (all) {           // entirely on the sought side: the nearest such point is a
       h.hit = true;
       h.t = a;
       return h;

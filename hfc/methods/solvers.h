@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace hfc::solve {
 
@@ -16,6 +17,24 @@ T hornerEval(const T* q, int deg, T t) {  // q[0] + q[1] t + ... + q[deg] t^deg
   T v = q[deg];
   for (int k = deg - 1; k >= 0; --k) v = v * t + q[k];
   return v;
+}
+
+// The relative rounding bound below which a leaf's value has no trusted sign: Horner's error
+// is at most about 2 deg eps times sum |q_k| |t|^k; twice that, so a leaf at a double root (a
+// zero touched without a sign change) reads 0, never noise of either sign.
+template <typename T>
+constexpr T signNoise(int deg) {
+  return T(4 * (deg + 1)) * std::numeric_limits<T>::epsilon();
+}
+
+// hornerEval, but 0 where the value is within its rounding bound (docs/ray_methods.md: the
+// segment classification of the analytic method).
+template <typename T>
+T hornerSigned(const T* q, int deg, T t) {
+  T v = q[deg], b = std::fabs(q[deg]);
+  const T at = std::fabs(t);
+  for (int k = deg - 1; k >= 0; --k) v = v * t + q[k], b = b * at + std::fabs(q[k]);
+  return std::fabs(v) <= signNoise<T>(deg) * b ? T(0) : v;
 }
 
 template <typename T>

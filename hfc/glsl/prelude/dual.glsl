@@ -3,16 +3,16 @@ vec4 hf_dc(float v) { return vec4(0.0, 0.0, 0.0, v); }
 vec4 hf_dchain(vec4 a, float v, float dv) { return vec4(a.xyz * dv, v); }
 vec4 hf_dmul(vec4 a, vec4 b) { return vec4(a.xyz * b.w + b.xyz * a.w, a.w * b.w); }
 vec4 hf_ddiv(vec4 a, vec4 b) {
-  float v = a.w / b.w;
+  float v = hf_div(a.w, b.w);
   return vec4((a.xyz - v * b.xyz) / b.w, v);
 }
 vec4 hf_dsquare(vec4 a) { return vec4(2.0 * a.w * a.xyz, a.w * a.w); }
 vec4 hf_dsqrt(vec4 a) {
-  float s = sqrt(a.w);
+  float s = hf_sqrt(a.w);
   return vec4(a.xyz * (0.5 / s), s);
 }
 vec4 hf_dexp(vec4 a) { float e = exp(a.w); return hf_dchain(a, e, e); }
-vec4 hf_dlog(vec4 a) { return hf_dchain(a, log(a.w), 1.0 / a.w); }
+vec4 hf_dlog(vec4 a) { return hf_dchain(a, hf_log(a.w), 1.0 / a.w); }
 vec4 hf_dlog10(vec4 a) { return hf_dchain(a, hf_log10(a.w), 0.434294482 / a.w); }
 vec4 hf_dsin(vec4 a) { return hf_dchain(a, sin(a.w), cos(a.w)); }
 vec4 hf_dcos(vec4 a) { return hf_dchain(a, cos(a.w), -sin(a.w)); }

@@ -5,6 +5,16 @@
 #define HF_PI 3.14159265
 #define HF_TWO_PI 6.28318531
 #define HF_HALF_PI 1.57079633
+// Set when an op's whole box lies outside its domain (sqrt or log of a box of negatives): no
+// point of the box has a value there. hf_interval returns the empty enclosure (lo > hi) for a
+// model without branches, as the CPU's interval evaluator; with branches the flag is ignored
+// and the op's enclosure is the whole line (sound, since no value needs enclosing).
+bool hf_iempty = false;
+// No value on the whole box (a coordinate past x[3], mod by 0, an index wholly out of range).
+vec2 hf_inoval() {
+  hf_iempty = true;
+  return vec2(-HF_BIG, HF_BIG);
+}
 vec2 hf_iwiden(vec2 r, float rel, float absw) {
   float lo = r.x - abs(r.x) * rel - absw;
   float hi = r.y + abs(r.y) * rel + absw;
@@ -45,9 +55,16 @@ vec2 hf_isquare(vec2 a) {
   vec2 m = hf_iabs(a);
   return hf_iw(m * m);
 }
-vec2 hf_isqrt(vec2 a) { return hf_iw(sqrt(max(a, vec2(0.0)))); }
+vec2 hf_isqrt(vec2 a) {
+  if (a.y < 0.0) {
+    hf_iempty = true;
+    return vec2(-HF_BIG, HF_BIG);
+  }
+  return hf_iw(sqrt(max(a, vec2(0.0))));
+}
 vec2 hf_iexp(vec2 a) { return hf_iwt(exp(a)); }
 vec2 hf_ilog(vec2 a) {
+  if (a.y <= 0.0) hf_iempty = true;
   float lo = a.x > 0.0 ? log(a.x) : -HF_BIG;
   float hi = a.y > 0.0 ? log(a.y) : -HF_BIG;
   return hf_iwt(vec2(lo, hi));
@@ -109,6 +126,7 @@ vec2 hf_ifrac(vec2 a) {
   return vec2(a.x < 0.0 ? -1.0 : 0.0, a.y > 0.0 ? 1.0 : 0.0);
 }
 vec2 hf_ifmod(vec2 a, vec2 b) {
+  if (b.x == 0.0 && b.y == 0.0) return hf_inoval();
   if (b.x == b.y && b.x != 0.0) {
     float k = trunc(a.x / b.x);
     if (k == trunc(a.y / b.x)) return hf_iw(vec2(a.x - b.x * k, a.y - b.x * k));

@@ -31,11 +31,11 @@ float hf_eval(vec3 p, out float s[HF_S_DIM]) {
   float v17 = r2;
   float v18 = (v17 + v16);
   float v19 = (-v10);
-  float v20 = sqrt(v10);
+  float v20 = hf_sqrt(v10);
   float v21 = (v19 + v20);
   float v22 = exp(v10);
   float v23 = (v21 + v22);
-  float v24 = log(v10);
+  float v24 = hf_log(v10);
   float v25 = (v23 + v24);
   float v26 = hf_log10(v10);
   float v27 = (v25 + v26);
@@ -91,7 +91,7 @@ float hf_eval(vec3 p, out float s[HF_S_DIM]) {
   float v77 = (v75 + v76);
   float v78 = (v15 * v10);
   float v79 = (v77 + v78);
-  float v80 = (v15 / v10);
+  float v80 = hf_div(v15, v10);
   float v81 = (v79 + v80);
   float v82 = hf_pow(v15, v10);
   float v83 = (v81 + v82);
@@ -309,6 +309,7 @@ vec4 hf_gradient(vec3 p) {
   return v138;
 }
 vec2 hf_interval(vec3 lo, vec3 hi) {
+  hf_iempty = false; 
   vec2 r0 = vec2(lo.x, hi.x);
   vec2 r1 = vec2(lo.y, hi.y);
   vec2 r2 = vec2(lo.z, hi.z);

@@ -3,10 +3,12 @@
 #define HF_S_DIM 2
 uniform float hf_a[HF_A_DIM];
 bool hf_loop_cap_hit = false;
+bool hf_capped = false;
 // [prelude: hfc/glsl/prelude/value.glsl]
 // [prelude: hfc/glsl/prelude/dual.glsl]
 // [prelude: hfc/glsl/prelude/interval.glsl]
 float hf_eval(vec3 p, out float s[HF_S_DIM]) {
+  hf_capped = false;
   float r0 = p.x;
   float r1 = p.y;
   float r2 = p.z;
@@ -50,7 +52,7 @@ float hf_eval(vec3 p, out float s[HF_S_DIM]) {
     float v31 = float(v30 <= v29);
     if (!hf_truth(v31)) { ld26 = true; break; }
     float v33 = r9;
-    float v34 = m0[hf_index(v33, 4)];
+    float v34 = hf_index_ok(v33, 4) ? m0[hf_index(v33, 4)] : float(hf_nan());
     float v35 = r10;
     float v36 = (v35 + v34);
     r10 = v36;
@@ -59,7 +61,7 @@ float hf_eval(vec3 p, out float s[HF_S_DIM]) {
     float v40 = (v39 + v38);
     r9 = v40;
   }
-  if (!ld26) hf_loop_cap_hit = true;
+  if (!ld26) hf_loop_cap_hit = hf_capped = true;
   float v43 = 0.0;
   float v44 = r2;
   float v45 = float(v44 > v43);
@@ -70,7 +72,7 @@ float hf_eval(vec3 p, out float s[HF_S_DIM]) {
     float v50 = r0;
     float v51 = (v50 * v49);
     float v52 = (v51 + v48);
-    m0[hf_index(v52, 4)] = v47;
+    if (hf_index_ok(v52, 4)) m0[hf_index(v52, 4)] = v47;
     float v54 = 1.0;
     r3 = v54;
   } else {
@@ -78,9 +80,9 @@ float hf_eval(vec3 p, out float s[HF_S_DIM]) {
     r4 = v57;
   }
   float v60 = 3.0;
-  float v61 = m0[hf_index(v60, 4)];
+  float v61 = hf_index_ok(v60, 4) ? m0[hf_index(v60, 4)] : float(hf_nan());
   float v62 = 2.0;
-  float v63 = m0[hf_index(v62, 4)];
+  float v63 = hf_index_ok(v62, 4) ? m0[hf_index(v62, 4)] : float(hf_nan());
   float v64 = 0.0;
   float v65 = r0;
   float v66 = float(v65 < v64);
@@ -92,7 +94,7 @@ float hf_eval(vec3 p, out float s[HF_S_DIM]) {
   float v72 = (v69 - v71);
   s[0] = r3;
   s[1] = r4;
-  return v72;
+  return hf_capped ? hf_nan() : v72;
 }
 float hf_value(vec3 p) {
   float s[HF_S_DIM];
@@ -100,6 +102,7 @@ float hf_value(vec3 p) {
 }
 void hf_attrs(vec3 p, out float s[HF_S_DIM]) { hf_eval(p, s); }
 vec4 hf_gradient(vec3 p) {
+  hf_capped = false;
   vec4 r0 = vec4(1.0, 0.0, 0.0, p.x);
   vec4 r1 = vec4(0.0, 1.0, 0.0, p.y);
   vec4 r2 = vec4(0.0, 0.0, 1.0, p.z);
@@ -143,7 +146,7 @@ vec4 hf_gradient(vec3 p) {
     vec4 v31 = hf_dc(float(v30.w <= v29.w));
     if (!hf_truth(v31.w)) { ld26 = true; break; }
     vec4 v33 = r9;
-    vec4 v34 = m0[hf_index(v33.w, 4)];
+    vec4 v34 = hf_index_ok(v33.w, 4) ? m0[hf_index(v33.w, 4)] : vec4(hf_nan());
     vec4 v35 = r10;
     vec4 v36 = (v35 + v34);
     r10 = v36;
@@ -152,7 +155,7 @@ vec4 hf_gradient(vec3 p) {
     vec4 v40 = (v39 + v38);
     r9 = v40;
   }
-  if (!ld26) hf_loop_cap_hit = true;
+  if (!ld26) hf_loop_cap_hit = hf_capped = true;
   vec4 v43 = hf_dc(0.0);
   vec4 v44 = r2;
   vec4 v45 = hf_dc(float(v44.w > v43.w));
@@ -163,7 +166,7 @@ vec4 hf_gradient(vec3 p) {
     vec4 v50 = r0;
     vec4 v51 = hf_dmul(v50, v49);
     vec4 v52 = (v51 + v48);
-    m0[hf_index(v52.w, 4)] = v47;
+    if (hf_index_ok(v52.w, 4)) m0[hf_index(v52.w, 4)] = v47;
     vec4 v54 = hf_dc(1.0);
     r3 = v54;
   } else {
@@ -171,9 +174,9 @@ vec4 hf_gradient(vec3 p) {
     r4 = v57;
   }
   vec4 v60 = hf_dc(3.0);
-  vec4 v61 = m0[hf_index(v60.w, 4)];
+  vec4 v61 = hf_index_ok(v60.w, 4) ? m0[hf_index(v60.w, 4)] : vec4(hf_nan());
   vec4 v62 = hf_dc(2.0);
-  vec4 v63 = m0[hf_index(v62.w, 4)];
+  vec4 v63 = hf_index_ok(v62.w, 4) ? m0[hf_index(v62.w, 4)] : vec4(hf_nan());
   vec4 v64 = hf_dc(0.0);
   vec4 v65 = r0;
   vec4 v66 = hf_dc(float(v65.w < v64.w));
@@ -183,9 +186,10 @@ vec4 hf_gradient(vec3 p) {
   vec4 v70 = r2;
   vec4 v71 = hf_dsquare(v70);
   vec4 v72 = (v69 - v71);
-  return v72;
+  return hf_capped ? vec4(hf_nan()) : v72;
 }
 vec2 hf_interval(vec3 lo, vec3 hi) {
+  hf_iempty = false; hf_capped = false;
   vec2 r0 = vec2(lo.x, hi.x);
   vec2 r1 = vec2(lo.y, hi.y);
   vec2 r2 = vec2(lo.z, hi.z);
@@ -242,6 +246,7 @@ vec2 hf_interval(vec3 lo, vec3 hi) {
     int k34hi = 0 + hf_index(v33.y, 4);
     vec2 v34 = m0[k34lo];
     for (int k34 = k34lo + 1; k34 <= k34hi; ++k34) v34 = hf_ihull(v34, m0[k34]);
+    if (floor(v33.y + 0.5) < 1.0 || floor(v33.x + 0.5) > float(4)) v34 = hf_inoval();
     vec2 v35 = r10;
     vec2 v36 = hf_iadd(v35, v34);
     r10 = v36;
@@ -250,7 +255,7 @@ vec2 hf_interval(vec3 lo, vec3 hi) {
     vec2 v40 = hf_iadd(v39, v38);
     r9 = v40;
   }
-  if (!ld26) hf_loop_cap_hit = true;
+  if (!ld26) hf_loop_cap_hit = hf_capped = true;
   r9 = ld26 ? lx26_9 : (la26 ? hf_ihull(lx26_9, r9) : r9);
   r10 = ld26 ? lx26_10 : (la26 ? hf_ihull(lx26_10, r10) : r10);
   vec2 v43 = vec2(0.0);
@@ -306,11 +311,13 @@ vec2 hf_interval(vec3 lo, vec3 hi) {
   int k61hi = 0 + hf_index(v60.y, 4);
   vec2 v61 = m0[k61lo];
   for (int k61 = k61lo + 1; k61 <= k61hi; ++k61) v61 = hf_ihull(v61, m0[k61]);
+  if (floor(v60.y + 0.5) < 1.0 || floor(v60.x + 0.5) > float(4)) v61 = hf_inoval();
   vec2 v62 = vec2(2.0);
   int k63lo = 0 + hf_index(v62.x, 4);
   int k63hi = 0 + hf_index(v62.y, 4);
   vec2 v63 = m0[k63lo];
   for (int k63 = k63lo + 1; k63 <= k63hi; ++k63) v63 = hf_ihull(v63, m0[k63]);
+  if (floor(v62.y + 0.5) < 1.0 || floor(v62.x + 0.5) > float(4)) v63 = hf_inoval();
   vec2 v64 = vec2(0.0);
   vec2 v65 = r0;
   vec2 v66 = hf_ilt(v65, v64);
@@ -320,5 +327,5 @@ vec2 hf_interval(vec3 lo, vec3 hi) {
   vec2 v70 = r2;
   vec2 v71 = hf_isquare(v70);
   vec2 v72 = hf_isub(v69, v71);
-  return v72;
+  return hf_capped ? vec2(-HF_BIG, HF_BIG) : v72;
 }

@@ -119,6 +119,7 @@ vec4 hf_gradient(vec3 p) {
   return v42;
 }
 vec2 hf_interval(vec3 lo, vec3 hi) {
+  hf_iempty = false; 
   vec2 r0 = vec2(lo.x, hi.x);
   vec2 r1 = vec2(lo.y, hi.y);
   vec2 r2 = vec2(lo.z, hi.z);
@@ -169,5 +170,5 @@ vec2 hf_interval(vec3 lo, vec3 hi) {
   vec2 v43 = vec2(0.0);
   vec2 v44 = hf_imax(v35, v43);
   r3 = v44;
-  return v42;
+  return hf_iempty ? vec2(HF_BIG, -HF_BIG) : v42;
 }

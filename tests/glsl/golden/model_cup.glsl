@@ -127,6 +127,7 @@ vec4 hf_gradient(vec3 p) {
   return v41;
 }
 vec2 hf_interval(vec3 lo, vec3 hi) {
+  hf_iempty = false; 
   vec2 r0 = vec2(lo.x, hi.x);
   vec2 r1 = vec2(lo.y, hi.y);
   vec2 r2 = vec2(lo.z, hi.z);
@@ -181,5 +182,5 @@ vec2 hf_interval(vec3 lo, vec3 hi) {
   vec2 v39 = hf_irand(v26, v38);
   vec2 v40 = hf_irsub(v39, v32);
   vec2 v41 = hf_iror(v19, v40);
-  return v41;
+  return hf_iempty ? vec2(HF_BIG, -HF_BIG) : v41;
 }

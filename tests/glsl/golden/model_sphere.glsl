@@ -57,6 +57,7 @@ vec4 hf_gradient(vec3 p) {
   return v11;
 }
 vec2 hf_interval(vec3 lo, vec3 hi) {
+  hf_iempty = false; 
   vec2 r0 = vec2(lo.x, hi.x);
   vec2 r1 = vec2(lo.y, hi.y);
   vec2 r2 = vec2(lo.z, hi.z);
@@ -76,5 +77,5 @@ vec2 hf_interval(vec3 lo, vec3 hi) {
   vec2 v9 = hf_isub(v8, v7);
   vec2 v10 = hf_isub(v9, v6);
   vec2 v11 = hf_isub(v10, v5);
-  return v11;
+  return hf_iempty ? vec2(HF_BIG, -HF_BIG) : v11;
 }

@@ -105,6 +105,7 @@ vec4 hf_gradient(vec3 p) {
   return v35;
 }
 vec2 hf_interval(vec3 lo, vec3 hi) {
+  hf_iempty = false; 
   vec2 r0 = vec2(lo.x, hi.x);
   vec2 r1 = vec2(lo.y, hi.y);
   vec2 r2 = vec2(lo.z, hi.z);
@@ -147,5 +148,5 @@ vec2 hf_interval(vec3 lo, vec3 hi) {
   vec2 v33 = hf_imul(v32, v31);
   r5 = v33;
   vec2 v35 = hf_isub(v8, v16);
-  return v35;
+  return hf_iempty ? vec2(HF_BIG, -HF_BIG) : v35;
 }
