@@ -63,7 +63,7 @@ class GpuRenderer : public Renderer {
     if (choice.method == Method::Analytic) gpu::setAnalyticUniforms(chain, choice.analyticPoly);
     if (!textures_) textures_ = std::make_unique<gpu::RayTextures>();
     if (secondary.any()) bindEnvironment(scene, chain);
-    chain.run(scene, *textures_, opts_.tileSize);
+    chain.run(scene, *textures_, opts_.tileSize, opts_.submitBudgetMs);
     Frame f = readBack(window.width, window.height, info);
     if (secondary.any()) info.stackOverflows += secondaryStackFull(secondary);
     auto end = std::chrono::steady_clock::now();

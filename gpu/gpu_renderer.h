@@ -15,7 +15,10 @@ namespace frep {
 
 struct GpuOptions {
   gpu::ContextKind context = gpu::ContextKind::Auto;
-  int tileSize = 128;  // tile edge in pixels; <= 0: one draw per pass
+  int tileSize = 128;  // tile edge in pixels (the first tile's when adaptive); <= 0: one draw
+  // Adaptive tiles (gpu/passes/tile_schedule.h): each GL submission is timed and the tile size
+  // chosen so that none takes much over this many ms; <= 0: fixed tiles of tileSize.
+  double submitBudgetMs = 50;
   // Render with this (current-able) context instead of making one, e.g. the viewer's window.
   gpu::Context* externalContext = nullptr;
   // Test hook: edits the emitted GLSL before it is compiled (e.g. to inject a failure).

@@ -43,7 +43,7 @@ void PassChain::add(const PassSpec& spec, const hfc::GlslModel& model) {
   specs_.push_back(spec);
 }
 
-void PassChain::run(const Scene& scene, RayTextures& textures, int tile) {
+void PassChain::run(const Scene& scene, RayTextures& textures, int tile, double budgetMs) {
   const PixelWindow window = renderWindow(scene);  // the targets hold the window only
   textures.resize(window.width, window.height);
   for (size_t i = 0; i < passes_.size(); ++i) {
@@ -54,7 +54,7 @@ void PassChain::run(const Scene& scene, RayTextures& textures, int tile) {
     std::vector<GLuint> outputs;
     for (const auto& tex : spec.outputs) outputs.push_back(textures.get(tex));
     setSceneUniforms(passes_[i]->program(), scene);
-    passes_[i]->run(inputs, outputs, window.width, window.height, tile);
+    passes_[i]->run(inputs, outputs, window.width, window.height, tile, budgetMs);
   }
 }
 

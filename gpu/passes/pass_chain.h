@@ -36,7 +36,8 @@ class PassChain {
   // Compiles the pass now (throws RenderError with the .hf line on failure).
   void add(const PassSpec& spec, const hfc::GlslModel& model);
   // Runs every pass in order over textures sized to the scene's window (renderWindow).
-  void run(const Scene& scene, RayTextures& textures, int tile);
+  // tile, budgetMs: FullScreenPass::run's.
+  void run(const Scene& scene, RayTextures& textures, int tile, double budgetMs = 0);
   size_t size() const { return passes_.size(); }
   FullScreenPass& pass(size_t i) { return *passes_[i]; }
 
