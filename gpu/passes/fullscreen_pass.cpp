@@ -2,6 +2,7 @@
 #include "gpu/passes/fullscreen_pass.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
@@ -59,6 +60,7 @@ void FullScreenPass::run(const std::vector<PassInput>& inputs, const std::vector
     for (int x = 0; x < width;) {
       const int w = std::min(schedule.side(), width - x);
       glScissor(x, y, w, h);
+      const auto start = std::chrono::steady_clock::now();
       if (adaptive) glBeginQuery(GL_TIME_ELAPSED, query_);
       glDrawArrays(GL_TRIANGLES, 0, 3);
       if (adaptive) glEndQuery(GL_TIME_ELAPSED);
@@ -67,7 +69,13 @@ void FullScreenPass::run(const std::vector<PassInput>& inputs, const std::vector
       if (adaptive) {
         GLuint64 ns = 0;
         glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &ns);
-        const double ms = static_cast<double>(ns) * 1e-6;
+        const double wallMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
+        // The GPU's own time, unless the driver's figure cannot be right (over the wall time
+        // around the draw and glFinish, as a software driver's first query can read).
+        double ms = static_cast<double>(ns) * 1e-6;
+        if (!(ms > 0) || ms > wallMs) ms = wallMs;
         longestMs_ = std::max(longestMs_, ms);
         schedule.measured(static_cast<long>(w) * h, ms);
       }
