@@ -89,7 +89,8 @@ class ThreadRenderer : public Renderer {
   }
   Frame render(const Scene& scene, RenderInfo& info) override {
     Frame f;
-    runOn(*w_, [&] { f = w_->renderer->render(scene, info); }, 0);
+    runOn(
+        *w_, [&] { f = w_->renderer->render(scene, info); }, 0);
     return f;
   }
 

@@ -115,9 +115,8 @@ TEST(AtomicOutput, WriteAllReportsTheTargetAndTheReason) {
       _exit(1);
     } catch (const ImageError& e) {
       std::string m = e.what();
-      _exit(m.find(path + ": cannot write") == 0 && m.find("too large") != std::string::npos
-                ? 0
-                : 3);
+      _exit(m.find(path + ": cannot write") == 0 && m.find("too large") != std::string::npos ? 0
+                                                                                             : 3);
     }
   }
   int status = 0;

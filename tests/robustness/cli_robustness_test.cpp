@@ -92,7 +92,8 @@ TEST(CliRobustness, SceneNumbersTheRenderersCannotTraceAreRefused) {
   fs::path d = tempDir("numbers");
   const std::pair<std::string, std::string> cases[] = {
       {"camera.eye = 0 0 1e19\n", "scene.scene:1: camera.eye: coordinate 1e+19 is out of range"},
-      {"camera.eye = 0 0 3.6e38\n", "scene.scene:1: camera.eye: coordinate 3.6e+38 is out of range"},
+      {"camera.eye = 0 0 3.6e38\n",
+       "scene.scene:1: camera.eye: coordinate 3.6e+38 is out of range"},
       {"camera.eye = 1e20 0 0\n", "scene.scene:1: camera.eye: coordinate 1e+20 is out of range"},
       {"size = 8x8\nbox.min = -1e18 -1 -1\nbox.max = 1 1e18 1\n",
        "scene.scene:2: box.min: coordinate -1e+18 is out of range"},
@@ -242,9 +243,9 @@ TEST(CliRobustness, EndlessInputsFailFast) {
 TEST(CliRobustness, RenderPastTheMemoryIsRefusedWithTheEstimate) {
   fs::path d = tempDir("memory");
   for (const char* backend : {" --backend cpu ", " --backend gpu "}) {
-    CmdResult r = frep("render " + q(kSphere) + backend + "--size 16384x16384 -o " +
-                           q(d / "big.png"),
-                       "ulimit -v 4000000; ");
+    CmdResult r =
+        frep("render " + q(kSphere) + backend + "--size 16384x16384 -o " + q(d / "big.png"),
+             "ulimit -v 4000000; ");
     EXPECT_EQ(r.rc, 1) << backend << r.out;
     EXPECT_TRUE(has(r, "a 16384x16384 render needs about 14.0 GiB of memory")) << r.out;
     EXPECT_TRUE(has(r, "are available")) << r.out;
