@@ -5,8 +5,9 @@
 
 namespace frep::viewer {
 
-void HudState::update(const Frame& f, const RenderInfo& info, double s) {
+void HudState::update(const Frame& f, const RenderInfo& info, double s, double gl) {
   scale = s;
+  gpuMs = gl;
   ms = info.milliseconds;
   width = f.width, height = f.height;
   device = info.device;
@@ -26,6 +27,10 @@ std::string hudLine(const HudState& h) {
                 h.frames, h.scale, h.width, h.height, h.ms, h.ms > 0 ? 1000.0 / h.ms : 0.0,
                 100.0 * h.hitShare);
   std::string s = b;
+  if (h.gpuMs >= 0) {
+    std::snprintf(b, sizeof b, " gl_ms=%.2f", h.gpuMs);
+    s.insert(s.find(" hit="), b);
+  }
   s += " method=" + h.method;
   if (!h.methodReason.empty()) s += " (" + h.methodReason + ")";
   s += " loopcap=" + std::to_string(h.loopCapHits) +

@@ -12,7 +12,8 @@ namespace frep::viewer {
 
 struct HudState {
   double scale = 1;
-  double ms = 0;  // the backend's frame time
+  double ms = 0;      // the backend's frame time (wall clock, read-back included)
+  double gpuMs = -1;  // GL timer query of the frame (GPU backend); -1 without one
   int width = 0, height = 0;
   std::string backend, device, method, methodReason;
   double hitShare = 0;
@@ -20,10 +21,11 @@ struct HudState {
   long frames = 0;
   std::string error;  // the last reload's diagnostic, while it stands
 
-  void update(const Frame& f, const RenderInfo& info, double scale);
+  void update(const Frame& f, const RenderInfo& info, double scale, double gpuMs = -1);
 };
 
-// "view: frame N scale=S size=WxH ms=M fps=F hit=H% method=... loopcap=L overflow=O device=D"
+// "view: frame N scale=S size=WxH ms=M fps=F [gl_ms=G] hit=H% method=... loopcap=L overflow=O
+// backend=B device=D"
 std::string hudLine(const HudState& h);
 
 }  // namespace frep::viewer

@@ -55,6 +55,7 @@ void Panel::draw(ViewerSession& session) {
   if (ImGui::Begin("frep view")) {
     const HudState& h = session.hud();
     ImGui::Text("%.2f ms  %.1f fps  scale %.3f", h.ms, h.ms > 0 ? 1000 / h.ms : 0.0, h.scale);
+    if (h.gpuMs >= 0) ImGui::Text("GL timer %.2f ms", h.gpuMs);
     ImGui::TextWrapped("%s: %s", h.backend.c_str(), h.device.c_str());
     ImGui::TextWrapped("method %s%s%s%s", h.method.c_str(), h.methodReason.empty() ? "" : " (",
                        h.methodReason.c_str(), h.methodReason.empty() ? "" : ")");

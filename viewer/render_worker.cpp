@@ -4,9 +4,12 @@
 
 #include <chrono>
 
+#include "gpu/gl.h"
+
 namespace frep::viewer {
 
-RenderWorker::RenderWorker(RendererFactory factory) : factory_(std::move(factory)) {
+RenderWorker::RenderWorker(RendererFactory factory, bool glTimer)
+    : factory_(std::move(factory)), glTimer_(glTimer) {
   thread_ = std::thread([this] { loop(); });
 }
 
@@ -51,6 +54,9 @@ void RenderWorker::wait() {
 
 void RenderWorker::loop() {
   std::unique_ptr<Renderer> renderer;
+  // Two GL timestamp queries around a frame, made in the renderer's context (timestamps, not a
+  // GL_TIME_ELAPSED query, which may not nest with the passes' own).
+  GLuint query[2] = {0, 0};
   for (;;) {
     RenderRequest req;
     std::optional<std::pair<hfc::Program, std::string>> program;
@@ -70,13 +76,23 @@ void RenderWorker::loop() {
     try {
       if (program) {
         std::unique_ptr<Renderer> made = factory_(program->first, program->second);
+        if (query[0]) glDeleteQueries(2, query), query[0] = query[1] = 0;  // in the old context
         renderer.reset();  // the old one's GL objects go before the new one renders
         renderer = std::move(made);
       }
       if (!renderer) throw RenderError("no renderer");
       for (int i = 0; i < std::max(1, req.repeat); ++i) {
         const auto a = std::chrono::steady_clock::now();
+        if (glTimer_ && !query[0]) glGenQueries(2, query);
+        if (query[0]) glQueryCounter(query[0], GL_TIMESTAMP);
         res.frame = renderer->render(req.scene, res.info);
+        if (query[0]) {
+          glQueryCounter(query[1], GL_TIMESTAMP);
+          GLuint64 t0 = 0, t1 = 0;
+          glGetQueryObjectui64v(query[0], GL_QUERY_RESULT, &t0);
+          glGetQueryObjectui64v(query[1], GL_QUERY_RESULT, &t1);
+          res.gpuMs = 1e-6 * static_cast<double>(t1 - t0);
+        }
         const auto b = std::chrono::steady_clock::now();
         res.times.push_back(res.info.milliseconds > 0
                                 ? res.info.milliseconds
@@ -93,6 +109,7 @@ void RenderWorker::loop() {
     }
     cv_.notify_all();
   }
+  if (query[0]) glDeleteQueries(2, query);
   renderer.reset();
 }
 

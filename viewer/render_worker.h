@@ -35,11 +35,14 @@ struct RenderResult {
   long version = 0;
   std::string error;          // the render failed; frame empty
   std::vector<double> times;  // per repeat: the backend's frame time (ms)
+  double gpuMs = -1;          // the last frame's GL time (timer query); -1 without one
 };
 
 class RenderWorker {
  public:
-  explicit RenderWorker(RendererFactory factory);
+  // glTimer: the renderer leaves its GL context current on this thread (the GPU backend), and
+  // each frame is also timed with GL timestamp queries (RenderResult::gpuMs).
+  explicit RenderWorker(RendererFactory factory, bool glTimer = false);
   ~RenderWorker();
 
   // A new program: the next request renders with a renderer made for it. Throws nothing;
@@ -56,6 +59,7 @@ class RenderWorker {
   void loop();
 
   RendererFactory factory_;
+  bool glTimer_;
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::optional<RenderRequest> pending_;

@@ -8,6 +8,8 @@ namespace frep::viewer {
 ScriptRunner::Status ScriptRunner::step(ViewerSession& s, const ModelWatcher& watcher) {
   if (!script_) return Status::Running;
   if (next_ >= script_->commands.size()) return Status::Quit;
+  // A script acts on a view on screen (or on the failure to show one).
+  if (s.hud().frames == 0 && s.hud().error.empty()) return Status::Running;
   const ScriptCommand& c = script_->commands[next_];
   const std::string where = script_->file + ":" + std::to_string(c.line) + ": ";
   auto done = [&] {

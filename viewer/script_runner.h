@@ -1,6 +1,6 @@
-// Runs a parsed script against the viewer, one step per UI frame: moves and settings take a
-// frame each; wait, wait-reload, screenshot and bench hold the script (not the UI) until
-// done. The script's end quits the viewer.
+// Runs a parsed script against the viewer, one step per UI frame, from the first frame on
+// screen: moves and settings take a frame each; wait, wait-reload, screenshot and bench hold the
+// script (not the UI) until done. The script's end quits the viewer.
 #pragma once
 
 #include "viewer/model_watcher.h"

@@ -27,7 +27,10 @@ void padParams(Scene& s, const hfc::Program& p) {
 }  // namespace
 
 ViewerSession::ViewerSession(const ViewerOptions& o, LoadedModel model, RendererFactory factory)
-    : options_(o), model_(std::move(model)), worker_(std::move(factory)), scale_(o.targetMs) {
+    : options_(o),
+      model_(std::move(model)),
+      worker_(std::move(factory), o.backend == "gpu"),
+      scale_(o.targetMs) {
   view_ = model_.scene;
   padParams(view_, model_.program);
   camera_ = home_ = OrbitCamera(view_);
@@ -38,7 +41,7 @@ ViewerSession::ViewerSession(const ViewerOptions& o, LoadedModel model, Renderer
   if (!model_.scenePath.empty()) sceneExtras_ = unwrittenLines(o.sceneFileText);
   worker_.setProgram(model_.program, model_.modelPath);
   if (o.compareFactory) {
-    compareWorker_ = std::make_unique<RenderWorker>(o.compareFactory);
+    compareWorker_ = std::make_unique<RenderWorker>(o.compareFactory, o.compareBackend == "gpu");
     compareWorker_->setProgram(model_.program, model_.modelPath);
   }
   for (const ParamRange& r : view_.paramRanges)
@@ -162,7 +165,7 @@ void ViewerSession::step() {
       frame_ = std::move(res->frame);
     } else {
       scale_.frameDone(res->scale, res->info.milliseconds);
-      hud_.update(res->frame, res->info, res->scale);
+      hud_.update(res->frame, res->info, res->scale, res->gpuMs);
       std::cerr << hudLine(hud_) << "\n";
       if (res->scale == 1.0) full_ = res->frame;
       frame_ = std::move(res->frame);
