@@ -22,8 +22,8 @@ struct RenderOptions {
   BackendChoice backend;
   std::string outPath;  // "" for MODEL.png, or nothing written with --frames
   int frames = 0;       // 0: one frame and no timing line
-  bool stats = false;   // --stats: the evaluator-work line of the last frame
   PixelWindow crop;     // empty: the whole image
+  bool stats = false;   // --stats: the evaluator-work line of the last frame
 };
 CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o);
 int runRender(const RenderOptions& o);

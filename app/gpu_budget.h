@@ -16,7 +16,7 @@
 namespace frep {
 
 struct GpuBudget {
-  double compileSeconds = 30;       // wall time of the first GPU frame (context + compile)
+  double compileSeconds = 30;            // wall time of the first GPU frame (context + compile)
   size_t glslBytes = size_t{512} << 10;  // the model's generated GLSL (all its forms)
 };
 
