@@ -30,7 +30,7 @@ class IntervalForm final : public Form {
   }
   std::string input(int i) const override {
     static const char* kAxis[3] = {"vec2(lo.x, hi.x)", "vec2(lo.y, hi.y)", "vec2(lo.z, hi.z)"};
-    return i >= 0 && i < 3 ? kAxis[i] : "hf_inoval()";  // no such coordinate: no value
+    return i >= 0 && i < 3 ? kAxis[i] : "vec2(0.0)";  // no such coordinate: 0, as the value form
   }
   std::string param(int i, int aDim) const override {
     return i >= 0 && i < aDim ? "vec2(hf_a[" + std::to_string(i) + "])" : "vec2(0.0)";

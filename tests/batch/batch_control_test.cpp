@@ -1,6 +1,8 @@
 // Masked control flow in the batch evaluator: if/else diverging across lanes (nested), loops
 // with per-lane trip counts, the loop cap, attributes, and every chunk size with n not a
 // multiple of the chunk.
+#include <cmath>
+
 #include "hfc/batch/run_tape.h"
 #include "tests/batch/batch_test_util.h"
 
@@ -107,7 +109,7 @@ TEST(BatchControl, LoopCapIsRecordedAndReset) {
   std::vector<float> out(40);
   be.eval(pts.x.data(), pts.y.data(), pts.z.data(), out.data(), 40);
   EXPECT_TRUE(be.loopCapHit());
-  EXPECT_EQ(out[5], 30.f);  // the body ran cap times, then the loop stopped
+  EXPECT_TRUE(std::isnan(out[5]));  // the body ran cap times, then the loop stopped: no value
   be.resetLoopCap();
   EXPECT_FALSE(be.loopCapHit());
   // Lanes that leave early are not held back by lanes that hit the cap.
@@ -115,7 +117,7 @@ TEST(BatchControl, LoopCapIsRecordedAndReset) {
   be.eval(pts.x.data(), pts.y.data(), pts.z.data(), out.data(), 40);
   EXPECT_TRUE(be.loopCapHit());
   EXPECT_EQ(out[0], 0.f);
-  EXPECT_EQ(out[1], 30.f);
+  EXPECT_TRUE(std::isnan(out[1]));
 }
 
 TEST(BatchControl, AttributesStartAtZeroAndFollowBranches) {

@@ -53,6 +53,9 @@ TEST_P(SignGridRender, SameImageWithAndWithoutTheGrid) {
   Scene s = loadSceneFile(std::string(FREP_ASSETS_DIR) + "/scenes/" + name + ".scene");
   s.width = s.height = 80;
   s.method.method = Method::Approx;
+  // Tape pruning rides on the grid and has its own tolerance (tests/methods/prune_render_test):
+  // here the grid alone must change nothing.
+  s.method.prune = false;
   for (bool secondary : {false, true}) {
     if (secondary) {
       s.shadows = true;

@@ -172,7 +172,7 @@ TEST(GlslGl, LoopCapEndsTheLoopAndIsReported) {
   std::vector<GlHarness::PointOut> out;
   std::string log;
   ASSERT_TRUE(gl().evaluate(m, {{0.25f, 0.0f, 0.0f}}, {}, 0.1f, &out, &log)) << log;
-  EXPECT_FLOAT_EQ(out[0].value, 50.0f - 0.25f);
+  EXPECT_TRUE(std::isnan(out[0].value));  // a capped evaluation has no value
   EXPECT_TRUE(out[0].capHit);
   EXPECT_LE(out[0].lo, 50.0f - 0.35f);
   EXPECT_GE(out[0].hi, 50.0f - 0.15f);

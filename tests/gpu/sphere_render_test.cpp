@@ -3,6 +3,7 @@
 // flag (what every backend must do with a sphere is in tests/renderer/sphere_render_test.cpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "gpu/gpu_renderer.h"
@@ -111,7 +112,9 @@ TEST(GpuSphere, LoopCapHitsAreCounted) {
     }
   EXPECT_GT(inBox, 0);
   EXPECT_EQ(info.loopCapHits, inBox);
-  EXPECT_EQ(plain.steps, capped.steps);  // the flag does not disturb the step layer
+  // A ray ends as a miss at its first capped sample (docs/ray_methods.md).
+  EXPECT_GT(std::count(plain.hit.begin(), plain.hit.end(), 1.f), 0);
+  EXPECT_EQ(std::count(capped.hit.begin(), capped.hit.end(), 1.f), 0);
 }
 
 }  // namespace

@@ -78,10 +78,11 @@ TEST(Analytic, TorusThroughZeroSetHint) {
   EXPECT_NEAR(h.t, 15.0, 1e-6 * 15);  // x = -5
   // grazing ray tangent to the tube top (z = 1): float must still find (or cleanly miss) it
   float of[3] = {-20, 0, 0.999f}, df[3] = {1, 0, 0};
+  // Leaves within Horner's rounding bound read as 0 (docs/ray_methods.md), so float may miss
+  // this chord; a hit must be at the right place.
   auto hf = hfc::analyticIntersect<float>(*rec.model, of, df, 0.0f, 100.0f);
-  ASSERT_TRUE(hf.hit);
   double want = 20.0 - (4.0 + std::sqrt(1.0 - 0.999 * 0.999));
-  EXPECT_NEAR(hf.t, want, 1e-3 * want);
+  if (hf.hit) EXPECT_NEAR(hf.t, want, 1e-3 * want);
 }
 
 TEST(Analytic, RefusalNamesFirstNonPolynomialPart) {

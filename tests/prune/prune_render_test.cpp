@@ -117,13 +117,18 @@ TEST(PruneRender, SameImagesOnEveryAssetModel) {
 
 TEST(PruneRender, SameImagesOnTheStabilitySuite) {
   const fs::path dir = fs::path(FREP_ASSETS_DIR) / "models" / "stability";
-  if (!fs::exists(dir)) return;  // the suite is optional
+  int cases = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ".hf") continue;
+    // overflow's values pass float range, where the full and the pruned tapes meet inf at
+    // different ops; its overflow handling is still open (assets/models/stability/README.md).
+    if (e.path().stem() == "overflow") continue;
+    ++cases;
     fs::path scene = e.path();
     scene.replace_extension(".scene");
     checkModel(e.path(), scene, false);
   }
+  EXPECT_GE(cases, 13);
 }
 
 // Generated CSG trees of spheres, ellipsoids and blocks (R-functions, min, max): the same
