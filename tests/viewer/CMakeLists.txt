@@ -14,15 +14,14 @@ target_compile_definitions(viewer_session_tests PRIVATE FREP_BIN="$<TARGET_FILE:
 # Without a window: a bad script and no display.
 add_test(NAME viewer_exits COMMAND viewer_session_tests --gtest_filter=ViewExit.*)
 set_tests_properties(viewer_exits PROPERTIES LABELS render TIMEOUT 60)
-find_program(XVFB_RUN xvfb-run)
-if(XVFB_RUN)
-  foreach(t ScriptedView.MatchesRenderOfSavedScene/cpu ScriptedView.MatchesRenderOfSavedScene/gpu
-            LiveReload.ReplaceBreakAndFix AdaptiveScale.DragThenIdle Time.TwoTimesMatchRenderParams)
-    string(REPLACE "/" "_" name ${t})
-    add_test(NAME viewer.${name}
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
-                     $<TARGET_FILE:viewer_session_tests> --gtest_filter=${t})
-    set_tests_properties(viewer.${name} PROPERTIES LABELS render TIMEOUT 120
-      ENVIRONMENT "LP_NUM_THREADS=2" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
-  endforeach()
-endif()
+# the window tests need a display: xvfb-run (scripts/setup.sh installs it)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+foreach(t ScriptedView.MatchesRenderOfSavedScene/cpu ScriptedView.MatchesRenderOfSavedScene/gpu
+          LiveReload.ReplaceBreakAndFix AdaptiveScale.DragThenIdle Time.TwoTimesMatchRenderParams)
+  string(REPLACE "/" "_" name ${t})
+  add_test(NAME viewer.${name}
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
+                   $<TARGET_FILE:viewer_session_tests> --gtest_filter=${t})
+  set_tests_properties(viewer.${name} PROPERTIES LABELS render TIMEOUT 120
+    ENVIRONMENT "LP_NUM_THREADS=2" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endforeach()

@@ -72,7 +72,7 @@ class ScriptedView : public testing::TestWithParam<std::string> {};
 // The script orbits, changes the method and the parameter, takes a screenshot and saves the
 // view; frep render of the saved scene on the same backend gives the same picture.
 TEST_P(ScriptedView, MatchesRenderOfSavedScene) {
-  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  ASSERT_TRUE(haveDisplay()) << "no display: these tests run under xvfb-run (ctest does so)";
   const std::string backend = GetParam();
   fs::path d = tempDir("scripted_" + backend);
   write(d / "wavy.hf", kWavy);
@@ -115,7 +115,7 @@ bool waitFor(const fs::path& p) {
 // model's. A syntax error keeps the viewer running with the last good image and the
 // diagnostic in its log; the fix recovers.
 TEST(LiveReload, ReplaceBreakAndFix) {
-  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  ASSERT_TRUE(haveDisplay()) << "no display: these tests run under xvfb-run (ctest does so)";
   fs::path d = tempDir("reload");
   const std::string ball =
       "my_model(x[3], a[1])\n{\n  my_model = 16 - x[1]^2 - x[2]^2 - x[3]^2;\n}\n";
@@ -166,7 +166,7 @@ TEST(LiveReload, ReplaceBreakAndFix) {
 
 // The HUD lines in the log: below full scale during a drag, full after it.
 TEST(AdaptiveScale, DragThenIdle) {
-  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  ASSERT_TRUE(haveDisplay()) << "no display: these tests run under xvfb-run (ctest does so)";
   fs::path d = tempDir("adaptive");
   write(d / "m.hf", "my_model(x[3], a[1])\n{\n  my_model = 16 - x[1]^2 - x[2]^2 - x[3]^2;\n}\n");
   write(d / "m.scene", std::string(kScene) + "size = 128x128\n");
@@ -191,7 +191,7 @@ TEST(AdaptiveScale, DragThenIdle) {
 // Two times of the metamorphosis model: the pictures differ, and each is frep render's with
 // the matching --param.
 TEST(Time, TwoTimesMatchRenderParams) {
-  if (!haveDisplay()) GTEST_SKIP() << "no display (run under xvfb-run)";
+  ASSERT_TRUE(haveDisplay()) << "no display: these tests run under xvfb-run (ctest does so)";
   fs::path d = tempDir("time");
   const fs::path model = fs::path(FREP_ASSETS_DIR) / "models" / "metamorphosis.hf";
   const fs::path scene = fs::path(FREP_ASSETS_DIR) / "scenes" / "metamorphosis.scene";
