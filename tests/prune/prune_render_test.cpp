@@ -87,14 +87,12 @@ long checkProgram(const hfc::Program& p, Scene s, const std::string& name, int s
   return d.hits;
 }
 
-// required: the model must compile (the stability suite's cases that are meant to be
-// rejected are left out).
-void checkModel(const fs::path& model, const fs::path& sceneFile, bool required = true) {
+// fullSize: the assets render at 64 px, the stability suite's cases at 48.
+void checkModel(const fs::path& model, const fs::path& sceneFile, bool fullSize = true) {
   hfc::CompiledModel m = hfc::compileFile(model.string());
-  if (!required && !m.ok) return;
   ASSERT_TRUE(m.ok) << model;
   Scene s = fs::exists(sceneFile) ? loadSceneFile(sceneFile.string()) : Scene{};
-  checkProgram(m.program, s, model.filename().string(), required ? 64 : 48);
+  checkProgram(m.program, s, model.filename().string(), fullSize ? 64 : 48);
   const std::string name = model.filename().string();
   if (name == "cup.hf" || name == "shikki.hf") {  // shadows, reflection, refraction
     s.shadows = true;
