@@ -2,6 +2,8 @@
 // runs, a gather per run, the run's tape, a scatter.
 #include "hfc/methods/cell_tape_evaluator.h"
 
+#include <algorithm>
+
 #include "hfc/batch/batch_evaluator.h"
 
 namespace hfc {
@@ -28,15 +30,16 @@ BatchEvaluator& CellTapeEvaluator::evaluator(int cls) {
   return *e;
 }
 
-bool CellTapeEvaluator::loopCapHit() const {
-  for (const auto& e : evals_)
-    if (e && e->loopCapHit()) return true;
-  return false;
-}
+bool CellTapeEvaluator::loopCapHit() const { return !capped_.empty(); }
 
 void CellTapeEvaluator::resetLoopCap() {
-  for (auto& e : evals_)
-    if (e) e->resetLoopCap();
+  for (int c : capped_) evals_[c]->resetLoopCap();
+  capped_.clear();
+}
+
+void CellTapeEvaluator::noteCap(int cls) {
+  if (evals_[cls]->loopCapHit() && std::find(capped_.begin(), capped_.end(), cls) == capped_.end())
+    capped_.push_back(cls);
 }
 
 void CellTapeEvaluator::group(const float* xs, const float* ys, const float* zs, int n) {
@@ -69,6 +72,7 @@ void CellTapeEvaluator::eval(const float* xs, const float* ys, const float* zs, 
   group(xs, ys, zs, n);
   if (groups_.size() == 1) {
     evaluator(groups_[0].cls).eval(xs, ys, zs, out, n);
+    noteCap(groups_[0].cls);
     return;
   }
   gx_.resize(n), gy_.resize(n), gz_.resize(n), go_[0].resize(n);
@@ -76,8 +80,10 @@ void CellTapeEvaluator::eval(const float* xs, const float* ys, const float* zs, 
     const int k = order_[i];
     gx_[i] = xs[k], gy_[i] = ys[k], gz_[i] = zs[k];
   }
-  for (const Group& g : groups_)
+  for (const Group& g : groups_) {
     evaluator(g.cls).eval(&gx_[g.first], &gy_[g.first], &gz_[g.first], &go_[0][g.first], g.count);
+    noteCap(g.cls);
+  }
   for (int i = 0; i < n; ++i) out[order_[i]] = go_[0][i];
 }
 
@@ -87,6 +93,7 @@ void CellTapeEvaluator::evalGrad(const float* xs, const float* ys, const float* 
   group(xs, ys, zs, n);
   if (groups_.size() == 1) {
     evaluator(groups_[0].cls).evalGrad(xs, ys, zs, out, gx, gy, gz, n);
+    noteCap(groups_[0].cls);
     return;
   }
   gx_.resize(n), gy_.resize(n), gz_.resize(n);
@@ -95,9 +102,11 @@ void CellTapeEvaluator::evalGrad(const float* xs, const float* ys, const float* 
     const int k = order_[i];
     gx_[i] = xs[k], gy_[i] = ys[k], gz_[i] = zs[k];
   }
-  for (const Group& g : groups_)
+  for (const Group& g : groups_) {
     evaluator(g.cls).evalGrad(&gx_[g.first], &gy_[g.first], &gz_[g.first], &go_[0][g.first],
                               &go_[1][g.first], &go_[2][g.first], &go_[3][g.first], g.count);
+    noteCap(g.cls);
+  }
   for (int i = 0; i < n; ++i) {
     const int k = order_[i];
     out[k] = go_[0][i], gx[k] = go_[1][i], gy[k] = go_[2][i], gz[k] = go_[3][i];

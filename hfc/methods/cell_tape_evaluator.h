@@ -34,6 +34,7 @@ class CellTapeEvaluator {
   // Groups the points by class: order_ holds the point indices class by class, groups_ the
   // (class, first, count) runs.
   void group(const float* xs, const float* ys, const float* zs, int n);
+  void noteCap(int cls);
 
   const CellTapes& tapes_;
   std::vector<float> params_;
@@ -44,6 +45,9 @@ class CellTapeEvaluator {
   };
   std::vector<Group> groups_;
   std::vector<float> gx_, gy_, gz_, go_[4];
+  // The classes whose evaluator stopped at a loop cap since the last reset (checked per run,
+  // so that neither query walks every class's evaluator).
+  std::vector<int> capped_;
   long points_ = 0, ops_ = 0;
 };
 

@@ -1,7 +1,8 @@
 // Tape pruning per cell (hfc/methods/cell_tapes.h): at random points of every undecided cell
 // the pruned program has the sign of the full one (and, for the exact choices, its value);
 // generated CSG models (bench/eval/random_model.h) the same; the peer models of ../shared
-// prune their ops per undecided cell at least 20-fold.
+// prune their ops per undecided cell at least 20-fold; a loop cap reached in one class's tape
+// is reported once and cleared by a reset.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -69,7 +70,9 @@ TEST(CellTapes, AssetModelsKeepTheSignAtRandomPoints) {
     const double lo[3] = {shikki ? -21.0 : -10.0, shikki ? -5.0 : -10.0, shikki ? -13.0 : -10.0};
     const double hi[3] = {shikki ? 21.0 : 10.0, shikki ? 19.0 : 10.0, shikki ? 13.0 : 10.0};
     Checked c = compareAtRandomPoints(m.program, lo, hi, 32, 7);
-    if (shikki) EXPECT_GT(c.points, 1000);  // the others may prune nothing at this size
+    if (shikki) {
+      EXPECT_GT(c.points, 1000);  // the others may prune nothing at this size
+    }
     EXPECT_EQ(c.signMismatch, 0) << name << " of " << c.points;
   }
 }
@@ -116,6 +119,52 @@ TEST(CellTapes, PeerModelsCutOpsTwentyFold) {
                 st.milliseconds);
     EXPECT_LE(st.meanOpsUndecided * 20, st.fullOps) << name;
   }
+}
+
+// A model with a while loop that reaches its cap where x > 0.9, and a min after it that the
+// cells prune: the cap shows through the grouping by class, and a reset clears it.
+TEST(CellTapeEvaluator, ReportsAndResetsLoopCaps) {
+  hfc::Program p;
+  hfc::Builder b(p);
+  const int k = b.newSlot("k");
+  b.store(k, b.constant(0));
+  b.beginLoop(30);
+  b.loopTest(b.binary(hfc::Op::Gt, b.input(0), b.constant(0.9)));
+  b.store(k, b.add(b.load(k), b.constant(1)));
+  b.endLoop();
+  const hfc::ValueId shape = b.binary(hfc::Op::Min, b.sub(b.input(0), b.constant(0.5)), b.input(1));
+  p.result = b.binary(hfc::Op::Max, shape, b.sub(b.load(k), b.constant(1000)));
+  const double lo[3] = {-1, -1, -1}, hi[3] = {1, 1, 1};
+  hfc::SignGridOptions go;
+  go.resolution = 16;
+  hfc::SignGrid grid = hfc::SignGrid::build(p, {}, lo, hi, go);
+  hfc::CellTapes tapes = hfc::CellTapes::build(p, {}, grid);
+  ASSERT_GT(tapes.programs().size(), 2u);  // the min is decided both ways somewhere
+
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  const int n = 200;
+  std::vector<float> xs(n), ys(n), zs(n), out(n);
+  for (int i = 0; i < n; ++i) xs[i] = 0.85f * u(rng), ys[i] = u(rng), zs[i] = u(rng);
+  hfc::CellTapeEvaluator ev(tapes);
+  ev.eval(xs.data(), ys.data(), zs.data(), out.data(), n);
+  EXPECT_FALSE(ev.loopCapHit());
+  xs[17] = xs[90] = 0.95f;
+  ev.eval(xs.data(), ys.data(), zs.data(), out.data(), n);
+  EXPECT_TRUE(ev.loopCapHit());
+  EXPECT_TRUE(std::isnan(out[17]) && std::isnan(out[90]));
+  EXPECT_FALSE(std::isnan(out[18]));
+  ev.resetLoopCap();
+  EXPECT_FALSE(ev.loopCapHit());
+  xs[17] = xs[90] = 0.0f;
+  std::vector<float> gx(n), gy(n), gz(n);
+  ev.evalGrad(xs.data(), ys.data(), zs.data(), out.data(), gx.data(), gy.data(), gz.data(), n);
+  EXPECT_FALSE(ev.loopCapHit());
+  xs[5] = 0.99f;
+  ev.evalGrad(xs.data(), ys.data(), zs.data(), out.data(), gx.data(), gy.data(), gz.data(), n);
+  EXPECT_TRUE(ev.loopCapHit());
+  ev.resetLoopCap();
+  EXPECT_FALSE(ev.loopCapHit());
 }
 
 }  // namespace
