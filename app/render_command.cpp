@@ -124,6 +124,12 @@ int runRender(const RenderOptions& o) {
     std::cerr << "frep: warning: " << info.loopCapHits << " evaluations stopped at the loop cap\n";
   if (info.stackOverflows)
     std::cerr << "frep: warning: " << info.stackOverflows << " interval stack overflows\n";
+  if (info.environmentNonFinite)
+    std::cerr << "frep: warning: " << info.environmentNonFinite << " texels of the environment "
+              << info.environmentPath << " are NaN or inf; they read as 0\n";
+  if (info.nonFiniteSamples)
+    std::cerr << "frep: warning: " << info.nonFiniteSamples
+              << " pixels had a NaN or inf colour; those channels are 0\n";
   std::printf("hit pixels: %.2f%%\n", 100.0 * hitShare(frame));
   if (o.stats) printStats(info, job.program);
 

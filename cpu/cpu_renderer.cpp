@@ -171,6 +171,9 @@ class CpuRenderer : public Renderer {
                    sum.points, sum.paddedPoints, sum.calls, sum.searchSteps, sum.maxStepMisses,
                    sum.ops);
     info.stackOverflows = stackOverflows;
+    info.nonFiniteSamples = makeColorFinite(frame);
+    info.environmentNonFinite = secondary ? envNonFinite_ : 0;
+    info.environmentPath = info.environmentNonFinite ? envPath_ : "";
     info.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return frame;
@@ -280,6 +283,7 @@ class CpuRenderer : public Renderer {
         throw RenderError(std::string("environment: ") + e.what());
       }
     }
+    envNonFinite_ = replaceNonFinite(env_);
     envPath_ = scene.environment;
   }
 
@@ -293,6 +297,7 @@ class CpuRenderer : public Renderer {
   std::vector<double> resolvedParams_;
   EnvironmentMap env_;
   std::string envPath_;
+  long envNonFinite_ = 0;  // env_'s texels that were NaN or inf (now 0)
   std::unique_ptr<EmbreeDevice> device_;
   std::unique_ptr<ModelScene> modelScene_;
   std::unique_ptr<hfc::SignGrid> grid_;

@@ -66,6 +66,9 @@ class GpuRenderer : public Renderer {
     chain.run(scene, *textures_, opts_.tileSize, opts_.submitBudgetMs);
     Frame f = readBack(window.width, window.height, info);
     if (secondary.any()) info.stackOverflows += secondaryStackFull(secondary);
+    info.nonFiniteSamples = makeColorFinite(f);
+    info.environmentNonFinite = secondary.any() ? envNonFinite_ : 0;
+    info.environmentPath = info.environmentNonFinite ? envPath_ : "";
     auto end = std::chrono::steady_clock::now();
     info.device =
         context_->glRenderer() + " (" + context_->kind() + ", " + context_->glVersion() + ")";
@@ -99,6 +102,7 @@ class GpuRenderer : public Renderer {
           throw RenderError(std::string("environment: ") + e.what());
         }
       }
+      envNonFinite_ = replaceNonFinite(map);
       if (!env_) env_ = std::make_unique<gpu::EnvironmentTexture>();
       env_->upload(map);
       envPath_ = scene.environment;
@@ -159,6 +163,7 @@ class GpuRenderer : public Renderer {
   std::unique_ptr<gpu::RayTextures> textures_;
   std::unique_ptr<gpu::EnvironmentTexture> env_;
   std::string envPath_;
+  long envNonFinite_ = 0;  // the loaded map's texels that were NaN or inf (uploaded as 0)
 };
 
 }  // namespace

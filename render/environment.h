@@ -23,6 +23,21 @@ struct EnvironmentMap {
   bool empty() const { return size == 0; }
 };
 
+// Texels that are NaN or inf read as 0 on both backends (a bilinear lookup touching one would
+// otherwise be NaN on the CPU and whatever the GPU's filter makes of it). Returns the number
+// of texels with such a channel.
+inline long replaceNonFinite(EnvironmentMap& env) {
+  long n = 0;
+  for (std::vector<float>& f : env.faces)
+    for (size_t i = 0; i + 2 < f.size(); i += 3) {
+      bool bad = false;
+      for (size_t k = i; k < i + 3; ++k)
+        if (!std::isfinite(f[k])) f[k] = 0.0f, bad = true;
+      n += bad;
+    }
+  return n;
+}
+
 // Face index and (u, v) in [0, 1] (v = 0 at the image's top row) for direction d.
 inline int cubeFace(Vec3 d, float& u, float& v) {
   float ax = std::fabs(d[0]), ay = std::fabs(d[1]), az = std::fabs(d[2]);

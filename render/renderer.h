@@ -2,6 +2,7 @@
 // gpu/ and cpu/ each provide a factory (gpu/gpu_renderer.h, cpu/cpu_renderer.h).
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,13 @@ struct RenderInfo {
   double milliseconds = 0;   // wall time of the last render call
   long loopCapHits = 0;      // evaluations that stopped at the loop cap
   long stackOverflows = 0;   // interval method: full-stack events
+  // Pixels whose colour had a NaN or inf channel, each such channel made 0
+  // (makeColorFinite; docs/ray_methods.md "NaN: outside, and never in a pixel").
+  long nonFiniteSamples = 0;
+  // Texels of the scene's environment map that were NaN or inf and are read as 0, and the
+  // map's file or folder (reported with the count).
+  long environmentNonFinite = 0;
+  std::string environmentPath;
   // Evaluator work of the frame (--stats): points evaluated, the ops their tapes ran (after
   // pruning), sign-grid cells and distinct pruned tapes (0 without pruning).
   long points = 0, ops = 0, cells = 0, tapes = 0;
@@ -28,6 +36,21 @@ struct RenderInfo {
 struct RenderError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// The last step of every backend's frame: a colour channel that is NaN or inf becomes 0.
+// Returns the number of pixels changed.
+inline long makeColorFinite(Frame& f) {
+  long n = 0;
+  for (size_t i = 0; i < f.pixels(); ++i) {
+    bool bad = false;
+    for (int k = 0; k < 3; ++k) {
+      float& c = f.color[4 * i + k];
+      if (!std::isfinite(c)) c = 0.0f, bad = true;
+    }
+    n += bad;
+  }
+  return n;
+}
 
 class Renderer {
  public:

@@ -14,6 +14,8 @@ add_library(frep_imgui STATIC ${imgui_backends}/imgui_impl_glfw.cpp
 target_include_directories(frep_imgui SYSTEM PUBLIC /usr/include/imgui/backends)
 target_link_libraries(frep_imgui PUBLIC PkgConfig::ImGui glfw ${CMAKE_DL_LIBS})
 target_compile_options(frep_imgui PRIVATE -w)
+# The two backends each carry their own GL loader: they cannot share one compile unit.
+set_target_properties(frep_imgui PROPERTIES UNITY_BUILD OFF)
 
 add_library(frep_viewer
   orbit_camera.cpp
@@ -24,6 +26,7 @@ add_library(frep_viewer
   script.cpp
   script_runner.cpp
   snapshot.cpp
+  side_by_side.cpp
   hud.cpp
   window.cpp
   panel.cpp

@@ -18,6 +18,9 @@ void HudState::update(const Frame& f, const RenderInfo& info, double s, double g
   hitShare = f.pixels() ? n / f.pixels() : 0;
   loopCapHits = info.loopCapHits;
   stackOverflows = info.stackOverflows;
+  nonFinite = info.nonFiniteSamples;
+  envNonFinite = info.environmentNonFinite;
+  envPath = info.environmentPath;
   ++frames;
 }
 
@@ -34,8 +37,11 @@ std::string hudLine(const HudState& h) {
   s += " method=" + h.method;
   if (!h.methodReason.empty()) s += " (" + h.methodReason + ")";
   s += " loopcap=" + std::to_string(h.loopCapHits) +
-       " overflow=" + std::to_string(h.stackOverflows) + " backend=" + h.backend +
-       " device=" + h.device;
+       " overflow=" + std::to_string(h.stackOverflows) + " nan=" + std::to_string(h.nonFinite);
+  if (h.envNonFinite) s += " env_nan=" + std::to_string(h.envNonFinite);
+  std::snprintf(b, sizeof b, " t=%.3f", h.seconds);
+  s += b;
+  s += " backend=" + h.backend + " device=" + h.device;
   return s;
 }
 

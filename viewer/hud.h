@@ -18,14 +18,18 @@ struct HudState {
   std::string backend, device, method, methodReason;
   double hitShare = 0;
   long loopCapHits = 0, stackOverflows = 0;
+  long nonFinite = 0;     // pixels whose NaN or inf colour channels were made 0
+  long envNonFinite = 0;  // environment texels that were NaN or inf (read as 0)
+  std::string envPath;    // that environment map
   long frames = 0;
-  std::string error;  // the last reload's diagnostic, while it stands
+  double seconds = 0;  // when the frame was taken, seconds since the session started
+  std::string error;   // the last reload's diagnostic, while it stands
 
   void update(const Frame& f, const RenderInfo& info, double scale, double gpuMs = -1);
 };
 
 // "view: frame N scale=S size=WxH ms=M fps=F [gl_ms=G] hit=H% method=... loopcap=L overflow=O
-// backend=B device=D"
+// nan=N [env_nan=E] t=SECONDS backend=B device=D"
 std::string hudLine(const HudState& h);
 
 }  // namespace frep::viewer

@@ -61,6 +61,12 @@ void Panel::draw(ViewerSession& session) {
                        h.methodReason.c_str(), h.methodReason.empty() ? "" : ")");
     ImGui::Text("hit %.1f%%  loop cap %ld  overflows %ld", 100 * h.hitShare, h.loopCapHits,
                 h.stackOverflows);
+    const ImVec4 warn(1, 0.75f, 0.3f, 1);
+    if (h.nonFinite)
+      ImGui::TextColored(warn, "NaN/inf colour in %ld pixels (shown as 0)", h.nonFinite);
+    if (h.envNonFinite)
+      ImGui::TextWrapped("environment %s: %ld NaN/inf texels read as 0", h.envPath.c_str(),
+                         h.envNonFinite);
     if (!h.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", h.error.c_str());
 
     if (ImGui::CollapsingHeader("Method", ImGuiTreeNodeFlags_DefaultOpen)) {

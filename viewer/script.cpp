@@ -91,6 +91,17 @@ Script parseScript(const std::string& text, const std::string& fileName) {
         args(1);
         c.op = op == "screenshot" ? ScriptOp::Screenshot : ScriptOp::SaveScene;
         c.value = w[1];
+      } else if (op == "compare") {
+        args(1);
+        c.op = ScriptOp::Compare;
+        if (w[1] == "off")
+          c.a = 0;
+        else if (w[1] == "side")
+          c.a = 1;
+        else if (w[1] == "diff")
+          c.a = 2;
+        else
+          fail("compare: expected off, side or diff, got '" + w[1] + "'");
       } else if (op == "quit") {
         args(0);
         c.op = ScriptOp::Quit;
@@ -107,7 +118,7 @@ Script parseScript(const std::string& text, const std::string& fileName) {
       } else {
         fail("unknown command '" + op +
              "' (expected orbit, pan, zoom, set, time, wait, wait-reload, screenshot, "
-             "save-scene, bench or quit)");
+             "save-scene, bench, compare or quit)");
       }
     } catch (const std::invalid_argument& e) {
       fail(op + (op == "set" ? " " + c.key : "") + ": " + e.what());

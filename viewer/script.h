@@ -1,7 +1,8 @@
 // Scripted sessions (`frep view --script FILE`): one command a line, `#` comments. The whole
 // file is checked before the window opens; a bad line is a ScriptError "file:line: message".
 //   orbit DEG_X DEG_Y | pan DX DY | zoom FACTOR | set KEY VALUE | time T | wait N
-//   wait-reload SECONDS | screenshot PATH | save-scene PATH | bench N | quit
+//   wait-reload SECONDS | screenshot PATH | save-scene PATH | bench N | compare off|side|diff
+//   quit
 #pragma once
 
 #include <stdexcept>
@@ -25,13 +26,15 @@ enum class ScriptOp {
   Screenshot,
   SaveScene,
   Bench,
+  Compare,
   Quit
 };
 
 struct ScriptCommand {
   ScriptOp op;
   int line = 0;
-  double a = 0, b = 0;     // orbit/pan: both; zoom, time, wait-reload: a; wait, bench: a (count)
+  double a = 0, b = 0;     // orbit/pan: both; zoom, time, wait-reload: a; wait, bench: a (count);
+                           // compare: a = 0 off, 1 side by side, 2 diff
   std::string key, value;  // set: key and value; screenshot, save-scene: value is the path
 };
 

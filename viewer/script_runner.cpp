@@ -2,6 +2,7 @@
 #include "viewer/script_runner.h"
 
 #include <iostream>
+#include <stdexcept>
 
 namespace frep::viewer {
 
@@ -54,6 +55,10 @@ ScriptRunner::Status ScriptRunner::step(ViewerSession& s, const ModelWatcher& wa
           s.startBench(static_cast<int>(c.a));
         }
         return s.benchDone() ? done() : Status::Running;
+      case ScriptOp::Compare:
+        if (!s.canCompare()) throw std::runtime_error("compare: no other backend to compare with");
+        s.setCompareMode(static_cast<int>(c.a));
+        return done();
       case ScriptOp::Quit: return Status::Quit;
     }
   } catch (const std::exception& e) {

@@ -8,15 +8,12 @@
 #include <iostream>
 
 #include "render/scene_file.h"
+#include "viewer/side_by_side.h"
 #include "viewer/snapshot.h"
 
 namespace frep::viewer {
 
 namespace {
-
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 // Every parameter the model reads gets a value (0 where the scene gives none, as in a render),
 // so that a slider's first move is a change of a value, not of the list's length.
@@ -166,6 +163,7 @@ void ViewerSession::step() {
     } else {
       scale_.frameDone(res->scale, res->info.milliseconds);
       hud_.update(res->frame, res->info, res->scale, res->gpuMs);
+      hud_.seconds = std::chrono::duration<double>(Clock::now() - started_).count();
       std::cerr << hudLine(hud_) << "\n";
       if (res->scale == 1.0) full_ = res->frame;
       frame_ = std::move(res->frame);
@@ -191,6 +189,7 @@ void ViewerSession::step() {
 void ViewerSession::setCompareMode(int mode) {
   compareMode_ = compareWorker_ ? mode : 0;
   compareVersion_ = 0;
+  compareShown_ = 0;
   if (!compareMode_ && shown_) {
     frame_ = full_.pixels() ? full_ : frame_;
     needUpload_ = true;
@@ -203,6 +202,8 @@ void ViewerSession::stepCompare() {
   if (std::optional<RenderResult> res = compareWorker_->take()) {
     if (!res->error.empty()) {
       compareReport_ = options_.compareBackend + " backend: " + res->error;
+      std::cerr << "view: compare: " << compareReport_ << "\n";
+      compareShown_ = res->version;  // nothing more to wait for: this backend's frame stays
     } else if (res->version == version_ && currentFullFrame() && res->frame.width == full_.width &&
                res->frame.height == full_.height) {
       Frame diff;
@@ -210,22 +211,8 @@ void ViewerSession::stepCompare() {
       compareReport_ = options_.compare(full_, res->frame, diff, pass);
       std::cerr << "view: compare " << options_.backend << " against " << options_.compareBackend
                 << ": " << (pass ? "PASS" : "FAIL") << "\n";
-      if (compareMode_ == 2) {
-        frame_ = std::move(diff);
-      } else {
-        const Frame& a = full_;
-        const Frame& b = res->frame;
-        Frame both;
-        both.resize(2 * a.width, a.height);
-        for (int y = 0; y < a.height; ++y)
-          for (int x = 0; x < 2 * a.width; ++x) {
-            const Frame& f = x < a.width ? a : b;
-            const size_t from = static_cast<size_t>(y) * a.width + (x % a.width);
-            const size_t to = static_cast<size_t>(y) * both.width + x;
-            for (int c = 0; c < 4; ++c) both.color[4 * to + c] = f.color[4 * from + c];
-          }
-        frame_ = std::move(both);
-      }
+      frame_ = compareMode_ == 2 ? std::move(diff) : sideBySide(full_, res->frame);
+      compareShown_ = res->version;
       needUpload_ = true;
     }
   }
@@ -265,8 +252,11 @@ bool ViewerSession::benchDone() {
   return true;
 }
 
+bool ViewerSession::compareCurrent() const { return !compareMode_ || compareShown_ == version_; }
+
+// In the compare view the screenshot is what the window shows (both frames, or the diff map).
 void ViewerSession::screenshot(const std::string& path) {
-  std::vector<std::string> written = writeScreenshot(full_, path);
+  std::vector<std::string> written = writeScreenshot(compareMode_ ? frame_ : full_, path);
   std::cerr << "view: wrote " << written[0] << " and " << written[1] << "\n";
 }
 
@@ -283,7 +273,7 @@ void ViewerSession::requestScreenshot(const std::string& path) {
 }
 
 void ViewerSession::handleScreenshotRequest() {
-  if (screenshotPath_.empty() || !currentFullFrame()) return;
+  if (screenshotPath_.empty() || !currentFullFrame() || !compareCurrent()) return;
   try {
     screenshot(screenshotPath_);
   } catch (const std::exception& e) {

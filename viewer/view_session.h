@@ -22,6 +22,11 @@ namespace frep::viewer {
 
 using Clock = std::chrono::steady_clock;
 
+// Milliseconds from t to now.
+inline double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
 class ViewerSession {
  public:
   ViewerSession(const ViewerOptions& o, LoadedModel model, RendererFactory factory);
@@ -60,6 +65,8 @@ class ViewerSession {
   int compareMode() const { return compareMode_; }
   bool canCompare() const { return compareWorker_ != nullptr; }
   const std::string& compareReport() const { return compareReport_; }
+  // The compare view (when on) shows the current version: its screenshot may be taken.
+  bool compareCurrent() const;
 
   bool needUpload();
   const Frame& frame() const { return frame_; }
@@ -87,13 +94,13 @@ class ViewerSession {
   std::vector<double> reframeParams_;
   Vec3 searchMin_{-10}, searchMax_{10};  // the box the extent is searched in
   int compareMode_ = 0;
-  long compareVersion_ = 0;
+  long compareVersion_ = 0, compareShown_ = 0;
   std::string compareReport_;
   AdaptiveScale scale_;
   HudState hud_;
   std::vector<std::string> sceneExtras_, setExtras_;
   long version_ = 1;
-  Clock::time_point lastInput_{};
+  Clock::time_point lastInput_{}, started_ = Clock::now();
   bool shown_ = false, needUpload_ = false, forceFull_ = false, benchPending_ = false;
   long shownVersion_ = 0;
   double shownScale_ = 0;

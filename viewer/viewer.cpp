@@ -17,14 +17,6 @@
 
 namespace frep::viewer {
 
-namespace {
-
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
-
-}  // namespace
-
 int runViewer(const ViewerOptions& o, LoadedModel model, ModelLoader loader,
               RendererFactory factory) {
   std::optional<Script> script;

@@ -27,7 +27,7 @@ void main() {
 #if HF_S_DIM >= 3
   float s[HF_S_DIM];
   hf_attrs(hit.xyz, s);
-  base = clamp(vec3(s[0], s[1], s[2]), 0.0, 1.0);
+  base = clampColor(vec3(s[0], s[1], s[2]));
 #endif
   int mask = 0;
 #if defined(HF_HAS_SHADOW)
@@ -49,5 +49,5 @@ void main() {
   float kr = u_reflectivity + u_transparency * fresnel;
   float kt = u_transparency * (1.0 - fresnel);
   float kl = max(0.0, 1.0 - u_reflectivity - u_transparency);
-  o_color = vec4(clamp(kl * local + kr * reflected + kt * refracted, 0.0, 1.0), 1.0);
+  o_color = vec4(clampColor(kl * local + kr * reflected + kt * refracted), 1.0);
 }

@@ -9,7 +9,7 @@ vec3 surfaceBase(vec3 p) {
 #if HF_S_DIM >= 3
   float s[HF_S_DIM];
   hf_attrs(p, s);
-  base = clamp(vec3(s[0], s[1], s[2]), 0.0, 1.0);
+  base = clampColor(vec3(s[0], s[1], s[2]));
 #endif
   return base;
 }

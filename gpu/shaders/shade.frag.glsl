@@ -21,7 +21,7 @@ void main() {
 #if HF_S_DIM >= 3
   float s[HF_S_DIM];
   hf_attrs(hit.xyz, s);
-  base = clamp(vec3(s[0], s[1], s[2]), 0.0, 1.0);
+  base = clampColor(vec3(s[0], s[1], s[2]));
 #endif
   o_color = vec4(shadeBlinnPhong(hit.xyz, n, d, base, 0), 1.0);
 }

@@ -7,6 +7,11 @@ uniform vec3 u_lightPos[HF_MAX_LIGHTS];
 uniform vec3 u_lightColor[HF_MAX_LIGHTS];
 uniform vec3 u_background, u_backgroundTop;
 
+// clamp(c, 0, 1) that keeps a NaN channel NaN, as std::clamp and glm::clamp do on the CPU
+// (GLSL leaves clamp of NaN undefined): the frame's NaN count and its replacement by 0 then
+// happen on the read-back, the same as on the CPU (frep::makeColorFinite).
+vec3 clampColor(vec3 c) { return mix(clamp(c, 0.0, 1.0), c, isnan(c)); }
+
 vec3 backgroundColor(vec3 d) {
   float t = clamp(0.5 * (d.y + 1.0), 0.0, 1.0);
   return u_background * (1.0 - t) + u_backgroundTop * t;
@@ -25,5 +30,5 @@ vec3 shadeBlinnPhong(vec3 p, vec3 n, vec3 d, vec3 base, int shadowed) {
     float spec = diff > 0.0 ? pow(max(0.0, dot(n, h)), u_shininess) : 0.0;
     c += u_lightColor[i] * (u_diffuse * diff * base + u_specular * spec);
   }
-  return clamp(c, 0.0, 1.0);
+  return clampColor(c);
 }

@@ -13,3 +13,11 @@ target_compile_definitions(robustness_cli_tests PRIVATE
   FREP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/app/data"
   FREP_SHARED_DIR="${FREP_SHARED_DIR}")
 gtest_discover_tests(robustness_cli_tests PROPERTIES LABELS render)
+
+# NaN and inf counted and made 0 the same way on both backends (frep render end to end).
+add_executable(non_finite_tests non_finite_test.cpp)
+target_link_libraries(non_finite_tests PRIVATE frep_image GTest::gtest_main)
+add_dependencies(non_finite_tests frep)
+target_compile_definitions(non_finite_tests PRIVATE FREP_BIN="$<TARGET_FILE:frep>"
+  FREP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/app/data")
+gtest_discover_tests(non_finite_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)

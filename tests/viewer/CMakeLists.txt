@@ -1,7 +1,7 @@
 # tests/viewer: the viewer's parts on their own (unit: script parser, orbit camera, adaptive
 # scale, time, saved scenes) and `frep view` end to end under xvfb-run (render): a scripted
 # view against frep render of the saved scene on each backend, live reload, the adaptive
-# scale, time, and the exits without a display or with a bad script.
+# scale, time, the compare view, and the exits without a display or with a bad script.
 add_executable(viewer_unit_tests viewer_unit_test.cpp)
 target_link_libraries(viewer_unit_tests PRIVATE frep_viewer frep_render GTest::gtest_main)
 gtest_discover_tests(viewer_unit_tests PROPERTIES LABELS unit)
@@ -17,7 +17,8 @@ set_tests_properties(viewer_exits PROPERTIES LABELS render TIMEOUT 60)
 # the window tests need a display: xvfb-run (scripts/setup.sh installs it)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 foreach(t ScriptedView.MatchesRenderOfSavedScene/cpu ScriptedView.MatchesRenderOfSavedScene/gpu
-          LiveReload.ReplaceBreakAndFix AdaptiveScale.DragThenIdle Time.TwoTimesMatchRenderParams)
+          LiveReload.ReplaceBreakAndFix AdaptiveScale.DragThenIdle Time.TwoTimesMatchRenderParams
+          CompareView.SideBySideAndDiffMatchFrepCompare Hud.CountsNanColourAsFrepRender)
   string(REPLACE "/" "_" name ${t})
   add_test(NAME viewer.${name}
            COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"

@@ -1,12 +1,14 @@
 // `frep view` end to end (run by CTest under xvfb-run, small images): a scripted view's
 // screenshot against `frep render` of the view it saved, on each backend; live reload of a
-// replaced, broken and fixed model; the adaptive scale during a drag and after it; time; and
-// the exits for a bad script and for no display.
+// replaced, broken and fixed model; the adaptive scale during a drag and after it; time; the
+// compare view; and the exits for a bad script and for no display.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -209,6 +211,80 @@ TEST(Time, TwoTimesMatchRenderParams) {
   EXPECT_EQ(compare(d / "t1.exr", d / "r0.15.exr").rc, 0);
   EXPECT_EQ(compare(d / "t2.exr", d / "r0.85.exr").rc, 0);
   EXPECT_NE(compare(d / "t1.exr", d / "t2.exr").rc, 0);
+}
+
+// Colour of a w x h block of `f` at column x0, against all of `g` (largest |difference|).
+float blockDifference(const frep::Frame& f, int x0, const frep::Frame& g) {
+  if (f.height != g.height || x0 + g.width > f.width) return 1e30f;
+  float d = 0;
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x)
+      for (int k = 0; k < 3; ++k)
+        d = std::max(d, std::fabs(f.color[4 * (static_cast<size_t>(y) * f.width + x0 + x) + k] -
+                                  g.color[4 * (static_cast<size_t>(y) * g.width + x) + k]));
+  return d;
+}
+
+// The compare view through a script: side by side is the CPU frame on the left and the GPU
+// frame on the right (each frep render's of the saved view), the diff view is frep compare
+// --diff's colour map of the two, and the log has frep compare's verdict.
+TEST(CompareView, SideBySideAndDiffMatchFrepCompare) {
+  ASSERT_TRUE(haveDisplay()) << "no display: these tests run under xvfb-run (ctest does so)";
+  fs::path d = tempDir("compare");
+  write(d / "wavy.hf", kWavy);
+  write(d / "s.txt",
+        "orbit 30 15\nset param 3.5\ncompare side\nscreenshot " + (d / "side").string() +
+            "\ncompare diff\nscreenshot " + (d / "diff").string() + "\ncompare off\nscreenshot " +
+            (d / "off").string() + "\nsave-scene " + (d / "saved.scene").string() + "\nquit\n");
+  Result v = run(frep() + " view " + q(d / "wavy.hf") + " --size 64x48 --backend cpu --no-panel" +
+                 " --script " + q(d / "s.txt"));
+  ASSERT_EQ(v.rc, 0) << v.out;
+  EXPECT_NE(v.out.find("view: compare cpu against gpu: PASS"), std::string::npos) << v.out;
+  for (const char* b : {"cpu", "gpu"}) {
+    Result r = run(frep() + " render " + q(d / "wavy.hf") + " --scene " + q(d / "saved.scene") +
+                   " --backend " + b + " -o " + q(d / (std::string(b) + ".exr")));
+    ASSERT_EQ(r.rc, 0) << r.out;
+  }
+  Result c = run(frep() + " compare " + q(d / "cpu.exr") + " " + q(d / "gpu.exr") + " --diff " +
+                 q(d / "ref_diff.exr"));
+  ASSERT_EQ(c.rc, 0) << c.out;
+  const frep::Frame cpu = frep::readExr((d / "cpu.exr").string());
+  const frep::Frame gpu = frep::readExr((d / "gpu.exr").string());
+  const frep::Frame side = frep::readExr((d / "side.exr").string());
+  ASSERT_EQ(side.width, 128);
+  ASSERT_EQ(side.height, 48);
+  EXPECT_LT(blockDifference(side, 0, cpu), 1e-5f);
+  EXPECT_LT(blockDifference(side, 64, gpu), 1e-5f);
+  EXPECT_GT(blockDifference(side, 64, cpu), 0.0f);  // the halves are two renders
+  const frep::Frame diff = frep::readExr((d / "diff.exr").string());
+  const frep::Frame refDiff = frep::readExr((d / "ref_diff.exr").string());
+  ASSERT_EQ(diff.width, 64);
+  EXPECT_LT(blockDifference(diff, 0, refDiff), 1e-5f);
+  EXPECT_GT(blockDifference(diff, 0, cpu), 0.05f);  // the map, not a render
+  const frep::Frame off = frep::readExr((d / "off.exr").string());
+  EXPECT_LT(blockDifference(off, 0, cpu), 1e-5f);
+}
+
+// A model colour with no value on half the sphere: the HUD line counts the NaN pixels as frep
+// render's warning does.
+TEST(Hud, CountsNanColourAsFrepRender) {
+  ASSERT_TRUE(haveDisplay()) << "no display: these tests run under xvfb-run (ctest does so)";
+  fs::path d = tempDir("hud_nan");
+  write(d / "m.hf",
+        "m(x[3], a[1], s[3])\n{\n  s[1] = sqrt(-x[1]);\n  s[2] = 0.5;\n  s[3] = 0.5;\n"
+        "  m = 16 - x[1]^2 - x[2]^2 - x[3]^2;\n}\n");
+  write(d / "s.txt", "wait 2\nquit\n");
+  Result v = run(frep() + " view " + q(d / "m.hf") + " --size 48x48 --backend cpu --no-panel" +
+                 " --script " + q(d / "s.txt"));
+  ASSERT_EQ(v.rc, 0) << v.out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(v.out, m, std::regex(R"(scale=1\.000 .* nan=(\d+))"))) << v.out;
+  Result r = run(frep() + " render " + q(d / "m.hf") + " --size 48x48 --backend cpu");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_GT(std::stol(m[1]), 0);
+  EXPECT_NE(r.out.find("frep: warning: " + std::string(m[1]) + " pixels had a NaN"),
+            std::string::npos)
+      << r.out << v.out;
 }
 
 // A bad script line is reported as file:line with exit 2, before any window; without a

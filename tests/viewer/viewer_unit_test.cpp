@@ -18,9 +18,10 @@ namespace {
 TEST(Script, ParsesEveryCommand) {
   Script s = parseScript(
       "# a session\norbit 30 -10\npan 0.1 0\nzoom 2\nset method interval\nset param 1, 2\n"
-      "time 0.5\nwait 3\nwait-reload 5\nscreenshot out/a\nsave-scene v.scene\nbench 30\nquit\n",
+      "time 0.5\nwait 3\nwait-reload 5\nscreenshot out/a\nsave-scene v.scene\nbench 30\nquit\n"
+      "compare side\ncompare diff\ncompare off\n",
       "s.txt");
-  ASSERT_EQ(s.commands.size(), 12u);
+  ASSERT_EQ(s.commands.size(), 15u);
   EXPECT_EQ(s.commands[0].op, ScriptOp::Orbit);
   EXPECT_EQ(s.commands[0].b, -10);
   EXPECT_EQ(s.commands[0].line, 2);
@@ -29,6 +30,10 @@ TEST(Script, ParsesEveryCommand) {
   EXPECT_EQ(s.commands[8].value, "out/a");
   EXPECT_EQ(s.commands[10].a, 30);
   EXPECT_EQ(s.commands[11].op, ScriptOp::Quit);
+  EXPECT_EQ(s.commands[12].op, ScriptOp::Compare);
+  EXPECT_EQ(s.commands[12].a, 1);
+  EXPECT_EQ(s.commands[13].a, 2);
+  EXPECT_EQ(s.commands[14].a, 0);
 }
 
 TEST(Script, BadLinesNameFileAndLine) {
@@ -41,6 +46,7 @@ TEST(Script, BadLinesNameFileAndLine) {
       {"set method sideways\n", "s.txt:1: set method: unknown method 'sideways'"},
       {"bench 0\n", "s.txt:1: bench:"},
       {"time soon\n", "s.txt:1: time: 'soon' is not a finite number"},
+      {"compare on\n", "s.txt:1: compare: expected off, side or diff, got 'on'"},
   };
   for (const auto& [text, want] : cases) {
     try {
