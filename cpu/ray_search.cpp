@@ -282,14 +282,23 @@ SearchHit RaySearch::findInterval(Vec3 o3, Vec3 d3, float t0, float t1, bool see
       lo = r.lo, hi = r.hi;
     }
   };
-  auto value = [&](double t) { return pointValue(o + t * d); };
+  // A point value that stops at a loop cap ends the ray as a miss (docs/ray_methods.md).
+  bool capped = false;
+  auto value = [&](double t) {
+    double v;
+    const DVec3 p = o + t * d;
+    capped = point_.evalInto(coords(p), params_, v, {}) == hfc::EvalStatus::LoopCap;
+    return v;
+  };
   hfc::IntervalRayOptions opt;
   opt.tolerance = reference_ ? kReferenceTolerance : static_cast<double>(mp_.tolerance);
   opt.stackDepth = mp_.intervalStack;
   opt.fallbackStep = mp_.step;
   opt.seekExit = seekExit;
-  hfc::IntervalRayHit r = hfc::intervalIntersect(encl, value, t0, t1, opt);
+  hfc::IntervalRayHit r = hfc::intervalIntersect(
+      encl, value, [&] { return capped; }, t0, t1, opt);
   if (r.stackFull) ++stats_.stackOverflows;
+  if (r.loopCapped) ++stats_.loopCapHits;
   h.hit = r.hit;
   h.t = r.hit ? static_cast<float>(r.t) : INFINITY;
   h.steps = r.pops;

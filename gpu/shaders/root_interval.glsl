@@ -12,7 +12,17 @@ vec2 encloseSegment(vec3 o, vec3 d, float a, float b) {
   return hf_interval(min(pa, pb), max(pa, pb));
 }
 
-bool insideAt(vec3 o, vec3 d, float t, float sgn) { return foundSide(hf_value(o + t * d), sgn); }
+// docs/ray_methods.md, "Loop caps": a point value that stops at a loop cap ends the ray as a
+// miss (hf_point_capped), as the CPU's twin does; a capped point is on neither side.
+bool hf_point_capped = false;
+bool insideAt(vec3 o, vec3 d, float t, float sgn) {
+  bool capBefore = hf_loop_cap_hit;
+  hf_loop_cap_hit = false;
+  float f = hf_value(o + t * d);
+  hf_point_capped = hf_point_capped || hf_loop_cap_hit;
+  hf_loop_cap_hit = capBefore || hf_loop_cap_hit;
+  return !hf_point_capped && foundSide(f, sgn);
+}
 
 // steps: ranges examined; stackFull: the fallback search ran.
 bool intervalHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t, out int steps,
@@ -27,6 +37,7 @@ bool intervalHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t,
   steps = 0;
   stackFull = false;
   t = -1.0;
+  hf_point_capped = false;
   while (sp > 0) {
     --sp;
     float a = sa[sp], b = sb[sp];
@@ -47,10 +58,15 @@ bool intervalHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t,
         t = a;
         return true;
       }
-      if (!insideAt(o, d, b, sgn)) continue;
+      if (hf_point_capped) return false;
+      if (!insideAt(o, d, b, sgn)) {
+        if (hf_point_capped) return false;
+        continue;
+      }
       for (int k = 0; k < 8; ++k) {
         float m = 0.5 * (a + b);
         if (insideAt(o, d, m, sgn)) b = m; else a = m;
+        if (hf_point_capped) return false;
       }
       t = 0.5 * (a + b);
       return true;
@@ -61,6 +77,7 @@ bool intervalHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t,
         t = a;
         return true;
       }
+      if (hf_point_capped) return false;
       float prev = a;
       for (int k = 1; k <= u_maxSteps; ++k) {
         float tk = min(a + float(k) * u_step, b);
@@ -69,10 +86,12 @@ bool intervalHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t,
           for (int it = 0; it < 40 && hi - lo > u_tol; ++it) {
             float m = 0.5 * (lo + hi);
             if (insideAt(o, d, m, sgn)) hi = m; else lo = m;
+            if (hf_point_capped) return false;
           }
           t = 0.5 * (lo + hi);
           return true;
         }
+        if (hf_point_capped) return false;
         prev = tk;
         if (tk >= b) break;
       }

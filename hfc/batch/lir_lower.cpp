@@ -424,7 +424,7 @@ Lir Lowerer::run() {
         break;
       case Op::Loop: {
         clearKnown();
-        int cap = in.ia > 0 ? in.ia : p_.loopCap;
+        int cap = loopIterationLimit(in, in.ia > 0 ? in.ia : p_.loopCap);
         emit(LOp::Loop, {}, {}, {}, cap);
         break;
       }

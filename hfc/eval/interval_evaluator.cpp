@@ -131,7 +131,7 @@ struct Run {
         }
         case Op::Loop: {
           int end = ctl.match[pc], test = loopTest[pc];
-          int cap = loopCapOf(p, pc);
+          int cap = loopIterationLimit(p.code[pc], loopCapOf(p, pc));
           I* exitHull = save(depth, 0);
           I* head = save(depth, 1);
           std::fill(exitHull, exitHull + ns, iv::empty());

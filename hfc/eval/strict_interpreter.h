@@ -95,7 +95,7 @@ EvalStatus run(const Program& p, const ControlMap& ctl, std::span<const double> 
         } else {
           int loop = match[match[pc]];
           int cap = loopCapOf(p, loop);
-          if (++counters[loop] > cap)
+          if (++counters[loop] > loopIterationLimit(p.code[loop], cap))
             return fail(in, EvalStatus::LoopCap,
                         "loop iteration cap " + std::to_string(cap) + " reached");
         }

@@ -39,6 +39,9 @@ std::string SlotLayout::ref(int slot) const {
 }
 
 int Walk::capOf(int loopId) const {
+  // A loop capped at once has no body: its one pass makes the first test, and a true one
+  // leaves it not done, which is the cap.
+  if (loopCappedAtOnce(p.code[loopId])) return 1;
   if (loopCap > 0) return loopCap;
   int cap = p.code[loopId].ia;
   return cap > 0 ? cap : kDefaultLoopCap;

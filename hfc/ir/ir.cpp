@@ -168,7 +168,10 @@ std::string printProgram(const Program& p) {
       case Op::StoreVar: os << " $" << in.ia << "(" << p.slots[in.ia].name << ")"; break;
       case Op::LoadIdx:
       case Op::StoreIdx: os << " $" << in.ia << "[" << in.ib << "]"; break;
-      case Op::Loop: os << " cap=" << in.ia; break;
+      case Op::Loop:
+        os << " cap=" << in.ia;
+        if (loopCappedAtOnce(in)) os << " capped-at-once";
+        break;
       case Op::Neg:
       case Op::Add:
       case Op::Sub:

@@ -60,6 +60,16 @@ struct Instr {
   SourceLoc loc;                                     // .hf position this came from
 };
 
+// Loop.ib of a loop capped at once: proven to run to its cap whenever its first test is true
+// (hfc/passes: capRunawayLoops), its body removed. Its first true test reaches the cap: the
+// same no-value result and loop-cap status as running the cap's iterations, at one test's cost.
+constexpr int32_t kLoopCappedAtOnce = 1;
+inline bool loopCappedAtOnce(const Instr& in) {
+  return in.op == Op::Loop && in.ib == kLoopCappedAtOnce;
+}
+// Iterations the loop `in` may run before its next true test reaches its cap `cap`.
+inline int loopIterationLimit(const Instr& in, int cap) { return loopCappedAtOnce(in) ? 0 : cap; }
+
 enum class SlotRole : uint8_t { Local, X, S };
 
 struct SlotInfo {

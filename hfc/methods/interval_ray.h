@@ -5,6 +5,11 @@
 //
 // A full stack is never a silent miss: the sub-range that could not be split further is
 // searched with a uniform sign search instead, and the event is counted.
+//
+// Loop caps (docs/ray_methods.md): a point value whose evaluation stops at a loop cap ends the
+// ray as a miss, as the approximate method's first capped sample does. Ranges are examined
+// nearest first, so that is the first capped point the search meets, and a runaway loop costs
+// one descent to the tolerance per ray instead of a walk over the whole capped stretch.
 #pragma once
 
 #include <algorithm>
@@ -22,21 +27,32 @@ struct IntervalRayOptions {
 struct IntervalRayHit {
   bool hit = false;
   double t = 0;
-  int pops = 0;            // ranges examined (the step-count layer)
-  bool stackFull = false;  // the fallback search ran
+  int pops = 0;             // ranges examined (the step-count layer)
+  bool stackFull = false;   // the fallback search ran
+  bool loopCapped = false;  // ended (a miss) at a point value that stopped at a loop cap
 };
 
 // encl(ta, tb, lo, hi): an enclosure [lo, hi] of f over the ray segment [ta, tb].
 // value(t): f at the ray point t (for the final refinement).
-template <class Enclose, class Value>
-IntervalRayHit intervalIntersect(Enclose encl, Value value, double t0, double t1,
+// capped(): whether the last value(t) stopped at a loop cap.
+template <class Enclose, class Value, class Capped>
+IntervalRayHit intervalIntersect(Enclose encl, Value value, Capped capped, double t0, double t1,
                                  const IntervalRayOptions& opt) {
   IntervalRayHit h;
   // Inside is f > 0 (docs/ray_methods.md): an entry looks for f > 0, an exit for f <= 0 or
-  // no value (NaN).
+  // no value (NaN). A capped point is on neither side: it ends the search (h.loopCapped).
   auto inside = [&](double t) {
     const double f = value(t);
+    if (capped()) {
+      h.loopCapped = true;
+      return false;
+    }
     return opt.seekExit ? !(f > 0) : f > 0;
+  };
+  auto endedAtCap = [&] {
+    if (!h.loopCapped) return false;
+    h.hit = false;
+    return true;
   };
   constexpr int kMaxStack = 64;
   double sa[kMaxStack], sb[kMaxStack];
@@ -64,16 +80,21 @@ IntervalRayHit intervalIntersect(Enclose encl, Value value, double t0, double t1
     }
     if (b - a <= opt.tolerance) {
       // the enclosure straddles 0 on a tiny range: confirm with point values and refine
-      bool ia = inside(a), ib = inside(b);
+      bool ia = inside(a);
+      if (endedAtCap()) return h;
       if (ia) {
         h.hit = true;
         h.t = a;
         return h;
       }
+      bool ib = inside(b);
+      if (endedAtCap()) return h;
       if (!ib) continue;  // over-estimation (or a feature thinner than the tolerance)
       for (int k = 0; k < 8; ++k) {
         double m = 0.5 * (a + b);
-        (inside(m) ? b : a) = m;
+        const bool im = inside(m);
+        if (endedAtCap()) return h;
+        (im ? b : a) = m;
       }
       h.hit = true;
       h.t = 0.5 * (a + b);
@@ -83,17 +104,23 @@ IntervalRayHit intervalIntersect(Enclose encl, Value value, double t0, double t1
       // cannot split: uniform sign search over [a, b], then bisection on point values
       h.stackFull = true;
       double prev = a;
-      if (inside(a)) {
+      const bool ia = inside(a);
+      if (endedAtCap()) return h;
+      if (ia) {
         h.hit = true;
         h.t = a;
         return h;
       }
       for (double t = std::min(a + opt.fallbackStep, b);; t = std::min(t + opt.fallbackStep, b)) {
-        if (inside(t)) {
+        const bool it = inside(t);
+        if (endedAtCap()) return h;
+        if (it) {
           double lo2 = prev, hi2 = t;
           while (hi2 - lo2 > opt.tolerance) {
             double m = 0.5 * (lo2 + hi2);
-            (inside(m) ? hi2 : lo2) = m;
+            const bool im = inside(m);
+            if (endedAtCap()) return h;
+            (im ? hi2 : lo2) = m;
           }
           h.hit = true;
           h.t = 0.5 * (lo2 + hi2);
@@ -113,6 +140,14 @@ IntervalRayHit intervalIntersect(Enclose encl, Value value, double t0, double t1
     ++sp;
   }
   return h;
+}
+
+// For functions without loops: no point value stops at a cap.
+template <class Enclose, class Value>
+IntervalRayHit intervalIntersect(Enclose encl, Value value, double t0, double t1,
+                                 const IntervalRayOptions& opt) {
+  return intervalIntersect(
+      encl, value, [] { return false; }, t0, t1, opt);
 }
 
 }  // namespace hfc

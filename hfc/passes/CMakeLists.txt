@@ -8,6 +8,7 @@ add_library(hfc_passes
   strip_hints.cpp
   unroll_loops.cpp
   if_convert.cpp
+  cap_runaway_loops.cpp
   optimize.cpp
 )
 frep_headers(hfc_passes hfc/passes)

@@ -12,6 +12,7 @@ void optimize(Program& p) {
     changed |= eliminateDeadCode(p);
     changed |= unrollLoops(p);
     changed |= convertIfs(p);
+    changed |= capRunawayLoops(p);
     if (!changed) break;
   }
 }

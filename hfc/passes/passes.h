@@ -9,8 +9,8 @@
 namespace hfc {
 
 // The standard pipeline: forwarding/promotion, folding, CSE, DCE, bounded unrolling of loops
-// with a compile-time trip count and if-conversion of small branches, iterated to a fixed
-// point. Keeps ZeroSetHint intact.
+// with a compile-time trip count, if-conversion of small branches and runaway loops capped at
+// once, iterated to a fixed point. Keeps ZeroSetHint intact.
 void optimize(Program& p);
 
 // Individual passes (each returns true when it changed the program).
@@ -23,6 +23,10 @@ bool eliminateDeadCode(Program& p, bool keepTraps = true);
 bool unrollLoops(Program& p, int maxTripCount = 64, int maxInstructions = 20000);
 // Small If regions of non-trapping pure ops and stores -> Select (straight-line code).
 bool convertIfs(Program& p, int maxOps = 24);
+// While loops proven to run to their cap whenever entered with a true test (an invariant
+// condition, or a counter that cannot reach its bound within the cap) -> capped at once
+// (kLoopCappedAtOnce, body removed): the same result and loop-cap status at O(1) cost.
+bool capRunawayLoops(Program& p);
 
 // For evaluation tapes only: replaces ZeroSetHint(a, b) by a (then DCE drops b). The analytic
 // recogniser needs the hint, so optimize() never calls this.

@@ -18,9 +18,8 @@
 namespace frep {
 namespace {
 
-// The cases whose every render finishes in seconds. Two do not yet, and are left out until
-// they do (assets/models/stability/README.md): runaway_loop (the CPU still pays the loop cap
-// once per ray, far past the sphere's cost) and overflow (values past float range: approx and
+// The cases whose every render finishes in seconds. One does not yet, and is left out until
+// it does (assets/models/stability/README.md): overflow (values past float range: approx and
 // interval run to their limits).
 const char* const kCases[] = {"sphere",
                               "thin_shell",
@@ -31,6 +30,7 @@ const char* const kCases[] = {"sphere",
                               "touching_zero",
                               "near_degenerate_quartic",
                               "discontinuous_step",
+                              "runaway_loop",
                               "tiny_feature",
                               "far_origin",
                               "huge_box"};
@@ -47,6 +47,7 @@ const char* const kAutoExactCases[] = {"sphere",
                                        "touching_zero",
                                        "near_degenerate_quartic",
                                        "discontinuous_step",
+                                       "runaway_loop",
                                        "huge_box"};
 
 // Cases where a float method is expected to fail against the reference (README.md of the
