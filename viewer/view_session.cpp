@@ -197,8 +197,23 @@ void ViewerSession::setCompareMode(int mode) {
 }
 
 // Once this backend's full frame of the current view is in, the other backend renders the
-// same scene; the two are then shown side by side or as the diff map, with the report.
+// same scene; the two are then shown side by side or as the diff map, with the report. The
+// comparison runs off the UI thread (a large frame's takes longer than a window frame).
 void ViewerSession::stepCompare() {
+  if (comparing_.valid() &&
+      comparing_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    CompareDone c = comparing_.get();
+    // A view or a mode changed meanwhile: the comparison is of an old one.
+    if (c.version == version_ && c.mode == compareMode_ && currentFullFrame()) {
+      compareReport_ = std::move(c.report);
+      std::cerr << "view: compare " << options_.backend << " against " << options_.compareBackend
+                << ": " << (c.pass ? "PASS" : "FAIL") << "\n";
+      frame_ = std::move(c.shown);
+      compareShown_ = c.version;
+      needUpload_ = true;
+    }
+  }
+  if (comparing_.valid()) return;
   if (std::optional<RenderResult> res = compareWorker_->take()) {
     if (!res->error.empty()) {
       compareReport_ = options_.compareBackend + " backend: " + res->error;
@@ -206,14 +221,17 @@ void ViewerSession::stepCompare() {
       compareShown_ = res->version;  // nothing more to wait for: this backend's frame stays
     } else if (res->version == version_ && currentFullFrame() && res->frame.width == full_.width &&
                res->frame.height == full_.height) {
-      Frame diff;
-      bool pass = false;
-      compareReport_ = options_.compare(full_, res->frame, diff, pass);
-      std::cerr << "view: compare " << options_.backend << " against " << options_.compareBackend
-                << ": " << (pass ? "PASS" : "FAIL") << "\n";
-      frame_ = compareMode_ == 2 ? std::move(diff) : sideBySide(full_, res->frame);
-      compareShown_ = res->version;
-      needUpload_ = true;
+      comparing_ =
+          std::async(std::launch::async, [a = full_, b = std::move(res->frame), mode = compareMode_,
+                                          version = res->version, compare = options_.compare] {
+            CompareDone c;
+            c.version = version;
+            c.mode = mode;
+            Frame diff;
+            c.report = compare(a, b, diff, c.pass);
+            c.shown = mode == 2 ? std::move(diff) : sideBySide(a, b);
+            return c;
+          });
     }
   }
   if (currentFullFrame() && compareVersion_ != version_ && !compareWorker_->busy()) {

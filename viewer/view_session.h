@@ -90,6 +90,14 @@ class ViewerSession {
   TimeAnimation time_;
   RenderWorker worker_;
   std::unique_ptr<RenderWorker> compareWorker_;
+  struct CompareDone {  // a comparison made off the UI thread
+    long version = 0;
+    int mode = 0;
+    std::string report;
+    bool pass = false;
+    Frame shown;  // side by side or the diff map
+  };
+  std::future<CompareDone> comparing_;
   std::future<Framing> reframe_;
   std::vector<double> reframeParams_;
   Vec3 searchMin_{-10}, searchMax_{10};  // the box the extent is searched in

@@ -51,7 +51,9 @@ int runViewer(const ViewerOptions& o, LoadedModel model, ModelLoader loader,
   ScriptRunner runner(script ? &*script : nullptr);
   int exitCode = 0;
   auto last = Clock::now();
-  long frameNo = 0;
+  long frameNo = 0, drawnVersion = -1;
+  int settle = 3;  // window frames still to draw after the last change
+  auto lastDraw = Clock::now();
   for (;;) {
     const auto start = Clock::now();
     const double dt = std::chrono::duration<double>(start - last).count();
@@ -76,10 +78,23 @@ int runViewer(const ViewerOptions& o, LoadedModel model, ModelLoader loader,
     }
     session.handleScreenshotRequest();
     session.step();
-    if (session.needUpload()) window->show(session.frame());
-    window->draw();
-    if (panel) panel->draw(session);
-    window->swap();
+    // The window is drawn only when something on it may have changed (a new frame, input, a
+    // change of the view, a few frames after that for the panel to settle, and twice a second
+    // anyway): a resting window costs the renderer's cores nothing, which matters where GL is
+    // a software rasteriser sharing them.
+    const bool upload = session.needUpload();
+    if (upload) window->show(session.frame());
+    if (upload || ev.activity || ev.any() || session.version() != drawnVersion ||
+        session.time().playing)
+      settle = 3;
+    if (settle > 0 || msSince(lastDraw) > 500) {
+      window->draw();
+      if (panel) panel->draw(session);
+      window->swap();
+      drawnVersion = session.version();
+      lastDraw = Clock::now();
+      --settle;
+    }
     ++frameNo;
     // About 60 frames a second at most: the UI loop never spins a core for nothing.
     const double spent = msSince(start);

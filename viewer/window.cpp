@@ -14,8 +14,19 @@ namespace frep::viewer {
 
 namespace {
 
-float gScroll = 0;  // wheel notches since the last poll (GLFW reports them by callback)
-void onScroll(GLFWwindow*, double, double dy) { gScroll += static_cast<float>(dy); }
+float gScroll = 0;       // wheel notches since the last poll (GLFW reports them by callback)
+bool gActivity = false;  // an input or window event since the last poll
+void onScroll(GLFWwindow*, double, double dy) {
+  gScroll += static_cast<float>(dy);
+  gActivity = true;
+}
+// Installed before the panel's own callbacks, which call them in turn.
+void onKey(GLFWwindow*, int, int, int, int) { gActivity = true; }
+void onChar(GLFWwindow*, unsigned) { gActivity = true; }
+void onButton(GLFWwindow*, int, int, int) { gActivity = true; }
+void onCursor(GLFWwindow*, double, double) { gActivity = true; }
+void onWindow(GLFWwindow*) { gActivity = true; }
+void onSize(GLFWwindow*, int, int) { gActivity = true; }
 
 const char* kVertex = R"(#version 450 core
 out vec2 uv;
@@ -48,7 +59,14 @@ Window::Window(int width, int height, const std::string& title)
     : context_(std::make_unique<gpu::GlfwContext>(width, height, title, true)) {
   context_->makeCurrent();
   glfwSwapInterval(0);
-  glfwSetScrollCallback(context_->window(), onScroll);
+  GLFWwindow* w = context_->window();
+  glfwSetScrollCallback(w, onScroll);
+  glfwSetKeyCallback(w, onKey);
+  glfwSetCharCallback(w, onChar);
+  glfwSetMouseButtonCallback(w, onButton);
+  glfwSetCursorPosCallback(w, onCursor);
+  glfwSetWindowRefreshCallback(w, onWindow);
+  glfwSetFramebufferSizeCallback(w, onSize);
   unsigned vs = compile(GL_VERTEX_SHADER, kVertex), fs = compile(GL_FRAGMENT_SHADER, kFragment);
   program_ = glCreateProgram();
   glAttachShader(program_, vs);
@@ -91,6 +109,8 @@ InputEvents Window::poll(bool mouseFree, bool keysFree) {
   }
   if (mouseFree && gScroll != 0) e.zoom = std::pow(1.1f, gScroll);
   gScroll = 0;
+  e.activity = gActivity;
+  gActivity = false;
   const int keys[4] = {GLFW_KEY_F, GLFW_KEY_R, GLFW_KEY_P, GLFW_KEY_SPACE};
   bool* hit[4] = {&e.frame, &e.reset, &e.screenshot, &e.playPause};
   for (int i = 0; i < 4; ++i) {

@@ -17,6 +17,9 @@ struct InputEvents {
   float panX = 0, panY = 0;      // view heights
   float zoom = 1;                // distance divisor
   bool frame = false, reset = false, screenshot = false, playPause = false;
+  // Anything the window or the panel may have to redraw for: a mouse move or button, a key,
+  // a character, the wheel, a resize or an expose.
+  bool activity = false;
   bool any() const { return orbitX || orbitY || panX || panY || zoom != 1; }
 };
 
