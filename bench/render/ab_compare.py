@@ -24,7 +24,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 
 
 def run(frep, model, scene, backend, frames, out):
-    cmd = [frep, "render", os.path.join(ROOT, "assets", "models", model + ".hf"),
+    # A name from assets/models, or the path of a model file (e.g. a .vm peer model).
+    path = model if os.path.isfile(model) else os.path.join(ROOT, "assets", "models", model + ".hf")
+    cmd = [frep, "render", path,
            "--backend", backend, "--frames", str(frames), "-o", out]
     if scene:
         cmd += ["--scene", scene]
@@ -42,7 +44,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--a", required=True, help="frep command of side A")
     ap.add_argument("--b", help="frep command of side B (default: the same as A)")
-    ap.add_argument("--model", required=True, help="model name in assets/models")
+    ap.add_argument("--model", required=True, help="model name in assets/models, or a model file")
     ap.add_argument("--scene", help="scene file for both sides")
     ap.add_argument("--scene-a", help="scene file for side A")
     ap.add_argument("--scene-b", help="scene file for side B")

@@ -277,6 +277,11 @@ int TapePruner::opCount(const Program& p) {
 
 namespace {
 
+// The side, in cells, down to which blocks without a wanted cell are analysed: the search
+// samples few points there (where a traced proxy's spans run past the grid's), so their
+// analysis stops coarser: shikki analyses a tenth more blocks than the wanted ones alone.
+constexpr int kFarBlock = 2;
+
 // A block of cells [lo, hi) and the program that is valid over it.
 struct Item {
   int lo[3], hi[3];
@@ -352,6 +357,21 @@ CellTapes CellTapes::build(const Program& program, std::span<const double> param
   const int threads = opt.threads > 0
                           ? opt.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // A block's cells take the class of the block's program: a finished cell, or a block with
+  // no wanted cell that the search may still sample (a traced proxy's spans are coarser than
+  // the grid's cells), which keeps what its parent pruned instead of the full program.
+  auto assign = [&](const Item& b) {
+    if (classOfMet.size() < met.size()) classOfMet.resize(met.size(), -1);
+    int& cls = classOfMet[b.program];
+    if (cls < 0) {
+      cls = static_cast<int>(t.programs_.size());
+      t.programs_.push_back(met[b.program]);
+      t.opCounts_.push_back(TapePruner::opCount(t.programs_.back()));
+    }
+    for (int k = b.lo[2]; k < b.hi[2]; ++k)
+      for (int j = b.lo[1]; j < b.hi[1]; ++j)
+        for (int i = b.lo[0]; i < b.hi[0]; ++i) t.cellClass_[index(i, j, k)] = cls;
+  };
   std::vector<Item> level{Item{{0, 0, 0}, {d[0], d[1], d[2]}, 0}}, next;
   std::vector<Program> results;
   std::vector<uint8_t> changed;
@@ -432,19 +452,16 @@ CellTapes CellTapes::build(const Program& program, std::span<const double> param
                 c.lo[a] = parts[a] == 1 ? b.lo[a] : (sel[a] ? mid[a] : b.lo[a]);
                 c.hi[a] = parts[a] == 1 ? b.hi[a] : (sel[a] ? b.hi[a] : mid[a]);
               }
-              if (wanted(c)) next.push_back(c);
+              // Blocks with no wanted cell are still analysed down to kFarBlock cells a side.
+              const int side = std::max({c.hi[0] - c.lo[0], c.hi[1] - c.lo[1], c.hi[2] - c.lo[2]});
+              if (side > kFarBlock || wanted(c))
+                next.push_back(c);
+              else if (c.program != 0)
+                assign(c);
             }
         continue;
       }
-      const size_t cell = index(b.lo[0], b.lo[1], b.lo[2]);
-      if (classOfMet.size() < met.size()) classOfMet.resize(met.size(), -1);
-      int& cls = classOfMet[b.program];
-      if (cls < 0) {
-        cls = static_cast<int>(t.programs_.size());
-        t.programs_.push_back(met[b.program]);
-        t.opCounts_.push_back(TapePruner::opCount(t.programs_.back()));
-      }
-      t.cellClass_[cell] = cls;
+      assign(b);
     }
     level.swap(next);
   }

@@ -64,7 +64,9 @@ struct CellTapeStats {
 };
 
 // The pruned programs of a sign grid's cells. Class 0 is the full program: points outside the
-// grid, and cells that are neither undecided nor next to an undecided one, use it.
+// grid use it. Cells that are undecided or next to an undecided one have the program of their
+// own analysis; the others that of the largest block around them with no such cell (what the
+// coarser levels pruned), or class 0 where nothing was.
 class CellTapes {
  public:
   static CellTapes build(const Program& program, std::span<const double> params,

@@ -90,6 +90,29 @@ TEST(CellTapes, ShikkiPrunesMostOfItsTape) {
   EXPECT_LT(st.meanOpsUndecided * 4, st.fullOps);
 }
 
+// Cells far from any undecided one (which a traced proxy's long spans still sample) keep
+// what the coarser blocks around them pruned instead of falling back to the full tape; the
+// random-point test above checks their signs.
+TEST(CellTapes, CellsFarFromTheSurfaceGetPrunedTapes) {
+  hfc::CompiledModel m = hfc::compileFile(std::string(FREP_ASSETS_DIR) + "/models/shikki.hf");
+  ASSERT_TRUE(m.ok);
+  const double lo[3] = {-21, -5, -13}, hi[3] = {21, 19, 13};
+  hfc::SignGridOptions go;
+  go.resolution = 32;
+  hfc::SignGrid grid = hfc::SignGrid::build(m.program, {}, lo, hi, go);
+  hfc::CellTapes tapes = hfc::CellTapes::build(m.program, {}, grid);
+  long proven = 0, shortTape = 0;
+  for (size_t c = 0; c < tapes.cellClasses().size(); ++c) {
+    if (grid.atIndex(c) == hfc::CellSign::Unknown) continue;
+    ++proven;
+    shortTape += tapes.opCounts()[tapes.cellClasses()[c]] * 4 < tapes.stats().fullOps;
+  }
+  std::printf("shikki at 32: %ld of %ld proven cells with a quarter of the ops or less\n",
+              shortTape, proven);
+  EXPECT_GT(proven, 4000);
+  EXPECT_GT(shortTape, proven * 9 / 10);
+}
+
 // Generated CSG trees: the sign at random points and a few hundred rays' first hits.
 TEST(CellTapes, RandomModelsKeepSignsAndHits) {
   for (unsigned seed = 1; seed <= 6; ++seed) {
