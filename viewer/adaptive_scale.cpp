@@ -17,8 +17,9 @@ double AdaptiveScale::next(double sinceInputMs) const {
   if (idle(sinceInputMs) || !(msPerFullFrame_ > 0)) return 1.0;
   const double s = std::sqrt(targetMs_ / msPerFullFrame_);
   // Quantised to eighths, so that small changes of the estimate do not change the texture.
-  const double q = std::floor(std::clamp(s, kMinScale, 1.0) * 8) / 8;
-  return std::max(q, kMinScale);
+  if (s < 0.125) return kMinScale;
+  const double q = std::floor(std::min(s, 1.0) * 8) / 8;
+  return std::max(q, 0.125);
 }
 
 }  // namespace frep::viewer

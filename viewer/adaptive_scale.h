@@ -18,7 +18,9 @@ class AdaptiveScale {
 
   void setTargetMs(double ms) { targetMs_ = ms; }
   double targetMs() const { return targetMs_; }
-  static constexpr double kMinScale = 0.125;
+  // Eighths down to 1/8, then 1/16: the floor, for views whose 1/8 frame still misses the
+  // target (a heavy model on a software GL rasteriser).
+  static constexpr double kMinScale = 0.0625;
 
  private:
   double targetMs_, idleMs_;

@@ -97,7 +97,14 @@ TEST(AdaptiveScale, ReducesWhileMovingAndIsFullWhenIdle) {
   s.frameDone(1.0, 132);      // a full frame takes 4 targets: half the scale
   EXPECT_LT(s.next(10), 1.0);
   EXPECT_GE(s.next(10), AdaptiveScale::kMinScale);
+  EXPECT_EQ(s.next(10), 0.5);
   EXPECT_EQ(s.next(200), 1.0);
+  AdaptiveScale slow(33, 150);  // 100 targets: past 1/8 (64 targets), the floor of 1/16
+  slow.frameDone(1.0, 3300);
+  EXPECT_EQ(slow.next(0), 0.0625);
+  AdaptiveScale heavy(33, 150);  // 40 targets: sqrt(1/40) = 0.158, down to the eighth
+  heavy.frameDone(1.0, 1320);
+  EXPECT_EQ(heavy.next(0), 0.125);
   AdaptiveScale fast(33, 150);
   fast.frameDone(1.0, 5);
   EXPECT_EQ(fast.next(0), 1.0);

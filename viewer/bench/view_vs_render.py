@@ -6,8 +6,7 @@ with the script `bench N` (N full-resolution frames on the render thread while t
 the panel keep drawing), R times each; prints each side's median of the runs' median frame
 times and the view/render ratio (the viewer should cost at most 10% more).
 
-drag: `frep view` with a script that orbits a step every other window frame for a few
-seconds; from the HUD lines of the frames shown during the drag (reduced scale) it prints how
+drag: `frep view` with a script that orbits a step every window frame for a few seconds; from the HUD lines of the frames shown during the drag (reduced scale) it prints how
 many were shown a second, their median scale and render time, R runs.
 
 Both need a display: run it under xvfb-run (`xvfb-run -a -s "-screen 0 1280x1024x24" ...`).
@@ -69,10 +68,10 @@ def steady(args, tmp):
 def drag(args, tmp):
     hf, scene = paths(args.model)
     script = os.path.join(tmp, "drag.txt")
-    steps = int(args.seconds * 30)
+    steps = int(args.seconds * 60)
     with open(script, "w") as f:
         f.write("wait 30\n")  # the first full frame and a rest
-        f.write("orbit 2 0.5\nwait 1\n" * steps)
+        f.write("orbit 1 0.25\n" * steps)  # a move every window frame, as a mouse drag
         f.write("quit\n")
     line = re.compile(r"view: frame \d+ scale=([0-9.]+) size=\S+ ms=([0-9.]+) .* t=([0-9.]+) ")
     print("%s, %s backend, target %.0f ms: frames shown a second while dragging" %
