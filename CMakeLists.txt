@@ -18,6 +18,15 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Werror=switch)
 
+# -DFREP_UNITY_BUILD=ON (what scripts/setup.sh builds): each target's sources are compiled in
+# batches of 16 as one unit, so their common headers are parsed once a batch, which halves the
+# time of a clean build. File-local names (anonymous namespaces, static functions) must then be
+# unique within a target. Off, each source is a unit of its own: the better choice while
+# editing, when one changed file recompiles alone.
+option(FREP_UNITY_BUILD "compile each target's sources in batches (a faster clean build)" OFF)
+set(CMAKE_UNITY_BUILD ${FREP_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+
 # -DFREP_SANITIZE=address,undefined: every target compiled and linked with those sanitizers
 # (scripts/test.sh --sanitize). -DFREP_FUZZ=ON (clang only): the libFuzzer targets of
 # tests/fuzz, with every library instrumented for coverage and ASan+UBSan unless

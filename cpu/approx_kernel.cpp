@@ -21,9 +21,10 @@ constexpr int kMinChunk = 4;
 constexpr int kMaxChunk = 256;
 constexpr int kCapacity = kMaxLanes * 64 > kTargetPoints ? kMaxLanes * 64 : kTargetPoints;
 constexpr int kMaxRanges = 16;  // sample ranges per lane from the sign grid
-
-enum class LaneState : unsigned char { Searching, Bracketed, HitAtStart, Miss };
 }  // namespace
+
+// Outside the anonymous namespace: ApproxKernel::Lane, which has external linkage, holds one.
+enum class LaneState : unsigned char { Searching, Bracketed, HitAtStart, Miss };
 
 struct ApproxKernel::Lane {
   LaneState state = LaneState::Searching;

@@ -2,6 +2,9 @@
 # golden, conformance, render.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Each test program is asked for its list of tests when ctest runs, not as a step of the
+# build: a build on a busy machine then never fails on the listing's time limit.
+set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE PRE_TEST)
 
 # frep_add_isa_tests(<name> <target> FILTER <gtest filter> [LABELS ...] [ENVIRONMENT ...]):
 # the filtered tests of <target> once more per instruction set the CPU renderer's kernels can

@@ -68,6 +68,14 @@ struct Walk {
 void walkBody(const Program& p, const Form& form, const SlotLayout& layout, int loopCap,
               Writer& out);
 
+// A GLSL call of f on one or two argument expressions: "f(a)", "f(a, b)".
+inline std::string call(const char* f, const std::string& a) {
+  return std::string(f) + "(" + a + ")";
+}
+inline std::string call(const char* f, const std::string& a, const std::string& b) {
+  return std::string(f) + "(" + a + ", " + b + ")";
+}
+
 // The forms (one file each).
 const Form& valueForm();
 const Form& gradientForm();

@@ -5,10 +5,6 @@
 namespace hfc::glsl {
 namespace {
 
-std::string call(const char* f, const std::string& a) { return std::string(f) + "(" + a + ")"; }
-std::string call(const char* f, const std::string& a, const std::string& b) {
-  return std::string(f) + "(" + a + ", " + b + ")";
-}
 // An op whose derivative is zero: the value form on the .w parts.
 std::string flat(const std::string& valueExpr) { return "hf_dc(" + valueExpr + ")"; }
 

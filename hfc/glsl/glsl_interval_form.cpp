@@ -10,11 +10,6 @@
 namespace hfc::glsl {
 namespace {
 
-std::string call(const char* f, const std::string& a) { return std::string(f) + "(" + a + ")"; }
-std::string call(const char* f, const std::string& a, const std::string& b) {
-  return std::string(f) + "(" + a + ", " + b + ")";
-}
-
 class IntervalForm final : public Form {
  public:
   const char* type() const override { return "vec2"; }

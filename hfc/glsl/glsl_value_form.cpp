@@ -5,10 +5,6 @@
 namespace hfc::glsl {
 namespace {
 
-std::string call(const char* f, const std::string& a) { return std::string(f) + "(" + a + ")"; }
-std::string call(const char* f, const std::string& a, const std::string& b) {
-  return std::string(f) + "(" + a + ", " + b + ")";
-}
 std::string infix(const std::string& a, const char* op, const std::string& b) {
   return "(" + a + " " + op + " " + b + ")";
 }

@@ -12,7 +12,8 @@ seconds="${2:-300}"
 shift $(( $# >= 2 ? 2 : 1 ))
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] ||
-  targets=(fuzz_model fuzz_opt_diff fuzz_interval fuzz_glsl fuzz_scene fuzz_image)
+  targets=(fuzz_model fuzz_opt_diff fuzz_interval fuzz_batch_diff fuzz_analytic_diff fuzz_glsl
+    fuzz_scene fuzz_image)
 shared="$root/../shared/conformance/cases"
 for t in "${targets[@]}"; do
   corpus="$build/corpus/$t"
@@ -21,6 +22,7 @@ for t in "${targets[@]}"; do
   case "$t" in
     fuzz_scene) cp -n "$root"/assets/scenes/*.scene "$corpus"/ 2>/dev/null || true ;;
     fuzz_image) find "$root/assets/env" -type f -exec cp -n {} "$corpus"/ \; ;;
+    fuzz_analytic_diff) ;;  # its input is a byte string of choices, not a model: no seeds
     *)
       cp -n "$root"/assets/models/*.hf "$corpus"/
       [ -d "$shared" ] && extra=("$shared")

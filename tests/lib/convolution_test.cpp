@@ -7,17 +7,6 @@ namespace {
 
 using V = std::vector<double>;
 
-double call(const std::string& name, const std::vector<V>& arrays, const V& reals, const V& p,
-            LibContext* ctx = nullptr) {
-  LibCall k;
-  k.x();
-  for (const V& a : arrays) k.array(a);
-  for (double r : reals) k.real(r);
-  Program& prog = k.build(name);
-  if (ctx) *ctx = k.ctx;
-  return valueAt(prog, p);
-}
-
 double lineTerm(const V& p, const double* b, const double* e, double S) {
   double ex = e[0] - b[0], ey = e[1] - b[1], ez = e[2] - b[2];
   double l = std::sqrt(ex * ex + ey * ey + ez * ez);
@@ -46,9 +35,9 @@ TEST(LibConvolution, PointsLinesCurves) {
       fc += lineTerm(p, &pts[3 * i], &pts[3 * i + 3], S[i]);
     }
     V firstPts(pts.begin(), pts.begin() + 3 * n);
-    EXPECT_TRUE(near(call("hfconvpoint", {firstPts, S}, {T}, p), fp - T));
-    EXPECT_TRUE(near(call("hfconvline", {firstPts, ends, S}, {T}, p), fl - T));
-    EXPECT_TRUE(near(call("hfconvcurve", {pts, S}, {T}, p), fc - T));
+    EXPECT_TRUE(near(callLib("hfconvpoint", {firstPts, S}, {T}, p), fp - T));
+    EXPECT_TRUE(near(callLib("hfconvline", {firstPts, ends, S}, {T}, p), fl - T));
+    EXPECT_TRUE(near(callLib("hfconvcurve", {pts, S}, {T}, p), fc - T));
   }
 }
 
@@ -70,7 +59,7 @@ TEST(LibConvolution, LineR) {
         if (f > 1) f = 1;
       }
     }
-    EXPECT_TRUE(near(call("hfconvliner", {bg, en}, {R}, p), f - T));
+    EXPECT_TRUE(near(callLib("hfconvliner", {bg, en}, {R}, p), f - T));
   }
 }
 

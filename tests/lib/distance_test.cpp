@@ -7,14 +7,6 @@ namespace {
 
 using V = std::vector<double>;
 
-double call(const std::string& name, const std::vector<V>& arrays, const V& reals, const V& p) {
-  LibCall k;
-  k.x();
-  for (const V& a : arrays) k.array(a);
-  for (double r : reals) k.real(r);
-  return valueAt(k.build(name), p);
-}
-
 // Reference Newton iteration for the ellipsoid distance (hfDEllipsoid.c's algorithm).
 double dellipsoid(const V& p, const V& c, double a, double b, double cc) {
   double u = p[0] - c[0], v = p[1] - c[1], w = p[2] - c[2];
@@ -44,26 +36,26 @@ TEST(LibDistance, ConesCylinderTori) {
     double R = r.uni(0.3, 3), r0 = r.uni(0.2, 1.5);
     double X = p[0] - c[0], Y = p[1] - c[1], Z = p[2] - c[2];
     double t = std::atan(R);
-    EXPECT_TRUE(near(call("hfdconex", {c}, {R}, p),
+    EXPECT_TRUE(near(callLib("hfdconex", {c}, {R}, p),
                      -(std::sqrt(Z * Z + Y * Y) * std::cos(t) - std::fabs(X) * std::sin(t))));
-    EXPECT_TRUE(near(call("hfdconey", {c}, {R}, p),
+    EXPECT_TRUE(near(callLib("hfdconey", {c}, {R}, p),
                      -(std::sqrt(X * X + Z * Z) * std::cos(t) - std::fabs(Y) * std::sin(t))));
-    EXPECT_TRUE(near(call("hfdconez", {c}, {R}, p),
+    EXPECT_TRUE(near(callLib("hfdconez", {c}, {R}, p),
                      -(std::sqrt(X * X + Y * Y) * std::cos(t) - std::fabs(Z) * std::sin(t))));
     // distance from p to the line through c with direction u
     double w[3] = {X, Y, Z};
     double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
     double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2],
            cz = u[0] * w[1] - u[1] * w[0];
-    EXPECT_TRUE(near(call("hfdcylinder", {c, u}, {R}, p),
+    EXPECT_TRUE(near(callLib("hfdcylinder", {c, u}, {R}, p),
                      R - std::sqrt((cx * cx + cy * cy + cz * cz) / uu)));
     double Rt = R + 2;
     EXPECT_TRUE(
-        near(call("hfdtorusx", {c}, {Rt, r0}, p), -(std::hypot(std::hypot(Y, Z) - Rt, X) - r0)));
+        near(callLib("hfdtorusx", {c}, {Rt, r0}, p), -(std::hypot(std::hypot(Y, Z) - Rt, X) - r0)));
     EXPECT_TRUE(
-        near(call("hfdtorusy", {c}, {Rt, r0}, p), -(std::hypot(std::hypot(X, Z) - Rt, Y) - r0)));
+        near(callLib("hfdtorusy", {c}, {Rt, r0}, p), -(std::hypot(std::hypot(X, Z) - Rt, Y) - r0)));
     EXPECT_TRUE(
-        near(call("hfdtorusz", {c}, {Rt, r0}, p), -(std::hypot(std::hypot(X, Y) - Rt, Z) - r0)));
+        near(callLib("hfdtorusz", {c}, {Rt, r0}, p), -(std::hypot(std::hypot(X, Y) - Rt, Z) - r0)));
   }
 }
 
@@ -72,11 +64,12 @@ TEST(LibDistance, EllipsoidNewton) {
   for (int it = 0; it < 200; ++it) {
     V c = r.vec(3, -1, 1), p = r.vec(3, -5, 5);
     double a = r.uni(1, 3), b = r.uni(1, 3), cc = r.uni(1, 3);
-    EXPECT_TRUE(near(call("hfdellipsoid", {c}, {a, b, cc}, p), dellipsoid(p, c, a, b, cc), 1e-7));
+    EXPECT_TRUE(
+        near(callLib("hfdellipsoid", {c}, {a, b, cc}, p), dellipsoid(p, c, a, b, cc), 1e-7));
   }
   // On a sphere the distance is exact.
-  EXPECT_TRUE(near(call("hfdellipsoid", {{0, 0, 0}}, {2, 2, 2}, {3, 0, 0}), -1.0, 1e-6));
-  EXPECT_TRUE(near(call("hfdellipsoid", {{0, 0, 0}}, {2, 2, 2}, {0.5, 0, 0}), 1.5, 1e-6));
+  EXPECT_TRUE(near(callLib("hfdellipsoid", {{0, 0, 0}}, {2, 2, 2}, {3, 0, 0}), -1.0, 1e-6));
+  EXPECT_TRUE(near(callLib("hfdellipsoid", {{0, 0, 0}}, {2, 2, 2}, {0.5, 0, 0}), 1.5, 1e-6));
 }
 
 }  // namespace

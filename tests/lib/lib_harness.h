@@ -83,6 +83,20 @@ inline double valueAt(const Program& p, std::vector<double> x) {
   return r.value;
 }
 
+// The value at p of library function `name` called on x, then the given arrays, then the given
+// reals; ctx, when given, receives the call's context (its warnings and errors).
+inline double callLib(const std::string& name, const std::vector<std::vector<double>>& arrays,
+                      const std::vector<double>& reals, const std::vector<double>& p,
+                      LibContext* ctx = nullptr) {
+  LibCall k;
+  k.x();
+  for (const std::vector<double>& a : arrays) k.array(a);
+  for (double r : reals) k.real(r);
+  Program& prog = k.build(name);
+  if (ctx) *ctx = k.ctx;
+  return valueAt(prog, p);
+}
+
 // |got - want| <= tol * max(1, |want|)
 inline ::testing::AssertionResult near(double got, double want, double tol = 1e-9) {
   if (std::isnan(want) && std::isnan(got)) return ::testing::AssertionSuccess();

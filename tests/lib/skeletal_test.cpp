@@ -6,7 +6,7 @@ namespace {
 
 using V = std::vector<double>;
 
-double call(const std::string& name, const std::vector<V>& arrays, double T, const V& p) {
+double callSkeletal(const std::string& name, const std::vector<V>& arrays, double T, const V& p) {
   LibCall k;
   k.x();
   for (const V& a : arrays) k.array(a);
@@ -45,12 +45,12 @@ TEST(LibSkeletal, BlobbyMetaballSoft) {
             1 - 22 * q / (9 * d2) + 17 * q * q / (9 * d2 * d2) - 4 * q * q * q / (9 * d2 * d2 * d2);
       }
     }
-    EXPECT_TRUE(near(call("hfblobby", {x0, y0, z0, a, b}, T, p), blob - T));
-    EXPECT_TRUE(near(call("hfmetaball", {x0, y0, z0, b, d}, T, p), mb - T));
-    EXPECT_TRUE(near(call("hfsoft", {x0, y0, z0, d}, T, p), soft - T));
+    EXPECT_TRUE(near(callSkeletal("hfblobby", {x0, y0, z0, a, b}, T, p), blob - T));
+    EXPECT_TRUE(near(callSkeletal("hfmetaball", {x0, y0, z0, b, d}, T, p), mb - T));
+    EXPECT_TRUE(near(callSkeletal("hfsoft", {x0, y0, z0, d}, T, p), soft - T));
   }
   // At exactly r = d the metaball contributes nothing (strict r < d).
-  EXPECT_EQ(call("hfmetaball", {{0}, {0}, {0}, {1}, {2}}, 0, {2, 0, 0}), 0.0);
+  EXPECT_EQ(callSkeletal("hfmetaball", {{0}, {0}, {0}, {1}, {2}}, 0, {2, 0, 0}), 0.0);
 }
 
 }  // namespace

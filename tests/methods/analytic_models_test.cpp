@@ -59,7 +59,9 @@ TEST(AnalyticModels, SphereEllipsoidTorusClosedForm) {
     // miss this chord; a hit must be at the right place.
     auto hf = hfc::analyticIntersect<float>(*rec.model, of, df, 0.0f, 40.0f);
     double want = 20.0 - (5.0 + std::sqrt(1.5 * 1.5 - 1.49 * 1.49));
-    if (hf.hit) EXPECT_NEAR(hf.t, want, 1e-4 * want);
+    if (hf.hit) {
+      EXPECT_NEAR(hf.t, want, 1e-4 * want);
+    }
   }
 }
 

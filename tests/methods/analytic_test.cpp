@@ -82,7 +82,9 @@ TEST(Analytic, TorusThroughZeroSetHint) {
   // this chord; a hit must be at the right place.
   auto hf = hfc::analyticIntersect<float>(*rec.model, of, df, 0.0f, 100.0f);
   double want = 20.0 - (4.0 + std::sqrt(1.0 - 0.999 * 0.999));
-  if (hf.hit) EXPECT_NEAR(hf.t, want, 1e-3 * want);
+  if (hf.hit) {
+    EXPECT_NEAR(hf.t, want, 1e-3 * want);
+  }
 }
 
 TEST(Analytic, RefusalNamesFirstNonPolynomialPart) {

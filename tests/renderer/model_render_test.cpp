@@ -64,10 +64,10 @@ struct MethodCase {
   const char* used;
 };
 
-std::string methodCaseName(const MethodCase& c) {
+std::string modelCaseName(const MethodCase& c) {
   return std::string(c.model) + "_" + methodName(c.method);
 }
-void PrintTo(const MethodCase& c, std::ostream* os) { *os << methodCaseName(c); }
+void PrintTo(const MethodCase& c, std::ostream* os) { *os << modelCaseName(c); }
 
 class ExactMethod : public BackendCaseTest<MethodCase> {};
 
@@ -104,7 +104,7 @@ FREP_INSTANTIATE_FOR_BACKENDS_AND_CASES(
                     MethodCase{"sphere", Method::Analytic, "analytic"},
                     MethodCase{"cup", Method::Auto, "analytic"},
                     MethodCase{"noise_csg", Method::Interval, "interval"}),
-    methodCaseName);
+    modelCaseName);
 
 }  // namespace
 }  // namespace frep::test
