@@ -152,10 +152,10 @@ float polish2(float a0, float a1, float a2, float t) {
 
 // solvePoly for a leaf of degree <= 2, a0 + a1 s + a2 s^2 (the degree lowered where the
 // leading coefficients are negligible), without arrays or branches (a chain of branchy
-// solvers made llvmpipe's shader compile take minutes): its roots in (0, span) in r0 and r1
+// solvers made llvmpipe's shader compile take minutes): its roots in (lo, hi) in r0 and r1
 // (HF_NO_ROOT where there is none), their number added to count.
-void leafRoots2(float a0, float a1, float a2, int deg, float span, out float r0, out float r1,
-                inout int count) {
+void leafRoots2(float a0, float a1, float a2, int deg, float lo, float hi, out float r0,
+                out float r1, inout int count) {
   float scaleMax = max(abs(a0), max(deg >= 1 ? abs(a1) : 0.0, deg >= 2 ? abs(a2) : 0.0));
   int e = deg;
   e = e == 2 && abs(a2) <= 1e-6 * scaleMax ? 1 : e;
@@ -169,40 +169,43 @@ void leafRoots2(float a0, float a1, float a2, int deg, float span, out float r0,
   float x1 = polish2(a0, a1, a2, a0 / qq);
   int n = e == 1 ? 1 : (e == 2 ? nq : 0);
   float first = e == 1 ? -a0 / a1 : x0;  // the linear root is not polished, as solvePoly
-  bool keep0 = n >= 1 && first > 0.0 && first < span;
-  bool keep1 = n >= 2 && x1 > 0.0 && x1 < span;
+  bool keep0 = n >= 1 && first > lo && first < hi;
+  bool keep1 = n >= 2 && x1 > lo && x1 < hi;
   r0 = keep0 ? first : HF_NO_ROOT;
   r1 = keep1 ? x1 : HF_NO_ROOT;
   count += (keep0 ? 1 : 0) + (keep1 ? 1 : 0);
 }
 
 // Nearest sign change of the CSG function along o + t d in [t0, t1] (entering; or leaving
-// when seekExit). The origin is moved to the range start first: smaller coefficients, better
-// float roots. The segments are taken in order by finding, each round, the nearest root slot
+// when seekExit). The leaves are expanded about the model's centre HF_CENTRE, and s = t - tm
+// counts from the ray's point nearest it (clamped to the range): small coefficients and a
+// small offset, so float keeps a far or tiny model's digits (as analyticIntersect). The segments are taken in order by finding, each round, the nearest root slot
 // beyond the last one: the same segments as sorting the roots, with every array index a
 // constant once the loops are unrolled (no scratch memory on llvmpipe, no local memory on a
 // GPU).
 bool analyticHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t, out int nroots) {
-  vec3 o0 = o + t0 * d;
-  float span = t1 - t0;
+  vec3 oc = o - HF_CENTRE;
+  float tm = min(max(-(oc.x * d.x + oc.y * d.y + oc.z * d.z), t0), t1);
+  vec3 o0 = oc + tm * d;
+  float lo = t0 - tm, hi = t1 - tm;
   float q[HF_LEAVES * 5];
   hf_restrict(o0, d, q);
   float roots[HF_MAX_ROOTS];
-  nroots = hf_leaf_roots(q, span, roots);
-  float segStart = 0.0;
+  nroots = hf_leaf_roots(q, lo, hi, roots);
+  float segStart = lo;
   // (a loop without a trip count the compiler could unroll: unrolled, every round repeats
   // the CSG function and the scan, and llvmpipe's shader compile took minutes; it ends,
   // since each round either stops or moves segStart to a larger root)
   for (;;) {
-    float segEnd = span;
+    float segEnd = hi;
     for (int r = 0; r < HF_MAX_ROOTS; ++r)
       if (roots[r] > segStart && roots[r] < segEnd) segEnd = roots[r];
     bool inside = hf_csg_at(q, 0.5 * (segStart + segEnd)) > 0.0;
     if (inside != seekExit) {
-      t = t0 + segStart;
+      t = segStart == lo ? t0 : tm + segStart;
       return true;
     }
-    if (segEnd == span) break;
+    if (segEnd == hi) break;
     segStart = segEnd;
   }
   t = -1.0;

@@ -288,6 +288,73 @@ class Recogniser {
   bool hintMode_ = true;
 };
 
+// The stationary point of a quadric leaf whose quadratic part is definite (a sphere's or an
+// ellipsoid's centre); false for other leaves.
+bool quadricCentre(const Poly3& p, double c[3]) {
+  if (p.degree != 2) return false;
+  // gradient 2 A x + b = 0, with A's diagonal the x_a^2 coefficients, off-diagonal half the
+  // x_a x_b ones
+  double A[3][3], b[3];
+  for (int a = 0; a < 3; ++a) {
+    int e[3] = {0, 0, 0};
+    e[a] = 1;
+    b[a] = p.c[monomialIndex(e[0], e[1], e[2])];
+    for (int k = 0; k < 3; ++k) {
+      int f[3] = {0, 0, 0};
+      ++f[a];
+      ++f[k];
+      const double v = p.c[monomialIndex(f[0], f[1], f[2])];
+      A[a][k] = a == k ? v : 0.5 * v;
+    }
+  }
+  // definite: the leading minors alternate (negative definite) or are all positive
+  const double m1 = A[0][0], m2 = A[0][0] * A[1][1] - A[0][1] * A[1][0];
+  const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+                     A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+                     A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+  const bool positive = m1 > 0 && m2 > 0 && det > 0, negative = m1 < 0 && m2 > 0 && det < 0;
+  if (!positive && !negative) return false;
+  // Cramer's rule on 2 A x = -b
+  for (int a = 0; a < 3; ++a) {
+    double M[3][3];
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) M[r][k] = k == a ? -0.5 * b[r] : A[r][k];
+    const double d = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+                     M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                     M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+    c[a] = d / det;
+  }
+  return std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]);
+}
+
+// The model's expansion point: the mean of its quadric leaves' centres (the origin without
+// one), rounded to float so that the float ray routines subtract the same point.
+void modelCentre(const std::vector<Poly3>& leaves, double centre[3]) {
+  double sum[3] = {0, 0, 0};
+  int n = 0;
+  for (const Poly3& p : leaves) {
+    double c[3];
+    if (!quadricCentre(p, c)) continue;
+    for (int a = 0; a < 3; ++a) sum[a] += c[a];
+    ++n;
+  }
+  for (int a = 0; a < 3; ++a) centre[a] = n ? static_cast<float>(sum[a] / n) : 0.0;
+}
+
+// The leaf scaled by a power of two that brings its largest coefficient into [0.5, 1): the
+// same sign everywhere and the same zero set, so the same CSG sign (max, min and negation
+// commute with a positive scale), and coefficients float holds whatever the model's scale (a
+// model whose values pass 1e38 would otherwise overflow float).
+Poly3 normalised(Poly3 p) {
+  double big = 0;
+  for (double c : p.c) big = std::max(big, std::fabs(c));
+  if (!(big > 0) || !std::isfinite(big)) return p;
+  int e = 0;
+  std::frexp(big, &e);
+  for (double& c : p.c) c = std::ldexp(c, -e);
+  return p;
+}
+
 template <typename T>
 T combine(const AnalyticModel& m, const T* leafValues) {
   T stack[64];
@@ -328,7 +395,10 @@ AnalyticRecognition recogniseAnalytic(const Program& p, std::span<const double> 
       r.model.reset();
       r.reason = "the CSG tree is deeper than 64";
     } else {
-      for (const Poly3& leaf : r.model->leaves) {
+      modelCentre(r.model->leaves, r.model->centre);
+      for (const Poly3& leaf : r.model->leaves)
+        r.model->centred.push_back(normalised(polyTranslate(leaf, r.model->centre)));
+      for (const Poly3& leaf : r.model->centred) {
         std::vector<SparseTerm> terms;
         for (int m = 0; m < kMonomials; ++m)
           if (leaf.c[m] != 0.0) {
@@ -342,6 +412,15 @@ AnalyticRecognition recogniseAnalytic(const Program& p, std::span<const double> 
     }
   }
   return r;
+}
+
+const Poly3& rayLeaf(const AnalyticModel& m, size_t i) {
+  return m.centred.size() == m.leaves.size() ? m.centred[i] : m.leaves[i];
+}
+
+void rayCentre(const AnalyticModel& m, double c[3]) {
+  const bool centred = m.centred.size() == m.leaves.size();
+  for (int a = 0; a < 3; ++a) c[a] = centred ? m.centre[a] : 0.0;
 }
 
 double csgCombine(const AnalyticModel& m, const double* leafValues) {
@@ -367,11 +446,16 @@ void restrictSparse(const std::vector<SparseTerm>& terms, const T pw[3][5][5], T
 template <typename T>
 AnalyticHit analyticIntersect(const AnalyticModel& m, const T o[3], const T d[3], T t0, T t1,
                               bool seekExit) {
-  // Work in s = t - t0 from the range start: smaller coefficients, better roots (the GLSL
-  // twin, gpu/shaders/root_analytic.glsl, does the same).
+  // Work about the model's centre C, in s = t - tm from the ray's point nearest C (clamped to
+  // the range): small coefficients and a small offset, so float keeps a far or tiny model's
+  // digits (the GLSL twin, gpu/shaders/root_analytic.glsl, and the packet routine do the same).
   AnalyticHit h;
-  const T o0[3] = {o[0] + t0 * d[0], o[1] + t0 * d[1], o[2] + t0 * d[2]};
-  const T span = t1 - t0;
+  double cd[3];
+  rayCentre(m, cd);
+  const T oc[3] = {o[0] - T(cd[0]), o[1] - T(cd[1]), o[2] - T(cd[2])};
+  const T tm = std::min(std::max(-(oc[0] * d[0] + oc[1] * d[1] + oc[2] * d[2]), t0), t1);
+  const T o0[3] = {oc[0] + tm * d[0], oc[1] + tm * d[1], oc[2] + tm * d[2]};
+  const T lo = t0 - tm, hi = t1 - tm;
   const size_t L = m.leaves.size();
   T stackQ[5 * kAnalyticStackLeaves], stackRoots[4 * kAnalyticStackLeaves],
       stackV[kAnalyticStackLeaves];
@@ -396,11 +480,11 @@ AnalyticHit analyticIntersect(const AnalyticModel& m, const T o[3], const T d[3]
     if (haveSparse)
       restrictSparse(m.sparse[i], pw, &q[5 * i]);
     else
-      restrictToRay(m.leaves[i], o0, d, &q[5 * i]);
+      restrictToRay(rayLeaf(m, i), o0, d, &q[5 * i]);
     T r[4];
     int n = solve::solvePolynomial(&q[5 * i], m.leaves[i].degree, r);
     for (int k = 0; k < n; ++k)
-      if (r[k] > T(0) && r[k] < span) roots[nRoots++] = r[k];
+      if (r[k] > lo && r[k] < hi) roots[nRoots++] = r[k];
   }
   std::sort(roots, roots + nRoots);
   h.roots = nRoots;
@@ -409,13 +493,13 @@ AnalyticHit analyticIntersect(const AnalyticModel& m, const T o[3], const T d[3]
       values[i] = solve::hornerSigned(&q[5 * i], m.leaves[i].degree, s);
     return combine(m, values) > T(0);
   };
-  T segStart = 0;
+  T segStart = lo;
   for (int k = 0; k <= nRoots; ++k) {
-    T segEnd = k < nRoots ? roots[k] : span;
+    T segEnd = k < nRoots ? roots[k] : hi;
     if (k < nRoots && segEnd <= segStart) continue;
     if (inside(T(0.5) * (segStart + segEnd)) != seekExit) {
       h.hit = true;
-      h.t = t0 + segStart;
+      h.t = segStart == lo ? t0 : tm + segStart;
       return h;
     }
     segStart = segEnd;

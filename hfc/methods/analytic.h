@@ -6,6 +6,13 @@
 // Along a ray each leaf is a univariate polynomial in t; the hit is the nearest root at which
 // the whole CSG function changes sign (segments between sorted leaf roots have constant leaf
 // signs, so classifying one point per segment is exact).
+//
+// Float accuracy: the ray routines expand the leaves about the model's centre (a float point
+// near its quadrics' centres) and solve in s = t - tm, tm the ray's point nearest that centre
+// (clamped to the range). So a model far from the origin, or a feature tiny beside its
+// distance from the eye, keeps its digits: its coefficients and the ray's offset are small.
+// Each leaf is also scaled by a power of two to coefficients of about 1 (the same sign and
+// zero set), so a model whose values pass float's range is solved in float too.
 #pragma once
 
 #include <optional>
@@ -32,11 +39,21 @@ struct SparseTerm {
 };
 
 struct AnalyticModel {
-  std::vector<Poly3> leaves;
+  std::vector<Poly3> leaves;     // in the point x
   std::vector<CsgNode> postfix;  // evaluation order; the result is the last node
   int maxDegree = 0;
-  std::vector<std::vector<SparseTerm>> sparse;  // per leaf, filled by recogniseAnalytic
+  // Filled by recogniseAnalytic (a hand-built model without them is solved about the origin):
+  double centre[3] = {0, 0, 0};  // the expansion point: float-representable
+  // per leaf, leaves[i](centre + y) in y, scaled by a power of 2 to a largest coefficient in
+  // [0.5, 1)
+  std::vector<Poly3> centred;
+  std::vector<std::vector<SparseTerm>> sparse;  // per leaf, centred[i]'s non-zero terms
 };
+
+// The leaf i the ray routines restrict (centred when the model has them) and the point it is
+// expanded about.
+const Poly3& rayLeaf(const AnalyticModel& m, size_t i);
+void rayCentre(const AnalyticModel& m, double c[3]);
 
 // Leaves the ray routine handles without allocating (larger trees use the heap).
 constexpr int kAnalyticStackLeaves = 64;

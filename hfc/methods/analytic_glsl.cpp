@@ -56,7 +56,7 @@ void emitRestrict(std::ostringstream& os, const AnalyticModel& m) {
   os << "void hf_restrict(vec3 o, vec3 d, out float q[HF_LEAVES * 5]) {\n";
   emitPowers(os, m.maxDegree);
   for (size_t i = 0; i < m.leaves.size(); ++i) {
-    const Poly3& p = m.leaves[i];
+    const Poly3& p = rayLeaf(m, i);
     std::ostringstream terms[5];
     for (int mono = 0; mono < kMonomials; ++mono) {
       if (p.c[mono] == 0.0) continue;
@@ -85,9 +85,10 @@ void emitRestrict(std::ostringstream& os, const AnalyticModel& m) {
 int rootSlots(const Poly3& p) { return std::max(p.degree, 0); }
 
 void emitLeafRoots(std::ostringstream& os, const AnalyticModel& m) {
-  os << "// Every leaf's roots in (0, span) in its slots of roots[] (HF_NO_ROOT where there is\n"
+  os << "// Every leaf's roots in (lo, hi) in its slots of roots[] (HF_NO_ROOT where there is\n"
         "// none); returns how many there are.\n";
-  os << "int hf_leaf_roots(float q[HF_LEAVES * 5], float span, out float roots[HF_MAX_ROOTS]) {\n";
+  os << "int hf_leaf_roots(float q[HF_LEAVES * 5], float lo, float hi,\n"
+        "                  out float roots[HF_MAX_ROOTS]) {\n";
   os << "  int n = 0;\n  float r[4];\n  float qi[5];\n  int c;\n";
   int slots = 0;
   for (const Poly3& p : m.leaves) slots += rootSlots(p);
@@ -100,7 +101,7 @@ void emitLeafRoots(std::ostringstream& os, const AnalyticModel& m) {
     if (deg <= 2) {  // a plane's second root goes to the scratch r[0]
       os << "  leafRoots2(q[" << b << "], q[" << b + 1 << "], "
          << (deg == 2 ? "q[" + std::to_string(b + 2) + "]" : "0.0") << ", " << deg
-         << ", span, roots[" << slot << "], "
+         << ", lo, hi, roots[" << slot << "], "
          << (deg == 2 ? "roots[" + std::to_string(slot + 1) + "]" : "r[0]") << ", n);\n";
       slot += deg;
       continue;
@@ -109,8 +110,8 @@ void emitLeafRoots(std::ostringstream& os, const AnalyticModel& m) {
        << "], q[" << b + 4 << "]);\n";
     os << "  c = solvePoly(qi, " << deg << ", r);\n";
     for (int k = 0; k < deg; ++k) {
-      os << "  roots[" << slot + k << "] = " << k << " < c && r[" << k << "] > 0.0 && r[" << k
-         << "] < span ? r[" << k << "] : HF_NO_ROOT;\n";
+      os << "  roots[" << slot + k << "] = " << k << " < c && r[" << k << "] > lo && r[" << k
+         << "] < hi ? r[" << k << "] : HF_NO_ROOT;\n";
       os << "  if (roots[" << slot + k << "] != HF_NO_ROOT) ++n;\n";
     }
     slot += deg;
@@ -155,11 +156,14 @@ std::string emitAnalyticGlsl(const AnalyticModel& m) {
   maxRoots = std::max(maxRoots, 1);
   os << "#define HF_LEAVES " << n << "\n";
   os << "#define HF_MAX_ROOTS " << maxRoots << "\n";
-  os << "uniform float hf_poly[" << 35 * n << "];\n";
+  // 35 coefficients per leaf (expanded about the centre), then the centre
+  os << "uniform float hf_poly[" << 35 * n + 3 << "];\n";
+  os << "#define HF_CENTRE vec3(hf_poly[" << 35 * n << "], hf_poly[" << 35 * n + 1 << "], hf_poly["
+     << 35 * n + 2 << "])\n";
   os << "#define HF_NO_ROOT 3.0e38  // a root slot without a root (above any span)\n";
   os << "// gpu/shaders/root_analytic.glsl\n";
   os << "int solvePoly(float q[5], int deg, out float roots[4]);\n";
-  os << "void leafRoots2(float a0, float a1, float a2, int deg, float span, out float r0,\n"
+  os << "void leafRoots2(float a0, float a1, float a2, int deg, float lo, float hi, out float r0,\n"
         "                out float r1, inout int count);\n";
   os << "float hf_csg(float v[HF_LEAVES]) {\n";
   // postfix -> straight-line code on numbered temporaries
@@ -201,9 +205,12 @@ std::string emitAnalyticGlsl(const AnalyticModel& m) {
 
 std::vector<float> analyticUniforms(const AnalyticModel& m) {
   std::vector<float> u;
-  u.reserve(35 * m.leaves.size());
-  for (const Poly3& p : m.leaves)
-    for (double c : p.c) u.push_back(static_cast<float>(c));
+  u.reserve(35 * m.leaves.size() + 3);
+  for (size_t i = 0; i < m.leaves.size(); ++i)
+    for (double c : rayLeaf(m, i).c) u.push_back(static_cast<float>(c));
+  double centre[3];
+  rayCentre(m, centre);
+  for (double c : centre) u.push_back(static_cast<float>(c));
   return u;
 }
 

@@ -10,11 +10,12 @@
 
 namespace hfc {
 
-// Defines: #define HF_LEAVES n; const int hf_leaf_degree[n]; uniform float hf_poly[35 n];
-// float hf_csg(float v[HF_LEAVES]).
+// Defines: #define HF_LEAVES n; const int hf_leaf_degree[n]; uniform float hf_poly[35 n + 3];
+// HF_CENTRE (the model's centre, from hf_poly); float hf_csg(float v[HF_LEAVES]).
 std::string emitAnalyticGlsl(const AnalyticModel& m);
 
-// The values of hf_poly (35 per leaf, graded monomial order); recompute when a[] changes.
+// The values of hf_poly: 35 per leaf (rayLeaf: expanded about the centre, graded monomial
+// order), then the centre's 3; recompute when a[] changes.
 std::vector<float> analyticUniforms(const AnalyticModel& m);
 
 }  // namespace hfc

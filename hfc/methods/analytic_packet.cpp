@@ -64,6 +64,9 @@ void AnalyticPacket::intersect(const Rays& rays, bool seekExit, bool* hit, float
   m.degree = degree_.data(), m.termBegin = termBegin_.data(), m.terms = terms_.data();
   m.op = op_.data(), m.leafOf = leafOf_.data();
   m.solveScalar = solveScalar;
+  double c[3];
+  rayCentre(model_, c);
+  for (int a = 0; a < 3; ++a) m.centre[a] = static_cast<float>(c[a]);
   analytic_packet::Lanes L;
   for (int j = 0; j < kLanes; ++j) {
     const int s = j < rays.n ? j : 0;  // spare lanes repeat ray 0

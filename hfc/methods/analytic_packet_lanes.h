@@ -40,6 +40,7 @@ struct Model {
   // Leaves of degree 3 and 4 are solved lane by lane by solve::solvePolynomial<float>, built
   // in the generic file (analytic_packet.cpp).
   int (*solveScalar)(const float* q, int deg, float* roots);
+  float centre[3] = {0, 0, 0};  // the point the terms are expanded about (rayCentre)
 };
 
 struct Lanes {
@@ -52,20 +53,30 @@ struct Lanes {
 static inline float maxf(float a, float b) { return a < b ? b : a; }  // std::max
 static inline float minf(float a, float b) { return b < a ? b : a; }  // std::min
 
-// The restricted leaves q[i][k] (coefficient of s^k, s = t - t0) of every lane.
+// The restricted leaves q[i][k] (coefficient of s^k, s = t - tm) of every lane.
 struct Restricted {
   float q[kMaxLeaves][5][kLanes];
 };
 
-// restrictSparse for every leaf, from the powers of (o0 + s d) per axis.
-static inline void restrictLeaves(const Model& m, const Lanes& L, Restricted& R) {
-  float o0[3][kLanes], d[3][kLanes];
+// The ray's point nearest the model's centre, tm (clamped to [t0, t1]), and the offset of
+// that point from the centre, o0, as analyticIntersect computes them.
+static inline void nearestPoints(const Model& m, const Lanes& L, float* __restrict tm,
+                                 float (*__restrict o0)[kLanes]) {
   FREP_FOR_LANES(j) {
-    o0[0][j] = L.ox[j] + L.t0[j] * L.dx[j];
-    o0[1][j] = L.oy[j] + L.t0[j] * L.dy[j];
-    o0[2][j] = L.oz[j] + L.t0[j] * L.dz[j];
-    d[0][j] = L.dx[j], d[1][j] = L.dy[j], d[2][j] = L.dz[j];
+    const float ox = L.ox[j] - m.centre[0], oy = L.oy[j] - m.centre[1], oz = L.oz[j] - m.centre[2];
+    const float t = minf(maxf(-(ox * L.dx[j] + oy * L.dy[j] + oz * L.dz[j]), L.t0[j]), L.t1[j]);
+    tm[j] = t;
+    o0[0][j] = ox + t * L.dx[j];
+    o0[1][j] = oy + t * L.dy[j];
+    o0[2][j] = oz + t * L.dz[j];
   }
+}
+
+// restrictSparse for every leaf, from the powers of (o0 + s d) per axis.
+static inline void restrictLeaves(const Model& m, const Lanes& L, const float (*o0)[kLanes],
+                                  Restricted& R) {
+  float d[3][kLanes];
+  FREP_FOR_LANES(j) d[0][j] = L.dx[j], d[1][j] = L.dy[j], d[2][j] = L.dz[j];
   // pw[ax][e][k]: coefficient of s^k in (o0 + s d)^e; entries e, k <= maxDegree are read
   float pw[3][5][5][kLanes];
   for (int ax = 0; ax < 3; ++ax)
@@ -105,12 +116,12 @@ static inline void restrictLeaves(const Model& m, const Lanes& L, Restricted& R)
 }
 
 // solvePolynomial<float> for a leaf of degree 2 (its degree lowered per lane where the
-// leading coefficients are negligible): the roots in (0, span) into r0/r1 (INFINITY where
+// leading coefficients are negligible): the roots in (lo, hi) into r0/r1 (INFINITY where
 // there is none), their number added to count. Each loop body is straight-line code over
 // the lanes, so that each becomes vector instructions.
-static inline void solveQuadratic(const float (*__restrict q)[kLanes], const float* __restrict span,
-                                  float* __restrict r0, float* __restrict r1,
-                                  int* __restrict count) {
+static inline void solveQuadratic(const float (*__restrict q)[kLanes], const float* __restrict lo,
+                                  const float* __restrict hi, float* __restrict r0,
+                                  float* __restrict r1, int* __restrict count) {
   float a0[kLanes], a1[kLanes], a2[kLanes], x[2][kLanes];
   int n[kLanes], linear[kLanes];
   FREP_FOR_LANES(j) {
@@ -157,18 +168,19 @@ static inline void solveQuadratic(const float (*__restrict q)[kLanes], const flo
   FREP_FOR_LANES(j) {
     // linear: one root, not polished
     const float first = linear[j] ? -a0[j] / a1[j] : x[0][j];
-    const int keep0 = (n[j] >= 1 ? 1 : 0) & (first > 0.0f ? 1 : 0) & (first < span[j] ? 1 : 0);
-    const int keep1 = (n[j] >= 2 ? 1 : 0) & (x[1][j] > 0.0f ? 1 : 0) & (x[1][j] < span[j] ? 1 : 0);
+    const int keep0 = (n[j] >= 1 ? 1 : 0) & (first > lo[j] ? 1 : 0) & (first < hi[j] ? 1 : 0);
+    const int keep1 = (n[j] >= 2 ? 1 : 0) & (x[1][j] > lo[j] ? 1 : 0) & (x[1][j] < hi[j] ? 1 : 0);
     r0[j] = keep0 ? first : INFINITY;
     r1[j] = keep1 ? x[1][j] : INFINITY;
     count[j] += keep0 + keep1;
   }
 }
 
-// solvePolynomial<float> for a leaf of degree 1, a0 + a1 s: its root in (0, span) into r0
+// solvePolynomial<float> for a leaf of degree 1, a0 + a1 s: its root in (lo, hi) into r0
 // (INFINITY where there is none), counted into count.
-static inline void solveLinear(const float (*__restrict q)[kLanes], const float* __restrict span,
-                               float* __restrict r0, int* __restrict count) {
+static inline void solveLinear(const float (*__restrict q)[kLanes], const float* __restrict lo,
+                               const float* __restrict hi, float* __restrict r0,
+                               int* __restrict count) {
   FREP_FOR_LANES(j) {
     const float a0 = q[0][j], a1 = q[1][j];
     float scaleMax = 0.0f;
@@ -176,7 +188,7 @@ static inline void solveLinear(const float (*__restrict q)[kLanes], const float*
     scaleMax = maxf(scaleMax, std::fabs(a1));
     const int root = (scaleMax == 0.0f ? 0 : 1) & (std::fabs(a1) <= 1e-6f * scaleMax ? 0 : 1);
     const float x = -a0 / a1;
-    const int keep = root & (x > 0.0f ? 1 : 0) & (x < span[j] ? 1 : 0);
+    const int keep = root & (x > lo[j] ? 1 : 0) & (x < hi[j] ? 1 : 0);
     r0[j] = keep ? x : INFINITY;
     count[j] += keep;
   }
@@ -228,27 +240,29 @@ static inline void insideAt(const Model& m, const Restricted& R, const float* __
   FREP_FOR_LANES(j) inside[j] = stack[0][j] > 0.0f ? 1 : 0;
 }
 
-// analyticIntersect<float> for every lane: the leaves' roots in (0, span), then the segments
-// between consecutive distinct roots in order, the first whose midpoint has the sought side
-// giving the hit at its start.
+// analyticIntersect<float> for every lane: the leaves' roots in (lo, hi) = [t0, t1] - tm,
+// then the segments between consecutive distinct roots in order, the first whose midpoint has
+// the sought side giving the hit at its start.
 static inline void intersectLanes(const Model& m, Lanes& io, bool seekExit) {
   Lanes L = io;
   Restricted R;
-  restrictLeaves(m, L, R);
-  float span[kLanes];
-  FREP_FOR_LANES(j) span[j] = L.t1[j] - L.t0[j], L.roots[j] = 0;
+  float tm[kLanes], o0[3][kLanes];
+  nearestPoints(m, L, tm, o0);
+  restrictLeaves(m, L, o0, R);
+  float lo[kLanes], hi[kLanes];
+  FREP_FOR_LANES(j) lo[j] = L.t0[j] - tm[j], hi[j] = L.t1[j] - tm[j], L.roots[j] = 0;
   float roots[4 * kMaxLeaves][kLanes];
   int slots = 0;
   for (int i = 0; i < m.leaves; ++i) {
     const int deg = m.degree[i];
     if (deg <= 0) continue;
     if (deg == 1) {
-      solveLinear(R.q[i], span, roots[slots], L.roots);
+      solveLinear(R.q[i], lo, hi, roots[slots], L.roots);
       slots += 1;
       continue;
     }
     if (deg == 2) {
-      solveQuadratic(R.q[i], span, roots[slots], roots[slots + 1], L.roots);
+      solveQuadratic(R.q[i], lo, hi, roots[slots], roots[slots + 1], L.roots);
       slots += 2;
       continue;
     }
@@ -257,7 +271,7 @@ static inline void intersectLanes(const Model& m, Lanes& io, bool seekExit) {
       for (int k = 0; k <= deg; ++k) qj[k] = R.q[i][k][j];
       const int n = m.solveScalar(qj, deg, r);
       for (int k = 0; k < deg; ++k) {
-        const bool keep = k < n && r[k] > 0.0f && r[k] < span[j];
+        const bool keep = k < n && r[k] > lo[j] && r[k] < hi[j];
         roots[slots + k][j] = keep ? r[k] : INFINITY;
         L.roots[j] += keep ? 1 : 0;
       }
@@ -266,10 +280,10 @@ static inline void intersectLanes(const Model& m, Lanes& io, bool seekExit) {
   }
   float segStart[kLanes], segEnd[kLanes], mid[kLanes];
   int done[kLanes], inside[kLanes];
-  FREP_FOR_LANES(j) segStart[j] = 0.0f, done[j] = 0, L.hit[j] = 0, L.t[j] = 0.0f;
+  FREP_FOR_LANES(j) segStart[j] = lo[j], done[j] = 0, L.hit[j] = 0, L.t[j] = 0.0f;
   const int want = seekExit ? 0 : 1;
   for (int round = 0; round <= slots; ++round) {
-    FREP_FOR_LANES(j) segEnd[j] = span[j];
+    FREP_FOR_LANES(j) segEnd[j] = hi[j];
     for (int r = 0; r < slots; ++r) FREP_FOR_LANES(j) {
         const float v = roots[r][j];
         const int take = (v > segStart[j] ? 1 : 0) & (v < segEnd[j] ? 1 : 0);
@@ -281,8 +295,9 @@ static inline void intersectLanes(const Model& m, Lanes& io, bool seekExit) {
     FREP_FOR_LANES(j) {
       const int found = (done[j] ^ 1) & (inside[j] == want ? 1 : 0);
       L.hit[j] |= found;
-      L.t[j] = found ? L.t0[j] + segStart[j] : L.t[j];
-      const int last = segEnd[j] == span[j] ? 1 : 0;
+      const float t = segStart[j] == lo[j] ? L.t0[j] : tm[j] + segStart[j];
+      L.t[j] = found ? t : L.t[j];
+      const int last = segEnd[j] == hi[j] ? 1 : 0;
       done[j] |= found | last;
       segStart[j] = segEnd[j];
       open += done[j] ^ 1;

@@ -45,6 +45,28 @@ Poly3 Poly3::variable(int axis) {
   return p;
 }
 
+Poly3 polyTranslate(const Poly3& p, const double c[3]) {
+  // powers of (c_a + y_a) per axis, then every monomial's product of them
+  Poly3 pw[3][kMaxPolyDegree + 1];
+  for (int a = 0; a < 3; ++a) {
+    Poly3 x = Poly3::variable(a);
+    x.c[0] = c[a];
+    pw[a][0] = Poly3::constant(1.0);
+    for (int e = 1; e <= kMaxPolyDegree; ++e) polyMul(pw[a][e - 1], x, pw[a][e]);
+  }
+  Poly3 out;
+  for (int m = 0; m < kMonomials; ++m) {
+    if (p.c[m] == 0.0) continue;
+    const auto e = monomialExponents(m);
+    Poly3 xy, xyz;
+    polyMul(pw[0][e[0]], pw[1][e[1]], xy);
+    polyMul(xy, pw[2][e[2]], xyz);
+    polyAdd(out, xyz, p.c[m], out);
+  }
+  out.trim();
+  return out;
+}
+
 double Poly3::eval(double x, double y, double z) const {
   double px[5] = {1, x, x * x, x * x * x, x * x * x * x};
   double py[5] = {1, y, y * y, y * y * y, y * y * y * y};

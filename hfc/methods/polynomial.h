@@ -29,6 +29,8 @@ struct Poly3 {
 bool polyAdd(const Poly3& a, const Poly3& b, double sb, Poly3& out);  // a + sb*b
 bool polyMul(const Poly3& a, const Poly3& b, Poly3& out);
 void polyScale(Poly3& a, double s);
+// P(c + y) as a polynomial in y: the same degree, expanded about the point c.
+Poly3 polyTranslate(const Poly3& p, const double c[3]);
 
 // The restriction P(o + t d) as coefficients q[0..4] of t^0..t^4.
 template <typename T>

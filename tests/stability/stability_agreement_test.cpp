@@ -5,8 +5,10 @@
 // is not a CSG tree of polynomials) is refused by both backends.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "app/compare.h"
@@ -18,9 +20,10 @@
 namespace frep {
 namespace {
 
-// The cases whose every render finishes in seconds. One does not yet, and is left out until
-// it does (assets/models/stability/README.md): overflow (values past float range: approx and
-// interval run to their limits).
+// The cases whose every render finishes in seconds, every method agreeing on both backends.
+// One does not yet, and is left out until it does (assets/models/stability/README.md):
+// overflow (values past float range: approx and interval do not handle them, and the
+// backends differ there).
 const char* const kCases[] = {"sphere",
                               "thin_shell",
                               "thin_slab",
@@ -35,10 +38,12 @@ const char* const kCases[] = {"sphere",
                               "far_origin",
                               "huge_box"};
 
-// The cases on which the default method matches the reference. On tiny_feature and far_origin
-// auto picks the float analytic solver, whose roots lose the feature's digits (a radius of
-// 1e-3 in a box of 10; an offset of 1e5); both backends agree on that loss.
+// The default method matches the reference on every case of the suite: overflow too (auto
+// takes the analytic method there, whose leaves are scaled into float's range), tiny_feature
+// and far_origin (the analytic method solves about the model's centre from the ray's nearest
+// point).
 const char* const kAutoExactCases[] = {"sphere",
+                                       "overflow",
                                        "thin_shell",
                                        "thin_slab",
                                        "rfunc_corners",
@@ -48,6 +53,8 @@ const char* const kAutoExactCases[] = {"sphere",
                                        "near_degenerate_quartic",
                                        "discontinuous_step",
                                        "runaway_loop",
+                                       "tiny_feature",
+                                       "far_origin",
                                        "huge_box"};
 
 // Cases where a float method is expected to fail against the reference (README.md of the
@@ -122,8 +129,9 @@ TEST_P(Stability, GpuAndCpuAgreePerMethod) {
     EXPECT_EQ(interiorMaskErrors(g, c), 0) << what << ": GPU vs CPU";
     EXPECT_EQ(nonFinitePixels(g), 0) << what << " on the GPU";
     EXPECT_EQ(nonFinitePixels(c), 0) << what << " on the CPU";
-    if (ci.methodUsed == "approx")  // the rays a loop cap ended (docs/ray_methods.md)
+    if (ci.methodUsed == "approx") {  // the rays a loop cap ended (docs/ray_methods.md)
       EXPECT_EQ(gi.loopCapHits, ci.loopCapHits) << what << ": rays ended at the loop cap";
+    }
   }
 }
 
@@ -143,6 +151,22 @@ TEST_P(StabilityAuto, AutoHasNoInteriorMaskErrorAgainstReference) {
   RenderInfo gi;
   Frame g = test::backendNamed("gpu").make(l.program, l.path)->render(s, gi);
   EXPECT_EQ(interiorMaskErrors(r, g), 0) << GetParam() << ": GPU auto vs reference";
+}
+
+// Every model of the suite is a case of the auto-against-reference test.
+TEST(StabilitySuite, AutoCoversEveryCase) {
+  int models = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(FREP_ASSETS_DIR) + "/models/stability")) {
+    if (e.path().extension() != ".hf") continue;
+    ++models;
+    const std::string name = e.path().stem().string();
+    EXPECT_NE(std::find_if(std::begin(kAutoExactCases), std::end(kAutoExactCases),
+                           [&](const char* c) { return name == c; }),
+              std::end(kAutoExactCases))
+        << name;
+  }
+  EXPECT_EQ(models, static_cast<int>(std::size(kAutoExactCases)));
 }
 
 std::string caseName(const testing::TestParamInfo<const char*>& i) { return i.param; }
