@@ -44,35 +44,48 @@ void CellTapeEvaluator::noteCap(int cls) {
 
 void CellTapeEvaluator::group(const float* xs, const float* ys, const float* zs, int n) {
   cls_.resize(n);
-  order_.resize(n);
+  tapes_.classesAt(xs, ys, zs, n, cls_.data());
   touched_.clear();
-  for (int i = 0; i < n; ++i) {
-    const int c = tapes_.classAt(xs[i], ys[i], zs[i]);
-    cls_[i] = c;
-    if (counts_[c]++ == 0) touched_.push_back(c);
-  }
   groups_.clear();
-  int first = 0;
-  for (int c : touched_) {
-    groups_.push_back({c, first, 0});
-    first += counts_[c];
-    counts_[c] = groups_.size() - 1;  // now: the group index of the class
-  }
+  // Runs of one class first: points come lane by lane along their rays, so a class is often
+  // one run, and then the runs are the groups, evaluated in place.
+  int runs = 0;
   for (int i = 0; i < n; ++i) {
-    Group& g = groups_[counts_[cls_[i]]];
-    order_[g.first + g.count++] = i;
+    const int c = cls_[i];
+    if (counts_[c]++ == 0) touched_.push_back(c);
+    runs += i == 0 || c != cls_[i - 1];
   }
-  for (int c : touched_) counts_[c] = 0;
   points_ += n;
+  inPlace_ = runs == static_cast<int>(touched_.size());
+  if (inPlace_) {
+    for (int i = 0; i < n; ++i)
+      if (i == 0 || cls_[i] != cls_[i - 1]) groups_.push_back({cls_[i], i, 0});
+    for (Group& g : groups_) g.count = counts_[g.cls], counts_[g.cls] = 0;
+  } else {
+    int first = 0;
+    for (int c : touched_) {
+      groups_.push_back({c, first, 0});
+      first += counts_[c];
+      counts_[c] = groups_.size() - 1;  // now: the group index of the class
+    }
+    order_.resize(n);
+    for (int i = 0; i < n; ++i) {
+      Group& g = groups_[counts_[cls_[i]]];
+      order_[g.first + g.count++] = i;
+    }
+    for (int c : touched_) counts_[c] = 0;
+  }
   for (const Group& g : groups_) ops_ += static_cast<long>(g.count) * tapes_.opCounts()[g.cls];
 }
 
 void CellTapeEvaluator::eval(const float* xs, const float* ys, const float* zs, float* out, int n) {
   if (n <= 0) return;
   group(xs, ys, zs, n);
-  if (groups_.size() == 1) {
-    evaluator(groups_[0].cls).eval(xs, ys, zs, out, n);
-    noteCap(groups_[0].cls);
+  if (inPlace_) {
+    for (const Group& g : groups_) {
+      evaluator(g.cls).eval(xs + g.first, ys + g.first, zs + g.first, out + g.first, g.count);
+      noteCap(g.cls);
+    }
     return;
   }
   gx_.resize(n), gy_.resize(n), gz_.resize(n), go_[0].resize(n);
@@ -91,9 +104,12 @@ void CellTapeEvaluator::evalGrad(const float* xs, const float* ys, const float* 
                                  float* gx, float* gy, float* gz, int n) {
   if (n <= 0) return;
   group(xs, ys, zs, n);
-  if (groups_.size() == 1) {
-    evaluator(groups_[0].cls).evalGrad(xs, ys, zs, out, gx, gy, gz, n);
-    noteCap(groups_[0].cls);
+  if (inPlace_) {
+    for (const Group& g : groups_) {
+      const int f = g.first;
+      evaluator(g.cls).evalGrad(xs + f, ys + f, zs + f, out + f, gx + f, gy + f, gz + f, g.count);
+      noteCap(g.cls);
+    }
     return;
   }
   gx_.resize(n), gy_.resize(n), gz_.resize(n);

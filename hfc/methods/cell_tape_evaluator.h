@@ -1,6 +1,7 @@
 // The batch evaluator over cell tapes (cell_tapes.h): each point runs the pruned program of
 // its cell. Points are grouped by class (a counting sort), each group evaluated with its
-// class's own BatchEvaluator (made on first use) and the results scattered back. Counts the
+// class's own BatchEvaluator (made on first use) and the results scattered back (or, where
+// each class is already one run of the input, evaluated in place). Counts the
 // points and the ops the pruned tapes ran (TapePruner::opCount per point). One per thread.
 #pragma once
 
@@ -31,8 +32,9 @@ class CellTapeEvaluator {
 
  private:
   BatchEvaluator& evaluator(int cls);
-  // Groups the points by class: order_ holds the point indices class by class, groups_ the
-  // (class, first, count) runs.
+  // Groups the points by class: groups_ holds the (class, first, count) runs; inPlace_ when
+  // each class is one run of the input already, else order_ holds the point indices class by
+  // class (the runs index it).
   void group(const float* xs, const float* ys, const float* zs, int n);
   void noteCap(int cls);
 
@@ -48,6 +50,7 @@ class CellTapeEvaluator {
   // The classes whose evaluator stopped at a loop cap since the last reset (checked per run,
   // so that neither query walks every class's evaluator).
   std::vector<int> capped_;
+  bool inPlace_ = false;
   long points_ = 0, ops_ = 0;
 };
 

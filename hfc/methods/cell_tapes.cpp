@@ -277,6 +277,37 @@ int TapePruner::opCount(const Program& p) {
 
 namespace {
 
+// The loop of CellTapes::classesAt, cloned per ISA: the class lookup is a gather.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void classLoop(
+    const float* __restrict xs, const float* __restrict ys, const float* __restrict zs, int n,
+    const int dims[3], const float lo[3], const float inv[3], const int32_t* __restrict cellClass,
+    int32_t* __restrict cls) {
+  const float pad = CellTapes::kPad;
+  const float ex = dims[0] + pad, ey = dims[1] + pad, ez = dims[2] + pad;
+  for (int q = 0; q < n; ++q) {
+    const float u = (xs[q] - lo[0]) * inv[0], v = (ys[q] - lo[1]) * inv[1],
+                w = (zs[q] - lo[2]) * inv[2];
+    const bool inside = u >= -pad && u <= ex && v >= -pad && v <= ey && w >= -pad && w <= ez;
+    const int i = SignGrid::cellCoord(u, dims[0]), j = SignGrid::cellCoord(v, dims[1]),
+              k = SignGrid::cellCoord(w, dims[2]);
+    const int32_t c = cellClass[(k * dims[1] + j) * dims[0] + i];
+    cls[q] = inside ? c : 0;
+  }
+}
+
+}  // namespace
+
+void CellTapes::classesAt(const float* xs, const float* ys, const float* zs, int n,
+                          int32_t* cls) const {
+  if (cellClass_.empty()) {
+    std::fill(cls, cls + n, 0);
+    return;
+  }
+  classLoop(xs, ys, zs, n, dims_, lo_, inv_, cellClass_.data(), cls);
+}
+
+namespace {
+
 // The side, in cells, down to which blocks without a wanted cell are analysed: the search
 // samples few points there (where a traced proxy's spans run past the grid's), so their
 // analysis stops coarser: shikki analyses a tenth more blocks than the wanted ones alone.

@@ -81,6 +81,8 @@ class CellTapes {
               k = SignGrid::cellCoord(w, dims_[2]);
     return cellClass_[(static_cast<size_t>(k) * dims_[1] + j) * dims_[0] + i];
   }
+  // classAt for n points at once (branch-free, so the loop vectorises).
+  void classesAt(const float* xs, const float* ys, const float* zs, int n, int32_t* cls) const;
   const std::vector<Program>& programs() const { return programs_; }
   const std::vector<int>& opCounts() const { return opCounts_; }
   const std::vector<int32_t>& cellClasses() const { return cellClass_; }

@@ -5,7 +5,9 @@
 // is reported once and cleared by a reset.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <random>
 
@@ -142,6 +144,56 @@ TEST(CellTapes, PeerModelsCutOpsTwentyFold) {
                 st.milliseconds);
     EXPECT_LE(st.meanOpsUndecided * 20, st.fullOps) << name;
   }
+}
+
+// Points that come class by class (evaluated in place) and the same points shuffled (gathered
+// and scattered back) get the same values and gradients, bit for bit.
+TEST(CellTapeEvaluator, RunsInPlaceAndGatheredAgree) {
+  hfc::CompiledModel m = hfc::compileFile(std::string(FREP_ASSETS_DIR) + "/models/shikki.hf");
+  ASSERT_TRUE(m.ok);
+  const double lo[3] = {-21, -5, -13}, hi[3] = {21, 19, 13};
+  hfc::SignGridOptions go;
+  go.resolution = 24;
+  hfc::SignGrid grid = hfc::SignGrid::build(m.program, {}, lo, hi, go);
+  hfc::CellTapes tapes = hfc::CellTapes::build(m.program, {}, grid);
+  // Rays' worth of points: 40 rows of 12 steps along x, each row a few cells long.
+  std::vector<float> xs, ys, zs;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (int r = 0; r < 40; ++r) {
+    const float y = -5 + 24 * u(rng), z = -13 + 26 * u(rng), x0 = -21 + 30 * u(rng);
+    for (int s = 0; s < 12; ++s) xs.push_back(x0 + 0.5f * s), ys.push_back(y), zs.push_back(z);
+  }
+  const int n = static_cast<int>(xs.size());
+  std::vector<int32_t> cls(n);
+  tapes.classesAt(xs.data(), ys.data(), zs.data(), n, cls.data());
+  std::vector<int> byClass(n), shuffled(n);
+  for (int i = 0; i < n; ++i) byClass[i] = shuffled[i] = i;
+  std::stable_sort(byClass.begin(), byClass.end(), [&](int a, int b) { return cls[a] < cls[b]; });
+  std::shuffle(shuffled.begin(), shuffled.end(), rng);
+  int distinct = 1;
+  for (int i = 1; i < n; ++i) distinct += cls[byClass[i]] != cls[byClass[i - 1]];
+  ASSERT_GT(distinct, 3);
+  auto run = [&](const std::vector<int>& order, std::vector<float>* res) {
+    std::vector<float> x(n), y(n), z(n);
+    for (int i = 0; i < n; ++i) x[i] = xs[order[i]], y[i] = ys[order[i]], z[i] = zs[order[i]];
+    hfc::CellTapeEvaluator ev(tapes);
+    std::vector<float> f(n),
+        g[3] = {std::vector<float>(n), std::vector<float>(n), std::vector<float>(n)};
+    ev.eval(x.data(), y.data(), z.data(), f.data(), n);
+    for (int i = 0; i < n; ++i) res[0][order[i]] = f[i];
+    ev.evalGrad(x.data(), y.data(), z.data(), f.data(), g[0].data(), g[1].data(), g[2].data(), n);
+    for (int i = 0; i < n; ++i)
+      res[1][order[i]] = f[i], res[2][order[i]] = g[0][i], res[3][order[i]] = g[1][i],
+      res[4][order[i]] = g[2][i];
+  };
+  std::vector<float> a[5], b[5];
+  for (int k = 0; k < 5; ++k) a[k].resize(n), b[k].resize(n);
+  run(byClass, a);
+  run(shuffled, b);
+  for (int k = 0; k < 5; ++k)
+    for (int i = 0; i < n; ++i)
+      EXPECT_EQ(std::memcmp(&a[k][i], &b[k][i], sizeof(float)), 0) << "value " << k << " at " << i;
 }
 
 // A model with a while loop that reaches its cap where x > 0.9, and a min after it that the
