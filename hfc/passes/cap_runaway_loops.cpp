@@ -231,12 +231,12 @@ bool safeBody(const Program& p, const LoopShape& l, std::vector<char> init) {
 }
 
 // The test part's instructions that change between tests can raise no point-mode error (the
-// load of the counted slot `counter`, initialised before the loop, excepted) and it holds no
-// region.
+// load of the counted slot `counter`, initialised before the loop, excepted), and it holds no
+// region and no store (run once instead of at every test).
 bool safeTestPart(const Program& p, const LoopShape& l, const std::vector<char>& inv, int counter) {
   for (int i = l.start + 1; i < l.test; ++i) {
     const Instr& in = p.code[i];
-    if (isRegionOp(in.op)) return false;
+    if (isRegionOp(in.op) || in.op == Op::StoreVar || in.op == Op::StoreIdx) return false;
     if (inv[i]) continue;
     if (in.op == Op::LoadVar && in.ia == counter) continue;
     if (mayTrap(p, i)) return false;
