@@ -176,7 +176,7 @@ void IntervalForm::beginLoop(Walk& w, int id) const {
   w.out.line("bool la" + n + " = false;");
   for (int s : w.written[id])
     w.out.line("vec2 lx" + n + "_" + std::to_string(s) + " = " + w.slot(s) + ";");
-  w.out.line("for (int it" + n + " = 0; it" + n + " < " + std::to_string(w.capOf(id)) + "; ++it" +
+  w.out.line("for (int it" + n + " = 0; it" + n + " <= " + std::to_string(w.capOf(id)) + "; ++it" +
              n + ") {");
   w.out.indent();
 }
@@ -194,6 +194,7 @@ void IntervalForm::loopTest(Walk& w, int loopId, int id) const {
   w.out.dedent();
   w.out.line("}");
   w.out.line("if (" + t + " == 0) { ld" + n + " = true; break; }");
+  w.out.line("if (it" + n + " == " + std::to_string(w.capOf(loopId)) + ") break;");
 }
 
 void IntervalForm::endLoop(Walk& w, int loopId) const {

@@ -39,9 +39,8 @@ std::string SlotLayout::ref(int slot) const {
 }
 
 int Walk::capOf(int loopId) const {
-  // A loop capped at once has no body: its one pass makes the first test, and a true one
-  // leaves it not done, which is the cap.
-  if (loopCappedAtOnce(p.code[loopId])) return 1;
+  // A loop capped at once reaches its cap at its first true test (kLoopCappedAtOnce).
+  if (loopCappedAtOnce(p.code[loopId])) return 0;
   if (loopCap > 0) return loopCap;
   int cap = p.code[loopId].ia;
   return cap > 0 ? cap : kDefaultLoopCap;
@@ -293,14 +292,18 @@ void Form::endIf(Walk& w, int, bool) const {
 void Form::beginLoop(Walk& w, int id) const {
   std::string n = std::to_string(id);
   w.out.line("bool ld" + n + " = false;");
-  w.out.line("for (int it" + n + " = 0; it" + n + " < " + std::to_string(w.capOf(id)) + "; ++it" +
+  // cap bodies at most, and the test once more (docs/ray_methods.md, "Loop caps": a loop
+  // that ends at that last test is not capped), as the CPU evaluators
+  w.out.line("for (int it" + n + " = 0; it" + n + " <= " + std::to_string(w.capOf(id)) + "; ++it" +
              n + ") {");
   w.out.indent();
 }
 
 void Form::loopTest(Walk& w, int loopId, int id) const {
-  w.out.line("if (!hf_truth(" + scalarOf(w.val(w.p.code[id].a)) + ")) { ld" +
-             std::to_string(loopId) + " = true; break; }");
+  const std::string n = std::to_string(loopId);
+  w.out.line("if (!hf_truth(" + scalarOf(w.val(w.p.code[id].a)) + ")) { ld" + n +
+             " = true; break; }");
+  w.out.line("if (it" + n + " == " + std::to_string(w.capOf(loopId)) + ") break;");
 }
 
 void Form::endLoop(Walk& w, int loopId) const {

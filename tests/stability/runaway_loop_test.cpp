@@ -164,17 +164,17 @@ TEST(RunawayLoopPass, EveryEvaluatorGivesTheCappedResult) {
   EXPECT_TRUE(std::isfinite(r.lo) && std::isfinite(r.hi));
 }
 
-// The GLSL runs the capped loop's test once: every loop it emits has a bound of 1 (the
+// The GLSL runs the capped loop's test once: every loop it emits has a bound of 0 bodies (the
 // default cap of 100000 appears nowhere), in the value, gradient and interval forms.
 TEST(RunawayLoopPass, GlslRunsOneTest) {
   for (const char* src : {kInvariant, kCounted}) {
     const hfc::GlslModel g = hfc::emitGlsl(compile(src), hfc::GlslOptions{});
-    const std::regex bound("for \\(int it[0-9]+ = 0; it[0-9]+ < ([0-9]+);");
+    const std::regex bound("for \\(int it[0-9]+ = 0; it[0-9]+ <= ([0-9]+);");
     int loops = 0;
     for (auto it = std::sregex_iterator(g.code.begin(), g.code.end(), bound);
          it != std::sregex_iterator(); ++it) {
       ++loops;
-      EXPECT_EQ((*it)[1].str(), "1") << src;
+      EXPECT_EQ((*it)[1].str(), "0") << src;
     }
     EXPECT_GE(loops, 3) << src;
     EXPECT_EQ(g.code.find("100000"), std::string::npos) << src;
@@ -242,6 +242,35 @@ TEST(RunawayLoopBackends, SameRaysEndedOnBothBackends) {
       EXPECT_EQ(r.maskDiff - r.maskDiffSilhouette, 0) << what;
     }
   }
+}
+
+// A loop that runs exactly its cap's iterations and ends at the test after them is not
+// capped, on either backend (the GLSL made that last test too late, and capped it).
+TEST(RunawayLoopBackends, ALoopEndingAtTheTestAfterItsCapIsNotCapped) {
+  skipUnlessAvailable(backendNamed("gpu"));
+  if (testing::Test::IsSkipped()) return;
+  hfc::CompileOptions o;
+  o.loopCap = 10;
+  // the bound a[1] = 10 is unknown at compile time: the loop is neither unrolled nor capped
+  hfc::CompiledModel cm = hfc::compileSource(
+      "m(x[3], a[1]) { array c[3]; c = [0, 0, 0]; i = 0; while (i < a[1]) loop i = i + 1; "
+      "endloop; m = hfSphere(x, c, i - 6); }",
+      "loop.hf", o);
+  ASSERT_TRUE(cm.ok);
+  ASSERT_EQ(loopsOf(cm.program).count, 1);
+  ASSERT_EQ(loopsOf(cm.program).cappedAtOnce, 0);
+  Scene s = sceneFor(Method::Approx);
+  s.params = {10};
+  RenderInfo gi, ci;
+  const Frame g = backendNamed("gpu").make(cm.program, "loop.hf")->render(s, gi);
+  const Frame c = makeCpuRenderer(cm.program, CpuOptions{})->render(s, ci);
+  long hits = 0;
+  for (float h : c.hit) hits += h != 0.0f;
+  EXPECT_GT(hits, 100);  // the sphere of radius i - 6 = 4
+  EXPECT_EQ(ci.loopCapHits, 0);
+  EXPECT_EQ(gi.loopCapHits, 0);
+  CompareResult r = compareFrames(g, c, CompareThresholds{});
+  EXPECT_EQ(r.maskDiff - r.maskDiffSilhouette, 0);
 }
 
 }  // namespace

@@ -44,13 +44,14 @@ float hf_eval(vec3 p, out float s[HF_S_DIM]) {
   float v24 = 0.0;
   r10 = v24;
   bool ld26 = false;
-  for (int it26 = 0; it26 < 100000; ++it26) {
+  for (int it26 = 0; it26 <= 100000; ++it26) {
     float v27 = r1;
     float v28 = 2.0;
     float v29 = (v28 + v27);
     float v30 = r9;
     float v31 = float(v30 <= v29);
     if (!hf_truth(v31)) { ld26 = true; break; }
+    if (it26 == 100000) break;
     float v33 = r9;
     float v34 = hf_index_ok(v33, 4) ? m0[hf_index(v33, 4)] : float(hf_nan());
     float v35 = r10;
@@ -138,13 +139,14 @@ vec4 hf_gradient(vec3 p) {
   vec4 v24 = hf_dc(0.0);
   r10 = v24;
   bool ld26 = false;
-  for (int it26 = 0; it26 < 100000; ++it26) {
+  for (int it26 = 0; it26 <= 100000; ++it26) {
     vec4 v27 = r1;
     vec4 v28 = hf_dc(2.0);
     vec4 v29 = (v28 + v27);
     vec4 v30 = r9;
     vec4 v31 = hf_dc(float(v30.w <= v29.w));
     if (!hf_truth(v31.w)) { ld26 = true; break; }
+    if (it26 == 100000) break;
     vec4 v33 = r9;
     vec4 v34 = hf_index_ok(v33.w, 4) ? m0[hf_index(v33.w, 4)] : vec4(hf_nan());
     vec4 v35 = r10;
@@ -228,7 +230,7 @@ vec2 hf_interval(vec3 lo, vec3 hi) {
   bool la26 = false;
   vec2 lx26_9 = r9;
   vec2 lx26_10 = r10;
-  for (int it26 = 0; it26 < 100000; ++it26) {
+  for (int it26 = 0; it26 <= 100000; ++it26) {
     vec2 v27 = r1;
     vec2 v28 = vec2(2.0);
     vec2 v29 = hf_iadd(v28, v27);
@@ -241,6 +243,7 @@ vec2 hf_interval(vec3 lo, vec3 hi) {
       la26 = true;
     }
     if (ct32 == 0) { ld26 = true; break; }
+    if (it26 == 100000) break;
     vec2 v33 = r9;
     int k34lo = 0 + hf_index(v33.x, 4);
     int k34hi = 0 + hf_index(v33.y, 4);
