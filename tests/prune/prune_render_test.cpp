@@ -1,7 +1,8 @@
 // Pruning changes how much the CPU evaluates, not the picture: every model of assets/models
-// (and assets/models/stability when present) rendered with method.prune off and on has the
-// same hit mask, depths within 1e-6 relative, normals within 0.01 degrees and the same colour
-// (docs/ray_methods.md, "Tape pruning per cell", says which of these are bit-identical).
+// (and assets/models/stability, and the peer models of ../shared, when present) rendered with
+// method.prune off and on has the same hit mask, depths within 1e-6 relative, normals within 0.01
+// degrees and the same colour (docs/ray_methods.md, "Tape pruning per cell", says which of these
+// are bit-identical).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -72,7 +73,8 @@ long checkProgram(const hfc::Program& p, Scene s, const std::string& name, int s
   RenderInfo infoOff, infoOn;
   const Frame off = render(p, s, false, &infoOff);
   const Frame on = render(p, s, true, &infoOn);
-  if (name == "shikki.hf") {  // the pruning took place: many tapes, far fewer ops
+  if (name == "shikki.hf" || name == "prospero" || name == "colonnade") {
+    // the pruning took place: many tapes, far fewer ops
     EXPECT_GT(infoOn.tapes, 10);
     EXPECT_LT(infoOn.ops * 3, infoOff.ops);
   }
@@ -127,6 +129,19 @@ TEST(PruneRender, SameImagesOnTheStabilitySuite) {
     checkModel(e.path(), scene, false);
   }
   EXPECT_GE(cases, 13);
+}
+
+// The peer models of ../shared (bench/render/peer's scenes, at 64 px): the same images, and on
+// prospero and colonnade many tapes and a third of the ops or fewer.
+TEST(PruneRender, SameImagesOnThePeerModels) {
+  const fs::path dir = fs::path(FREP_SHARED_DIR) / "peer-models";
+  if (!fs::exists(dir)) GTEST_SKIP() << "no ../shared/peer-models";
+  for (const char* name : {"prospero", "colonnade", "bear"}) {
+    hfc::CompiledModel m = hfc::compileFile((dir / (std::string(name) + ".vm")).string());
+    ASSERT_TRUE(m.ok) << name;
+    Scene s = loadSceneFile((fs::path(FREP_PEER_SCENES) / (std::string(name) + ".scene")).string());
+    EXPECT_GT(checkProgram(m.program, s, name), 100) << name;
+  }
 }
 
 // Generated CSG trees of spheres, ellipsoids and blocks (R-functions, min, max): the same
