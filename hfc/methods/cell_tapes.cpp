@@ -104,6 +104,36 @@ TapePruner::TapePruner(const Program& p, bool signChoices) : prog_(p) {
   }
 }
 
+int TapePruner::removableOps() const {
+  const Program& p = prog_;
+  const int n = static_cast<int>(p.code.size());
+  std::vector<uint8_t> reach(n, 0);
+  std::vector<ValueId> stack;
+  for (int i : prunable_) {
+    const Instr& in = p.code[i];
+    const bool choosable = in.op == Op::Min || in.op == Op::Max || in.op == Op::Select || sign_[i];
+    if (!choosable) continue;
+    if (in.op != Op::Select) stack.push_back(in.a);
+    stack.push_back(in.b);
+    if (in.op == Op::Select) stack.push_back(in.c);
+  }
+  int count = 0;
+  while (!stack.empty()) {
+    const ValueId v = stack.back();
+    stack.pop_back();
+    if (v < 0 || v >= n || reach[v]) continue;
+    reach[v] = 1;
+    const Instr& in = p.code[v];
+    const OpInfo& info = opInfo(in.op);
+    if (info.kind == OpKind::Pure && info.arity > 0 && in.op != Op::ZeroSetHint) ++count;
+    const int ar = in.op == Op::ZeroSetHint ? 1 : info.arity;
+    if (ar > 0) stack.push_back(in.a);
+    if (ar > 1) stack.push_back(in.b);
+    if (ar > 2) stack.push_back(in.c);
+  }
+  return count;
+}
+
 void TapePruner::choose(const Interval box[3], std::span<const double> params,
                         uint8_t* choice) const {
   const Program& p = prog_;
@@ -299,7 +329,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void classLoop(
 
 void CellTapes::classesAt(const float* xs, const float* ys, const float* zs, int n,
                           int32_t* cls) const {
-  if (cellClass_.empty()) {
+  if (cellClass_.empty() || programs_.size() == 1) {
     std::fill(cls, cls + n, 0);
     return;
   }
@@ -312,6 +342,9 @@ namespace {
 // samples few points there (where a traced proxy's spans run past the grid's), so their
 // analysis stops coarser: shikki analyses a tenth more blocks than the wanted ones alone.
 constexpr int kFarBlock = 2;
+
+// The analysis runs only where the choices may remove at least 1/kWorthAnalysing of the ops.
+constexpr int kWorthAnalysing = 10;
 
 // A block of cells [lo, hi) and the program that is valid over it.
 struct Item {
@@ -381,6 +414,15 @@ CellTapes CellTapes::build(const Program& program, std::span<const double> param
   std::unordered_map<std::string, int> metIndex;
   met.push_back(program);
   pruners.push_back(std::make_unique<TapePruner>(program, opt.signChoices));
+  // Where no choice could remove a tenth of the ops (shikki's exact choices: 4 of 431), the
+  // analysis is skipped: every cell keeps the full program.
+  if (pruners[0]->removableOps() * kWorthAnalysing < t.stats_.fullOps) {
+    t.stats_.classes = 1;
+    t.stats_.meanOpsUndecided = t.stats_.fullOps;
+    t.stats_.milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return t;
+  }
   std::vector<int> classOfMet{0};
 
   std::vector<double> pv(params.begin(), params.end());

@@ -36,6 +36,9 @@ class TapePruner {
   // The program with the chosen nodes replaced by their survivors (dead code removed).
   Program prune(const uint8_t* choice) const;
   int prunableCount() const { return static_cast<int>(prunable_.size()); }
+  // An upper bound of the ops (as opCount counts them) any choice can remove: those reachable
+  // from the operands of the nodes that can be chosen at all.
+  int removableOps() const;
   const Program& program() const { return prog_; }
   // Arithmetic ops the result needs (leaves, constants and loads not counted).
   static int opCount(const Program& p);
@@ -66,7 +69,8 @@ struct CellTapeStats {
 // The pruned programs of a sign grid's cells. Class 0 is the full program: points outside the
 // grid use it. Cells that are undecided or next to an undecided one have the program of their
 // own analysis; the others that of the largest block around them with no such cell (what the
-// coarser levels pruned), or class 0 where nothing was.
+// coarser levels pruned), or class 0 where nothing was. A program whose choices could not
+// remove a tenth of its ops (TapePruner::removableOps) is not analysed: every cell has class 0.
 class CellTapes {
  public:
   static CellTapes build(const Program& program, std::span<const double> params,

@@ -90,6 +90,15 @@ TEST(CellTapes, ShikkiPrunesMostOfItsTape) {
   std::printf("shikki: %d full ops, %.1f mean per undecided cell, %d classes, %ld cells, %.0f ms\n",
               st.fullOps, st.meanOpsUndecided, st.classes, st.cellsAnalysed, st.milliseconds);
   EXPECT_LT(st.meanOpsUndecided * 4, st.fullOps);
+  // Its exact choices (min and max: the refinement's tapes) could remove a handful of ops: that
+  // analysis is skipped, every cell keeping the full program.
+  EXPECT_GT(hfc::TapePruner(m.program, true).removableOps() * 2, st.fullOps);
+  EXPECT_LT(hfc::TapePruner(m.program, false).removableOps() * 10, st.fullOps);
+  hfc::CellTapeOptions exact;
+  exact.signChoices = false;
+  hfc::CellTapes refine = hfc::CellTapes::build(m.program, {}, grid, exact);
+  EXPECT_EQ(refine.programs().size(), 1u);
+  EXPECT_EQ(refine.stats().cellsAnalysed, 0);
 }
 
 // Cells far from any undecided one (which a traced proxy's long spans still sample) keep
