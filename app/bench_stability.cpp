@@ -31,6 +31,7 @@ struct Run {
   std::string status, used, exrPath;
   double renderMs = NAN;
   long loopCaps = 0, stackOverflows = 0;
+  long nonFiniteColour = 0;  // pixels the renderer reported with a NaN or inf colour
   std::optional<Frame> frame;
 };
 
@@ -76,6 +77,8 @@ Run renderCase(const StabilityOptions& o, const std::string& hf, const std::stri
   if (!caps.empty()) r.loopCaps = std::stol(caps);
   std::string over = match(out, "([0-9]+) interval stack overflows");
   if (!over.empty()) r.stackOverflows = std::stol(over);
+  std::string bad = match(out, "([0-9]+) pixels had a NaN or inf colour");
+  if (!bad.empty()) r.nonFiniteColour = std::stol(bad);
   if (r.child.ok()) {
     try {
       r.frame = readExr(r.exrPath);
@@ -156,7 +159,9 @@ int runStability(const StabilityOptions& opts) {
       if (r.frame) {
         long nn = 0, ni = 0;
         countNonFinite(*r.frame, nn, ni);
-        nan = (long long)nn, inf = (long long)ni, hit = hitPct(*r.frame);
+        // The renderers write a non-finite colour channel as 0 and report the pixel: those
+        // count as NaN pixels here, beside any the written frame still holds.
+        nan = (long long)(nn + r.nonFiniteColour), inf = (long long)ni, hit = hitPct(*r.frame);
         std::string dev = match(r.child.output, "device=(.*)");
         if (!dev.empty() && r.method != "reference")
           (r.backend == "gpu" ? lines.gpu : lines.cpu) = dev;

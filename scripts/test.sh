@@ -33,7 +33,8 @@ ctest --test-dir build --output-on-failure -j "$(nproc)"
 # so the methods and renderers, take far longer instrumented: --sanitize covers those).
 subset=(eval_tests passes_tests front_tests lower_tests lib_tests lib_compile_tests
   glsl_golden_tests)
-cmake -S . -B build-asan-subset -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# -O1 without debug information: the reports still name the functions, at half the build.
+cmake -S . -B build-asan-subset -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 \
   -DFREP_SANITIZE=address,undefined -DFREP_UNITY_BUILD=ON
 ninja -C build-asan-subset "${subset[@]}"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

@@ -255,6 +255,27 @@ TEST(BenchStability, RunsEachMethodAgainstTheReferenceAndDrawsTheSheet) {
   EXPECT_EQ(sheet.height, 16);
 }
 
+// A sphere whose red channel has no value on its +x half: the renderer writes those
+// channels as 0 and reports the pixels, and the table must still count them.
+TEST(BenchStability, CountsTheNanColoursTheRendererReported) {
+  fs::path d = tempDir("stability_nan");
+  fs::path cases = d / "cases";
+  fs::create_directories(cases);
+  std::ofstream(cases / "nancol.hf")
+      << "nancol(x[3], a[1], s[3])\n{\n  array c[3];\n  c = [0, 0, 0];\n"
+         "  s[1] = sqrt(-x[1]);\n  s[2] = 0.5;\n  s[3] = 0.5;\n"
+         "  nancol = hfSphere(x, c, 4);\n}\n";
+  fs::copy_file(fs::path(FREP_ASSETS_DIR) / "scenes/sphere.scene", cases / "nancol.scene");
+  ASSERT_EQ(run(frep("bench stability --cases-dir " + cases.string() +
+                     " --backends cpu --methods approx --size 16x16 -o " + (d / "out").string())),
+            0);
+  auto rows = readCsv(d / "out/stability.csv");
+  ASSERT_EQ(rows.size(), 3u);  // the header, reference, approx
+  EXPECT_EQ(cell(rows, 2, "method"), "approx");
+  EXPECT_EQ(cell(rows, 2, "status"), "ok");
+  EXPECT_GT(std::stol(cell(rows, 2, "nan_pixels")), 0);
+}
+
 TEST(BenchStability, RecordsATimeoutOfAChild) {
   fs::path d = tempDir("stability_timeout");
   fs::path cases = sphereCase(d);
