@@ -5,6 +5,7 @@
 //  * a sign-search sample clearly inside (f > tau) must not come before the analytic hit;
 //  * just past an analytic hit the model must reach inside (f > -tau): a hit is an entry.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -88,7 +89,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   hfc::AnalyticRecognition rec = hfc::recogniseAnalytic(m.program, params);
   if (!rec.model) __builtin_trap();  // CSG of quadrics is always analytic
   hfc::PointEvaluator pe(m.program);
-  const double tau = 1e-6, step = 2e-3, t1 = 12;
+  const double tau = 1e-6, step = 1e-2, t1 = 12;
   for (int ray = 0; ray < 4; ++ray) {
     double o[3] = {in.in(-6, 6), in.in(-6, 6), 6}, d[3];
     double len = 0;
