@@ -295,9 +295,10 @@ SearchHit RaySearch::findInterval(Vec3 o3, Vec3 d3, float t0, float t1, bool see
   opt.stackDepth = mp_.intervalStack;
   opt.fallbackStep = mp_.step;
   opt.seekExit = seekExit;
+  opt.maxPops = hfc::intervalMaxPops(mp_.maxSteps);  // the GPU's cap too
   hfc::IntervalRayHit r = hfc::intervalIntersect(
       encl, value, [&] { return capped; }, t0, t1, opt);
-  if (r.stackFull) ++stats_.stackOverflows;
+  if (r.stackFull || r.popCapped) ++stats_.stackOverflows;
   if (r.loopCapped) ++stats_.loopCapHits;
   h.hit = r.hit;
   h.t = r.hit ? static_cast<float>(r.t) : INFINITY;

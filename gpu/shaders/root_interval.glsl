@@ -3,7 +3,9 @@
 // whose enclosure hf_interval(box) excludes 0 is dropped, one entirely inside is the hit, and
 // a range narrower than the tolerance is confirmed and refined on point values. A full stack
 // falls back to a sign search over the range that could not be split (counted, never a
-// silent miss). Needs from the model code: hf_value, hf_interval.
+// silent miss). A ray that would examine more than its cap of ranges is a miss, reported as a
+// full stack (docs/ray_methods.md, "Float overflow"); the cap is 4 u_maxSteps ranges, as
+// hfc::intervalMaxPops. Needs from the model code: hf_value, hf_interval.
 #include "root_approx.glsl"
 uniform int u_intervalStack;  // entries used, <= 64
 
@@ -24,7 +26,7 @@ bool insideAt(vec3 o, vec3 d, float t, float sgn) {
   return !hf_point_capped && foundSide(f, sgn);
 }
 
-// steps: ranges examined; stackFull: the fallback search ran.
+// steps: ranges examined; stackFull: the fallback search ran or the range cap was reached.
 bool intervalHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t, out int steps,
                  out bool stackFull) {
   float sgn = seekExit ? -1.0 : 1.0;
@@ -39,6 +41,10 @@ bool intervalHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t,
   t = -1.0;
   hf_point_capped = false;
   while (sp > 0) {
+    if (steps >= 4 * max(u_maxSteps, 1)) {  // hfc::intervalMaxPops
+      stackFull = true;
+      return false;
+    }
     --sp;
     float a = sa[sp], b = sb[sp];
     ++steps;

@@ -10,6 +10,12 @@
 // ray as a miss, as the approximate method's first capped sample does. Ranges are examined
 // nearest first, so that is the first capped point the search meets, and a runaway loop costs
 // one descent to the tolerance per ray instead of a walk over the whole capped stretch.
+//
+// Work per ray is bounded (docs/ray_methods.md, "Float overflow"): a ray that would examine
+// more than maxPops ranges ends as a miss and is counted with the full-stack events, as the
+// approximate method's sign search ends at maxSteps. Enclosures that never exclude 0 (NaN
+// where float overflows, or rounding bounds wider than the values) would otherwise split every
+// ray down to the tolerance.
 #pragma once
 
 #include <algorithm>
@@ -17,11 +23,20 @@
 
 namespace hfc {
 
+// The cap on ranges examined per ray, from the sign search's cap on steps: 4 x maxSteps
+// (16384 by default) leaves the shipped models' images as they were (shikki's longest grazing
+// rays take more than 4096; the few past 16384 miss anyway), so it ends only searches that
+// would split a whole ray to the tolerance.
+inline int intervalMaxPops(int maxSteps) {
+  return static_cast<int>(std::min<long>(4L * std::max(maxSteps, 1), 1L << 30));
+}
+
 struct IntervalRayOptions {
   double tolerance = 1e-4;     // width of the final t-range
   int stackDepth = 32;         // entries (the GPU uses a fixed array of this size)
   double fallbackStep = 0.05;  // sign-search step inside an unsplittable range
   bool seekExit = false;       // look for the first t where the ray leaves the solid
+  int maxPops = 0;             // ranges examined per ray before it is a miss (0: no cap)
 };
 
 struct IntervalRayHit {
@@ -30,6 +45,7 @@ struct IntervalRayHit {
   int pops = 0;             // ranges examined (the step-count layer)
   bool stackFull = false;   // the fallback search ran
   bool loopCapped = false;  // ended (a miss) at a point value that stopped at a loop cap
+  bool popCapped = false;   // ended (a miss) after examining maxPops ranges
 };
 
 // encl(ta, tb, lo, hi): an enclosure [lo, hi] of f over the ray segment [ta, tb].
@@ -62,6 +78,10 @@ IntervalRayHit intervalIntersect(Enclose encl, Value value, Capped capped, doubl
   sb[sp] = t1;
   ++sp;
   while (sp > 0) {
+    if (opt.maxPops > 0 && h.pops >= opt.maxPops) {
+      h.popCapped = true;
+      return h;
+    }
     --sp;
     double a = sa[sp], b = sb[sp];
     ++h.pops;

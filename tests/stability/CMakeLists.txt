@@ -5,9 +5,9 @@
 # of range; runaway loops capped at once by the compiler on every path. The GPU instances skip
 # only where no GL context can be made.
 add_executable(stability_tests stability_agreement_test.cpp semantics_test.cpp
-               runaway_loop_test.cpp)
+               runaway_loop_test.cpp interval_cap_test.cpp)
 target_link_libraries(stability_tests PRIVATE frep_test_backends frep_compare hfc_lower
-                      hfc_eval hfc_batch hfc_glsl frep_render GTest::gtest_main)
+                      hfc_eval hfc_batch hfc_glsl hfc_methods frep_render GTest::gtest_main)
 target_compile_definitions(stability_tests PRIVATE
   FREP_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../assets")
 gtest_discover_tests(stability_tests PROPERTIES LABELS render ENVIRONMENT "LP_NUM_THREADS=2"
