@@ -12,31 +12,15 @@
 #include <string>
 #include <vector>
 
+#include "tests/robustness/shell.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CmdResult {
-  int rc = -1;      // exit status; 128 + N when killed by signal N
-  std::string out;  // stdout and stderr together
-};
-
-CmdResult sh(const std::string& cmd) {
-  CmdResult r;
-  FILE* p = popen(("( " + cmd + " ) 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
-
-std::string q(const fs::path& p) {
-  std::string s(1, '\'');
-  return s.append(p.string()).append(1, '\'');
-}
+using frep::test::CmdResult;
+using frep::test::q;
+using frep::test::sh;
 
 CmdResult frep(const std::string& args, const std::string& prefix = "") {
   return sh(prefix + FREP_BIN + " " + args);

@@ -15,29 +15,15 @@
 #include <string>
 
 #include "image/image_io.h"
+#include "tests/robustness/shell.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CmdResult {
-  int rc = -1;
-  std::string out;  // stdout and stderr together
-};
-
-CmdResult sh(const std::string& cmd) {
-  CmdResult r;
-  FILE* p = popen(("( " + cmd + " ) 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+using frep::test::CmdResult;
+using frep::test::q;
+using frep::test::sh;
 
 fs::path tempDir(const std::string& name) {
   fs::path d = fs::path(testing::TempDir()) / ("frep_nonfinite_" + name);
