@@ -74,7 +74,8 @@ std::string csg(ByteReader& in, int depth) {
 
 double valueAt(const hfc::PointEvaluator& pe, const double o[3], const double d[3], double t) {
   double x[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
-  hfc::PointResult r = pe.eval(x, std::vector<double>{0.0});
+  static const double noParams[1] = {0.0};  // a[1], which the models never read
+  hfc::PointResult r = pe.eval(x, noParams);
   return r.status == hfc::EvalStatus::Ok ? r.value : -1.0;
 }
 
