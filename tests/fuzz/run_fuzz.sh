@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Seeds and runs the libFuzzer targets of a -DFREP_FUZZ=ON build, each for SECONDS (default
-# 300) of wall time: corpus/NAME in the build folder (seeded from assets/models/, and for the
+# Seeds and runs the libFuzzer targets of a -DFREP_FUZZ=ON build, each until it has used
+# SECONDS (default 300) of CPU time, so that a loaded machine still gives each target its
+# budget; it is then interrupted and prints its final stats: corpus/NAME in the build folder (seeded from assets/models/, and for the
 # scene and image targets from assets/scenes/ and assets/env/), with the conformance cases of
 # ../shared read at run time as a second, read-only corpus. Prints each target's last status
-# line (exec count) and leaves crash-*/timeout-* files in the build folder on a finding.
+# line (exec count) and leaves crash-*/timeout-* files in the build folder on a finding; the
+# exit status is non-zero if any target found something.
 # Usage: tests/fuzz/run_fuzz.sh BUILD_DIR [SECONDS] [TARGET...]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -15,6 +17,8 @@ targets=("$@")
   targets=(fuzz_model fuzz_opt_diff fuzz_interval fuzz_batch_diff fuzz_analytic_diff fuzz_glsl
     fuzz_scene fuzz_image)
 shared="$root/../shared/conformance/cases"
+ticks=$(getconf CLK_TCK)
+found=0
 for t in "${targets[@]}"; do
   corpus="$build/corpus/$t"
   mkdir -p "$corpus"
@@ -28,8 +32,26 @@ for t in "${targets[@]}"; do
       [ -d "$shared" ] && extra=("$shared")
       ;;
   esac
-  echo "== $t: ${seconds}s"
-  (cd "$build" && ASAN_OPTIONS=detect_leaks=0 "$build/bin/$t" -max_total_time="$seconds" \
-     -max_len=8192 -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 "$corpus" \
-     "${extra[@]}" 2>&1 | tee "$build/fuzz_$t.log" | grep -E "^#[0-9]+.*(DONE|pulse)|stat::number_of_executed_units|ERROR|crash-|timeout-" | tail -4)
+  echo "== $t: ${seconds} CPU-s"
+  log="$build/fuzz_$t.log"
+  (cd "$build" && exec env ASAN_OPTIONS=detect_leaks=0 "$build/bin/$t" -max_len=8192 -timeout=20 \
+     -rss_limit_mb=4096 -print_final_stats=1 "$corpus" "${extra[@]}" >"$log" 2>&1) &
+  pid=$!
+  while kill -0 "$pid" 2>/dev/null; do
+    # utime, stime, and the waited-for children's (fuzz_glsl runs glslangValidator).
+    used=$(awk -v tck="$ticks" '{ print int(($14 + $15 + $16 + $17) / tck) }' "/proc/$pid/stat" \
+      2>/dev/null || echo 0)
+    if [ "$used" -ge "$seconds" ]; then kill -INT "$pid" 2>/dev/null || true; break; fi
+    sleep 5
+  done
+  rc=0
+  wait "$pid" || rc=$?
+  grep -E "^#[0-9]+.*(DONE|pulse)|stat::number_of_executed_units|ERROR|crash-|timeout-" "$log" |
+    tail -4
+  # 72 is libFuzzer's exit status when interrupted, which is how a target's budget ends.
+  if [ "$rc" -ne 0 ] && [ "$rc" -ne 72 ]; then
+    echo "== $t: finding (exit $rc), see $log"
+    found=1
+  fi
 done
+exit "$found"
