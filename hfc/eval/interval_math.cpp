@@ -40,12 +40,29 @@ I monotone(double (*f)(double), const I& a, bool increasing) {
 }
 
 // f(a,b) with f increasing in a and in b (sa, sb = +1) or decreasing (-1): ROr, RAnd, RSub.
+//
+// Rounding bound relative to the result. hfROr/hfRAnd evaluate s + r (s = a + b >= 0 for the
+// union, r = sqrt(a^2 + b^2)) or +-2ab / (r -+ s): sums of terms of one sign and products, no
+// cancellation, so in double every value they return is within 2.6 ulp (2^-52) of the exact
+// R-function (u = 2^-53: s and r within 1 u and 2 u, the sum 3 u in all; the quotient 1 u + 3 u + 1
+// u), at the corner as at every point of the box. With f monotone, the computed values over the box
+// lie within 2.6 ulp of the exact corner values, which lie within 2.6 ulp of the computed corners:
+// 8 ulp of the corner values covers both. That holds while no intermediate overflows (|a|, |b| <=
+// 1e150: squares and products below 1e301) or underflows; an underflow changes a value by at most
+// about 1e-150 where an operand is below 1e-150 (the result is then below a few times 1e-150
+// itself), so 1e-140 absolute covers it. Past 1e150 the bound is absolute in the operands' size. A
+// bound in the operands' size alone straddled 0 wherever the R-function's value is far below its
+// operands' (values of 1e41 whose union is -5e21).
 template <class F>
 I rfunction(const I& a, const I& b, F f, int sb) {
   if (anyEmpty(a, b)) return empty();
   double lo = f(a.lo, sb > 0 ? b.lo : b.hi), hi = f(a.hi, sb > 0 ? b.hi : b.lo);
   double am = std::max(std::fabs(a.lo), std::fabs(a.hi)),
          bm = std::max(std::fabs(b.lo), std::fabs(b.hi));
+  if (std::max(am, bm) <= 1e150) {
+    constexpr double kUnderflow = 1e-140;
+    return widenAbs(lo - 8 * kUlp * std::fabs(lo), hi + 8 * kUlp * std::fabs(hi), kUnderflow);
+  }
   double err = 8 * kUlp * (am + bm + std::sqrt(am * am + bm * bm));
   if (!std::isfinite(err)) return entire();
   return widenAbs(lo, hi, err);

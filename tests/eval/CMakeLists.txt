@@ -1,6 +1,6 @@
 # Unit tests of the CPU evaluators (point, interval, gradient) on hand-built IR.
 add_executable(eval_tests point_evaluator_test.cpp gradient_evaluator_test.cpp
-  interval_evaluator_test.cpp op_coverage_test.cpp)
+  interval_evaluator_test.cpp interval_rfunction_test.cpp op_coverage_test.cpp)
 target_link_libraries(eval_tests PRIVATE hfc_eval GTest::gtest_main)
 gtest_discover_tests(eval_tests PROPERTIES LABELS unit)
 
