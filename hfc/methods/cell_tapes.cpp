@@ -307,20 +307,32 @@ int TapePruner::opCount(const Program& p) {
 
 namespace {
 
-// The loop of CellTapes::classesAt, cloned per ISA: the class lookup is a gather.
+// SignGrid::cellCoord written with unconditional comparisons (max, min, truncation), so that
+// the loop below if-converts and vectorises: NaN and x <= 0 give 0, x >= n - 1 gives n - 1,
+// anything between its floor, as cellCoord does.
+inline int clampedCoord(float x, float top) {
+  float c = x > 0.0f ? x : 0.0f;
+  c = c < top ? c : top;
+  return static_cast<int>(c);
+}
+
+// The loop of CellTapes::classesAt, cloned per ISA: the class lookup is a gather. Every
+// comparison is evaluated (& rather than &&): a conditional one would keep the loop scalar.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void classLoop(
     const float* __restrict xs, const float* __restrict ys, const float* __restrict zs, int n,
     const int dims[3], const float lo[3], const float inv[3], const int32_t* __restrict cellClass,
     int32_t* __restrict cls) {
   const float pad = CellTapes::kPad;
   const float ex = dims[0] + pad, ey = dims[1] + pad, ez = dims[2] + pad;
+  const float tx = static_cast<float>(dims[0] - 1), ty = static_cast<float>(dims[1] - 1),
+              tz = static_cast<float>(dims[2] - 1);
+  const int d0 = dims[0], d1 = dims[1];
+  const float lx = lo[0], ly = lo[1], lz = lo[2], ix = inv[0], iy = inv[1], iz = inv[2];
   for (int q = 0; q < n; ++q) {
-    const float u = (xs[q] - lo[0]) * inv[0], v = (ys[q] - lo[1]) * inv[1],
-                w = (zs[q] - lo[2]) * inv[2];
-    const bool inside = u >= -pad && u <= ex && v >= -pad && v <= ey && w >= -pad && w <= ez;
-    const int i = SignGrid::cellCoord(u, dims[0]), j = SignGrid::cellCoord(v, dims[1]),
-              k = SignGrid::cellCoord(w, dims[2]);
-    const int32_t c = cellClass[(k * dims[1] + j) * dims[0] + i];
+    const float u = (xs[q] - lx) * ix, v = (ys[q] - ly) * iy, w = (zs[q] - lz) * iz;
+    const bool inside = (u >= -pad) & (u <= ex) & (v >= -pad) & (v <= ey) & (w >= -pad) & (w <= ez);
+    const int i = clampedCoord(u, tx), j = clampedCoord(v, ty), k = clampedCoord(w, tz);
+    const int32_t c = cellClass[(k * d1 + j) * d0 + i];
     cls[q] = inside ? c : 0;
   }
 }
