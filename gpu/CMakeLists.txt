@@ -50,6 +50,7 @@ set(shader_files
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/common.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/root_approx.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/root_approx_guarded.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/root_interval.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/root_analytic.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/normals.glsl
@@ -83,6 +84,8 @@ add_library(frep_gpu
   passes/pass_chain.cpp
   passes/secondary_chain.cpp
   passes/environment_texture.cpp
+  passes/mask_texture.cpp
+  passes/guarded_chain.cpp
   gpu_methods.cpp
   gpu_renderer.cpp)
 frep_headers(frep_gpu gpu/passes gpu/gpu_renderer.h gpu/gpu_methods.h gpu/shader_sources.h)

@@ -10,6 +10,7 @@
 #include "gpu/context.h"
 #include "gpu/gpu_methods.h"
 #include "gpu/passes/environment_texture.h"
+#include "gpu/passes/guarded_chain.h"
 #include "gpu/passes/pass_chain.h"
 #include "gpu/passes/secondary_chain.h"
 #include "image/environment_loader.h"
@@ -46,6 +47,8 @@ class GpuRenderer : public Renderer {
     textures_.reset();
     env_.reset();
     chains_.clear();
+    prunedChain_.reset();
+    pruned_ = {};
   }
 
   Frame render(const Scene& scene, RenderInfo& info) override {
@@ -59,7 +62,11 @@ class GpuRenderer : public Renderer {
     info.methodUsed = methodName(choice.method);
     info.methodReason = choice.reason;
     gpu::SecondaryPasses secondary = gpu::secondaryPasses(scene);
-    gpu::PassChain& chain = chainFor(choice.method, choice.analyticCode, secondary);
+    gpu::PassChain* pruned =
+        choice.method == Method::Approx ? prunedChainFor(scene, secondary) : nullptr;
+    gpu::PassChain& chain =
+        pruned ? *pruned : chainFor(choice.method, choice.analyticCode, secondary);
+    if (pruned) pruned_.bind(chain, kMaskUnit);
     if (choice.method == Method::Analytic) gpu::setAnalyticUniforms(chain, choice.analyticPoly);
     if (!textures_) textures_ = std::make_unique<gpu::RayTextures>();
     if (secondary.any()) bindEnvironment(scene, chain);
@@ -89,6 +96,23 @@ class GpuRenderer : public Renderer {
                                               : gpu::primaryChain(model, method))};
     auto& slot = chains_[key] = std::move(b);
     return *slot.chain;
+  }
+
+  // The pruned search's chain (guarded_chain.h) when the frame can take it, else nullptr.
+  gpu::PassChain* prunedChainFor(const Scene& scene, const gpu::SecondaryPasses& secondary) {
+    if (!program_ || !gpu::PrunedSearch::applies(scene, *program_, secondary.any())) return nullptr;
+    const int guards = gpu::PrunedSearch::guardsFor(*program_, opts_.pruneGuards);
+    const hfc::PruneMask* mask = pruned_.prepare(*program_, scene, guards);
+    if (!mask) return nullptr;
+    if (!prunedChain_ || prunedGuards_ != mask->guards()) {
+      hfc::GlslModel model = gpu::emitForMethod(*program_, Method::Approx, {});
+      const bool guarded = !mask->guards().empty();
+      if (guarded) gpu::appendGuardedValue(model, *program_, mask->guards());
+      if (opts_.glslHook) opts_.glslHook(model);
+      prunedChain_ = std::make_unique<gpu::PassChain>(gpu::guardedPrimaryChain(model, guarded));
+      prunedGuards_ = mask->guards();
+    }
+    return prunedChain_.get();
   }
 
   // The environment (cube map loaded once per path, or the procedural default) on its unit.
@@ -159,6 +183,10 @@ class GpuRenderer : public Renderer {
   std::unique_ptr<gpu::Context> owned_;
   gpu::Context* context_ = nullptr;
   static constexpr int kEnvUnit = 15;  // above every pass's input units
+  static constexpr int kMaskUnit = 14;
+  gpu::PrunedSearch pruned_;
+  std::unique_ptr<gpu::PassChain> prunedChain_;
+  std::vector<int> prunedGuards_;  // the guards prunedChain_'s code was emitted for
   std::map<std::pair<Method, gpu::SecondaryPasses>, Built> chains_;
   std::unique_ptr<gpu::RayTextures> textures_;
   std::unique_ptr<gpu::EnvironmentTexture> env_;

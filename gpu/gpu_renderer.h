@@ -21,6 +21,9 @@ struct GpuOptions {
   double submitBudgetMs = 50;
   // Render with this (current-able) context instead of making one, e.g. the viewer's window.
   gpu::Context* externalContext = nullptr;
+  // The pruned search's choice bits (docs/ray_methods.md, "Tape pruning per cell", GPU): -1
+  // the model's own choice (gpu::PrunedSearch::guardsFor), N >= 0 that many guards (tests).
+  int pruneGuards = -1;
   // Test hook: edits the emitted GLSL before it is compiled (e.g. to inject a failure).
   std::function<void(hfc::GlslModel&)> glslHook;
 };

@@ -89,6 +89,15 @@ bool approxHitDir(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t
   return true;
 }
 
+#if defined(HF_PRUNE_MASK)
+// root_approx_guarded.glsl: the search with the prune mask
+bool prunedFirstHit(vec3 o, vec3 d, float t0, float t1, out float t, out int steps);
+#endif
+
 bool approxFirstHit(vec3 o, vec3 d, float t0, float t1, out float t, out int steps) {
+#if defined(HF_PRUNE_MASK)
+  return prunedFirstHit(o, d, t0, t1, t, steps);
+#else
   return approxHitDir(o, d, t0, t1, false, t, steps);
+#endif
 }

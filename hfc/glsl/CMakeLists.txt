@@ -20,6 +20,7 @@ add_library(hfc_glsl
   glsl_interval_form.cpp
   glsl_emitter.cpp
   glsl_log_map.cpp
+  guarded_value.cpp
   ${glsl_prelude_sources})
 frep_headers(hfc_glsl hfc/glsl)
 target_link_libraries(hfc_glsl PUBLIC hfc_ir)

@@ -36,6 +36,8 @@ class TapePruner {
   // The program with the chosen nodes replaced by their survivors (dead code removed).
   Program prune(const uint8_t* choice) const;
   int prunableCount() const { return static_cast<int>(prunable_.size()); }
+  // The instruction index of each prunable node, in the order of choose()'s bytes.
+  const std::vector<int>& prunableInstructions() const { return prunable_; }
   // An upper bound of the ops (as opCount counts them) any choice can remove: those reachable
   // from the operands of the nodes that can be chosen at all.
   int removableOps() const;
