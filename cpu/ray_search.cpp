@@ -8,6 +8,8 @@
 #include <cmath>
 
 #include "cpu/reference_kernel.h"
+#include "hfc/eval/interval_math.h"
+#include "hfc/eval/value_program.h"
 #include "hfc/methods/interval_ray.h"
 #include "render/camera.h"
 #include "render/constants.h"
@@ -65,8 +67,9 @@ RaySearch::RaySearch(const hfc::Program& program)
     : aDim_(program.aDim),
       sDim_(program.sDim),
       batch_(program),
-      point_(program),
-      grad_(program),
+      point_(hfc::valueProgram(program)),
+      grad_(hfc::valueProgram(program)),
+      attrs_(program),
       interval_(program) {
   for (auto* v : {&bx_, &by_, &bz_, &bf_, &bgx_, &bgy_, &bgz_}) v->resize(6 * kChunk);
   battrs_.resize(static_cast<size_t>(std::max(sDim_, 1)) * 6 * kChunk);
@@ -274,6 +277,7 @@ SearchHit RaySearch::findInterval(Vec3 o3, Vec3 d3, float t0, float t1, bool see
   SearchHit h;
   const DVec3 o(o3), d(d3);
   auto encl = [&](double ta, double tb, double& lo, double& hi) {
+    hfc::iv::takeOverflow();
     hfc::Interval r =
         interval_.evalSegment(glm::value_ptr(o), glm::value_ptr(d), hfc::Interval{ta, tb}, params_);
     if (r.empty()) {
@@ -281,6 +285,7 @@ SearchHit RaySearch::findInterval(Vec3 o3, Vec3 d3, float t0, float t1, bool see
     } else {
       lo = r.lo, hi = r.hi;
     }
+    return hfc::iv::takeOverflow();  // searched on point values (hfc/methods/interval_ray.h)
   };
   // A point value that stops at a loop cap ends the ray as a miss (docs/ray_methods.md).
   bool capped = false;
@@ -450,7 +455,9 @@ void RaySearch::colors(const float* xs, const float* ys, const float* zs, float*
       const DVec3 p(xs[i], ys[i], zs[i]);
       double v;
       std::fill(pattrs_.begin(), pattrs_.end(), 0.0);
-      point_.evalInto(coords(p), params_, v, pattrs_);
+      // an attribute with no value is a NaN colour (counted), f having one there
+      if (attrs_.evalInto(coords(p), params_, v, pattrs_) != hfc::EvalStatus::Ok)
+        std::fill(pattrs_.begin(), pattrs_.end(), NAN);
       r[i] = sd > 0 ? static_cast<float>(pattrs_[0]) : 0.0f;
       g[i] = sd > 1 ? static_cast<float>(pattrs_[1]) : 0.0f;
       b[i] = sd > 2 ? static_cast<float>(pattrs_[2]) : 0.0f;

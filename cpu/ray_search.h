@@ -85,8 +85,9 @@ class RaySearch {
   const hfc::AnalyticModel* model_ = nullptr;
   std::unique_ptr<hfc::AnalyticPacket> packet_;  // fast analytic: model_'s packet routine
   hfc::BatchEvaluator batch_;
-  hfc::PointEvaluator point_;
+  hfc::PointEvaluator point_;  // f: the value program (hfc/eval/value_program.h)
   hfc::GradientEvaluator grad_;
+  hfc::PointEvaluator attrs_;  // reference colours: the full program
   hfc::IntervalEvaluator interval_;
   std::vector<float> bx_, by_, bz_, bf_, bgx_, bgy_, bgz_, battrs_;
   std::vector<float*> attrPtrs_;

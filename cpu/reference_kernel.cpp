@@ -4,12 +4,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hfc/eval/value_program.h"
 #include "render/constants.h"
 
 namespace frep::cpu {
 
 ReferenceKernel::ReferenceKernel(const hfc::Program& program)
-    : aDim_(program.aDim), point_(program), grad_(program) {
+    : aDim_(program.aDim),
+      point_(hfc::valueProgram(program)),
+      grad_(hfc::valueProgram(program)),
+      attrs_(program) {
   prepare(MethodParams{}, {});
 }
 
@@ -136,8 +140,12 @@ void ReferenceKernel::intersect(RayBatch& rays) {
 void ReferenceKernel::colors(const float* xs, const float* ys, const float* zs, float* r, float* g,
                              float* b, int n) {
   for (int i = 0; i < n; ++i) {
-    hfc::PointResult res = point_.eval(coords(DVec3(xs[i], ys[i], zs[i])), params_);
+    // An attribute with no value (a domain error in s[]'s computation) is a NaN colour,
+    // counted as on the float paths; f had a value there (the value program's).
+    hfc::PointResult res = attrs_.eval(coords(DVec3(xs[i], ys[i], zs[i])), params_);
+    const bool ok = res.status == hfc::EvalStatus::Ok;
     auto at = [&](size_t k) {
+      if (!ok) return NAN;
       return k < res.attrs.size() ? static_cast<float>(res.attrs[k]) : 0.f;
     };
     r[i] = at(0), g[i] = at(1), b[i] = at(2);

@@ -31,8 +31,9 @@ class ReferenceKernel : public SurfaceKernel {
 
   MethodParams method_;
   int aDim_;
-  hfc::PointEvaluator point_;
+  hfc::PointEvaluator point_;  // f: the value program (hfc/eval/value_program.h)
   hfc::GradientEvaluator grad_;
+  hfc::PointEvaluator attrs_;  // colours: the full program, NaN where it has no value
   std::vector<double> params_;
   mutable bool capped_ = false;  // f met a loop cap since the search began
 };

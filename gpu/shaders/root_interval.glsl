@@ -5,12 +5,15 @@
 // falls back to a sign search over the range that could not be split (counted, never a
 // silent miss). A ray that would examine more than its cap of ranges is a miss, reported as a
 // full stack (docs/ray_methods.md, "Float overflow"); the cap is 4 u_maxSteps ranges, as
-// hfc::intervalMaxPops. Needs from the model code: hf_value, hf_interval.
+// hfc::intervalMaxPops. A range whose enclosure overflowed float (hf_ioverflow) is searched on
+// point values as a full stack's, never split. Needs from the model code: hf_value, hf_interval.
 #include "root_approx.glsl"
 uniform int u_intervalStack;  // entries used, <= 64
 
+// hf_ioverflow after the call: the enclosure's float arithmetic overflowed (interval.glsl).
 vec2 encloseSegment(vec3 o, vec3 d, float a, float b) {
   vec3 pa = o + a * d, pb = o + b * d;
+  hf_ioverflow = false;
   return hf_interval(min(pa, pb), max(pa, pb));
 }
 
@@ -49,6 +52,7 @@ bool intervalHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t,
     float a = sa[sp], b = sb[sp];
     ++steps;
     vec2 e = encloseSegment(o, d, a, b);
+    bool overflowed = hf_ioverflow;
     // docs/ray_methods.md: inside is f > 0; an empty enclosure (e.x > e.y: no point of the
     // range has a value) is all outside. none: no point on the sought side; all: every point.
     bool empty = e.x > e.y;
@@ -77,8 +81,10 @@ bool intervalHit(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t,
       t = 0.5 * (a + b);
       return true;
     }
-    if (sp + 2 > cap) {
-      stackFull = true;
+    // docs/ray_methods.md, "Float overflow": an overflowed enclosure that decides nothing is
+    // searched on point values, as a full stack's range, never split (not counted)
+    if (sp + 2 > cap || overflowed) {
+      stackFull = stackFull || !overflowed;
       if (insideAt(o, d, a, sgn)) {
         t = a;
         return true;

@@ -5,6 +5,7 @@ add_library(hfc_eval
   gradient_evaluator.cpp
   interval_math.cpp
   interval_evaluator.cpp
+  value_program.cpp
 )
 frep_headers(hfc_eval hfc/eval)
 target_link_libraries(hfc_eval PUBLIC hfc_ir)

@@ -315,7 +315,32 @@ I frac(const I& a) {
   return {-1, 1};
 }
 
+namespace {
+thread_local bool gOverflow = false;
+
+I pureOpImpl(Op op, const I& a, const I& b, const I& c);
+
+bool finiteOrEmpty(const I& v) {
+  return isEmpty(v) || (std::isfinite(v.lo) && std::isfinite(v.hi));
+}
+}  // namespace
+
+bool takeOverflow() {
+  const bool o = gOverflow;
+  gOverflow = false;
+  return o;
+}
+
 I pureOp(Op op, const I& a, const I& b, const I& c) {
+  const I r = pureOpImpl(op, a, b, c);
+  if (!finiteOrEmpty(r) && op != Op::Tan && op != Op::Log && op != Op::Log10 && finiteOrEmpty(a) &&
+      finiteOrEmpty(b) && finiteOrEmpty(c))
+    gOverflow = true;
+  return r;
+}
+
+namespace {
+I pureOpImpl(Op op, const I& a, const I& b, const I& c) {
   switch (op) {
     case Op::Neg: return isEmpty(a) ? empty() : I{-a.hi, -a.lo};
     case Op::Add: return add(a, b);
@@ -445,5 +470,6 @@ I pureOp(Op op, const I& a, const I& b, const I& c) {
   }
   unexpectedOp(op, "iv::pureOp");  // not an arithmetic op
 }
+}  // namespace
 
 }  // namespace hfc::iv

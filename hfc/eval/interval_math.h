@@ -84,4 +84,9 @@ I frac(const I& a);
 // Every pure op (leaves excluded).
 I pureOp(Op op, const I& a, const I& b, const I& c);
 
+// Overflow (docs/ray_methods.md, "Float overflow"): set, per thread, when an op's enclosure got
+// an infinite or NaN bound from finite operands (its arithmetic left double's range; tan at a
+// pole and log at 0 are unbounded, not overflow). takeOverflow returns the flag and clears it.
+bool takeOverflow();
+
 }  // namespace hfc::iv

@@ -50,6 +50,21 @@ bool mayFail(Op op, const Interval& a, const Interval& b) {
   return a.empty() || b.empty();
 }
 
+// Whether the float evaluators may leave float's range in the box (docs/ray_methods.md,
+// "Float overflow"): they then compute inf or NaN there, so no choice may rest on that value,
+// else a pruned tape would have a value where the full one has none. Half FLT_MAX leaves room
+// for float rounding.
+bool beyondFloat(const Interval& v, double limit = 0.5 * 3.4028234663852886e38) {
+  return !v.empty() && !(v.lo >= -limit && v.hi <= limit);
+}
+// The R-functions square their operands (a^2 + b^2) in float: past about 1.3e19 that is inf
+// and the result NaN, whatever the result's own size.
+bool rfunctionBeyondFloat(Op op, const Interval& a, const Interval& b) {
+  if (op != Op::ROr && op != Op::RAnd && op != Op::RSub) return false;
+  constexpr double kSquareSafe = 9.2e18;  // a^2 + b^2 <= FLT_MAX / 2 there
+  return beyondFloat(a, kSquareSafe) || beyondFloat(b, kSquareSafe);
+}
+
 }  // namespace
 
 TapePruner::TapePruner(const Program& p, bool signChoices) : prog_(p) {
@@ -151,20 +166,21 @@ void TapePruner::choose(const Interval box[3], std::span<const double> params,
       continue;
     }
     if (in.op == Op::Const) {
-      val[i] = iv::point(in.imm), fails[i] = 0;
+      val[i] = iv::point(in.imm), fails[i] = beyondFloat(val[i]);
     } else if (in.op == Op::Input) {
       val[i] = in.ia >= 0 && in.ia < 3 ? box[in.ia] : iv::point(0), fails[i] = 0;
     } else if (in.op == Op::Param) {
       val[i] =
           iv::point(in.ia >= 0 && static_cast<size_t>(in.ia) < params.size() ? params[in.ia] : 0.0);
-      fails[i] = 0;
+      fails[i] = beyondFloat(val[i]);
     } else {
       const Interval zero = iv::point(0);
       const Interval a = info.arity > 0 ? val[in.a] : zero;
       const Interval b = info.arity > 1 ? val[in.b] : zero;
       const Interval c = info.arity > 2 ? val[in.c] : zero;
       val[i] = iv::pureOp(in.op, a, b, c);
-      bool f = mayFail(in.op, a, b) || val[i].empty();
+      bool f = mayFail(in.op, a, b) || val[i].empty() || beyondFloat(val[i]) ||
+               rfunctionBeyondFloat(in.op, a, b);
       if (info.arity > 0) f |= fails[in.a] != 0;
       if (info.arity > 1) f |= fails[in.b] != 0;
       if (info.arity > 2) f |= fails[in.c] != 0;
@@ -184,7 +200,7 @@ void TapePruner::choose(const Interval box[3], std::span<const double> params,
       continue;
     }
     const Interval &a = val[in.a], &b = val[in.b];
-    if (fails[in.a] || fails[in.b]) {
+    if (fails[in.a] || fails[in.b] || rfunctionBeyondFloat(in.op, a, b)) {
       choice[k] = 0;
       continue;
     }

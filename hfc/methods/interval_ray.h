@@ -13,13 +13,19 @@
 //
 // Work per ray is bounded (docs/ray_methods.md, "Float overflow"): a ray that would examine
 // more than maxPops ranges ends as a miss and is counted with the full-stack events, as the
-// approximate method's sign search ends at maxSteps. Enclosures that never exclude 0 (NaN
-// where float overflows, or rounding bounds wider than the values) would otherwise split every
-// ray down to the tolerance.
+// approximate method's sign search ends at maxSteps. Enclosures that never exclude 0 would
+// otherwise split every ray down to the tolerance.
+//
+// Overflow (docs/ray_methods.md, "Float overflow"): an enclosure whose arithmetic overflowed
+// (the enclosure function returns true: the GPU's float form past float's range, the CPU's
+// past double's) still drops or takes its range where its bounds decide it, but is never
+// split: the range is searched with the sign search on point values, as a full stack's, so an
+// overflowing model costs what the approximate method costs and gets the point values' answer.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace hfc {
 
@@ -42,13 +48,15 @@ struct IntervalRayOptions {
 struct IntervalRayHit {
   bool hit = false;
   double t = 0;
-  int pops = 0;             // ranges examined (the step-count layer)
-  bool stackFull = false;   // the fallback search ran
-  bool loopCapped = false;  // ended (a miss) at a point value that stopped at a loop cap
-  bool popCapped = false;   // ended (a miss) after examining maxPops ranges
+  int pops = 0;                   // ranges examined (the step-count layer)
+  bool stackFull = false;         // the fallback search ran
+  bool loopCapped = false;        // ended (a miss) at a point value that stopped at a loop cap
+  bool popCapped = false;         // ended (a miss) after examining maxPops ranges
+  bool overflowSearched = false;  // an overflowed range was searched on point values
 };
 
-// encl(ta, tb, lo, hi): an enclosure [lo, hi] of f over the ray segment [ta, tb].
+// encl(ta, tb, lo, hi): an enclosure [lo, hi] of f over the ray segment [ta, tb]; it may
+// return a bool, true where the enclosure's arithmetic overflowed.
 // value(t): f at the ray point t (for the final refinement).
 // capped(): whether the last value(t) stopped at a loop cap.
 template <class Enclose, class Value, class Capped>
@@ -86,7 +94,11 @@ IntervalRayHit intervalIntersect(Enclose encl, Value value, Capped capped, doubl
     double a = sa[sp], b = sb[sp];
     ++h.pops;
     double lo, hi;
-    encl(a, b, lo, hi);
+    bool overflowed = false;
+    if constexpr (std::is_same_v<decltype(encl(a, b, lo, hi)), bool>)
+      overflowed = encl(a, b, lo, hi);
+    else
+      encl(a, b, lo, hi);
     // none: no point of the range is on the sought side; all: every point is. An empty
     // enclosure (lo > hi: no point has a value) is all outside.
     const bool empty = !(lo <= hi) && !std::isnan(lo) && !std::isnan(hi);
@@ -120,9 +132,10 @@ IntervalRayHit intervalIntersect(Enclose encl, Value value, Capped capped, doubl
       h.t = 0.5 * (a + b);
       return h;
     }
-    if (sp + 2 > cap) {
-      // cannot split: uniform sign search over [a, b], then bisection on point values
-      h.stackFull = true;
+    if (sp + 2 > cap || overflowed) {
+      // cannot split (or not worth it): uniform sign search over [a, b], then bisection on
+      // point values
+      (overflowed ? h.overflowSearched : h.stackFull) = true;
       double prev = a;
       const bool ia = inside(a);
       if (endedAtCap()) return h;

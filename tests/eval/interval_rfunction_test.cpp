@@ -39,9 +39,9 @@ TEST(IntervalRFunction, ContainsEveryPointValueAtEveryScale) {
           const double x = a.lo + ta * (a.hi - a.lo), y = b.lo + tb * (b.hi - b.lo);
           const double v = rfunc(op, std::clamp(x, a.lo, a.hi), std::clamp(y, b.lo, b.hi));
           if (std::isnan(v)) continue;
-          ASSERT_TRUE(r.contains(v)) << "op " << static_cast<int>(op) << " a [" << a.lo << ", "
-                                     << a.hi << "] b [" << b.lo << ", " << b.hi << "] value " << v
-                                     << " enclosure [" << r.lo << ", " << r.hi << "]";
+          ASSERT_TRUE(r.contains(v))
+              << "op " << static_cast<int>(op) << " a [" << a.lo << ", " << a.hi << "] b [" << b.lo
+              << ", " << b.hi << "] value " << v << " enclosure [" << r.lo << ", " << r.hi << "]";
           ++checked;
         }
       }

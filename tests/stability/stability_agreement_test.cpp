@@ -21,10 +21,10 @@ namespace frep {
 namespace {
 
 // The cases whose every render finishes in seconds, every method agreeing on both backends.
-// One does not yet, and is left out until it does (assets/models/stability/README.md):
-// overflow (values past float range: approx and interval do not handle them, and the
-// backends differ there).
+// overflow: approx sees nothing on both (float overflow is inf, inf - inf NaN, outside);
+// interval is compared apart (intervalPrecisionDiffers), since its CPU form is double.
 const char* const kCases[] = {"sphere",
+                              "overflow",
                               "thin_shell",
                               "thin_slab",
                               "rfunc_corners",
@@ -96,6 +96,12 @@ long interiorMaskErrors(const Frame& a, const Frame& b) {
   return r.maskDiff - r.maskDiffSilhouette;
 }
 
+// Where the interval method's precision decides (docs/ray_methods.md, "Float overflow"): its
+// CPU enclosures and point values are double and see what the reference sees; the GPU's float
+// enclosures overflow and the range is searched on float point values, which see what the
+// GPU's approximate method sees.
+bool intervalPrecisionDiffers(const std::string& name) { return name == "overflow"; }
+
 class Stability : public testing::TestWithParam<const char*> {};
 class StabilityAuto : public testing::TestWithParam<const char*> {};
 
@@ -126,6 +132,20 @@ TEST_P(Stability, GpuAndCpuAgreePerMethod) {
       continue;
     }
     EXPECT_EQ(gi.methodUsed, ci.methodUsed) << what;
+    if (m == Method::Interval && intervalPrecisionDiffers(GetParam())) {
+      CpuOptions ref;
+      ref.reference = true;
+      RenderInfo ri, ai;
+      Scene sr = l.scene;
+      sr.method.method = Method::Approx;
+      const Frame r = makeCpuRenderer(l.program, ref)->render(sr, ri);
+      const Frame ga = test::backendNamed("gpu").make(l.program, l.path)->render(sr, ai);
+      EXPECT_EQ(interiorMaskErrors(c, r), 0) << what << ": CPU (double) vs reference";
+      EXPECT_EQ(interiorMaskErrors(g, ga), 0) << what << ": GPU vs GPU approx";
+      EXPECT_EQ(ci.stackOverflows, 0) << what << ": no CPU ray split to the tolerance";
+      EXPECT_EQ(gi.stackOverflows, 0) << what << ": no GPU ray split to the tolerance";
+      continue;
+    }
     EXPECT_EQ(interiorMaskErrors(g, c), 0) << what << ": GPU vs CPU";
     EXPECT_EQ(nonFinitePixels(g), 0) << what << " on the GPU";
     EXPECT_EQ(nonFinitePixels(c), 0) << what << " on the CPU";

@@ -27,6 +27,16 @@ vec2 hf_iw(vec2 r) { return hf_iwiden(r, 4.8e-7, 1e-30); }
 // GPU transcendental functions are less accurate
 vec2 hf_iwt(vec2 r) { return hf_iwiden(r, 1e-5, 2e-6); }
 vec2 hf_ihull(vec2 a, vec2 b) { return vec2(min(a.x, b.x), max(a.y, b.y)); }
+// Overflow (docs/ray_methods.md, "Float overflow"): set when an arithmetic op's enclosure left
+// the form's range +-HF_BIG (or was NaN: 9e40 in float, inf - inf) from operands within it.
+// The interval method then searches the range on point values instead of splitting it; the
+// CPU's twin flags double's range (iv::takeOverflow).
+bool hf_ioverflow = false;
+bool hf_ibounded(vec2 a) { return abs(a.x) < HF_BIG && abs(a.y) < HF_BIG; }
+vec2 hf_iov(vec2 r, vec2 a, vec2 b) {
+  if (hf_ibounded(a) && hf_ibounded(b) && !hf_ibounded(r)) hf_ioverflow = true;
+  return r;
+}
 // 1 = true on the whole box, 0 = false on the whole box, 2 = undecided
 int hf_itruth(vec2 v) {
   if (v.x >= HF_EPS || v.y <= -HF_EPS) return 1;
@@ -35,16 +45,18 @@ int hf_itruth(vec2 v) {
 }
 vec2 hf_ibool(int t) { return t == 1 ? vec2(1.0) : (t == 0 ? vec2(0.0) : vec2(0.0, 1.0)); }
 vec2 hf_ineg(vec2 a) { return vec2(-a.y, -a.x); }
-vec2 hf_iadd(vec2 a, vec2 b) { return hf_iw(a + b); }
-vec2 hf_isub(vec2 a, vec2 b) { return hf_iw(vec2(a.x - b.y, a.y - b.x)); }
+vec2 hf_iadd(vec2 a, vec2 b) { return hf_iov(hf_iw(a + b), a, b); }
+vec2 hf_isub(vec2 a, vec2 b) { return hf_iov(hf_iw(vec2(a.x - b.y, a.y - b.x)), a, b); }
 vec2 hf_imul(vec2 a, vec2 b) {
   vec4 p = vec4(a.x * b.x, a.x * b.y, a.y * b.x, a.y * b.y);
-  return hf_iw(vec2(min(min(p.x, p.y), min(p.z, p.w)), max(max(p.x, p.y), max(p.z, p.w))));
+  vec2 r = vec2(min(min(p.x, p.y), min(p.z, p.w)), max(max(p.x, p.y), max(p.z, p.w)));
+  return hf_iov(hf_iw(r), a, b);
 }
 vec2 hf_idiv(vec2 a, vec2 b) {
   if (b.x <= 0.0 && b.y >= 0.0) return vec2(-HF_BIG, HF_BIG);
   vec4 q = vec4(a.x / b.x, a.x / b.y, a.y / b.x, a.y / b.y);
-  return hf_iw(vec2(min(min(q.x, q.y), min(q.z, q.w)), max(max(q.x, q.y), max(q.z, q.w))));
+  vec2 r = vec2(min(min(q.x, q.y), min(q.z, q.w)), max(max(q.x, q.y), max(q.z, q.w)));
+  return hf_iov(hf_iw(r), a, b);
 }
 vec2 hf_iabs(vec2 a) {
   if (a.x >= 0.0) return a;
@@ -53,7 +65,7 @@ vec2 hf_iabs(vec2 a) {
 }
 vec2 hf_isquare(vec2 a) {
   vec2 m = hf_iabs(a);
-  return hf_iw(m * m);
+  return hf_iov(hf_iw(m * m), a, a);
 }
 vec2 hf_isqrt(vec2 a) {
   if (a.y < 0.0) {
@@ -62,7 +74,7 @@ vec2 hf_isqrt(vec2 a) {
   }
   return hf_iw(sqrt(max(a, vec2(0.0))));
 }
-vec2 hf_iexp(vec2 a) { return hf_iwt(exp(a)); }
+vec2 hf_iexp(vec2 a) { return hf_iov(hf_iwt(exp(a)), a, a); }
 vec2 hf_ilog(vec2 a) {
   if (a.y <= 0.0) hf_iempty = true;
   float lo = a.x > 0.0 ? log(a.x) : -HF_BIG;
@@ -107,11 +119,11 @@ vec2 hf_iatan2(vec2 y, vec2 x) {
   vec4 c = vec4(hf_atan2(y.x, x.x), hf_atan2(y.x, x.y), hf_atan2(y.y, x.x), hf_atan2(y.y, x.y));
   return hf_iwt(vec2(min(min(c.x, c.y), min(c.z, c.w)), max(max(c.x, c.y), max(c.z, c.w))));
 }
-vec2 hf_isinh(vec2 a) { return hf_iwt(sinh(a)); }
+vec2 hf_isinh(vec2 a) { return hf_iov(hf_iwt(sinh(a)), a, a); }
 vec2 hf_icosh(vec2 a) {
   float c0 = cosh(a.x), c1 = cosh(a.y);
   float lo = (a.x <= 0.0 && a.y >= 0.0) ? 1.0 : min(c0, c1);
-  return hf_iwt(vec2(lo, max(c0, c1)));
+  return hf_iov(hf_iwt(vec2(lo, max(c0, c1))), a, a);
 }
 vec2 hf_itanh(vec2 a) { return clamp(hf_iwt(vec2(hf_tanh(a.x), hf_tanh(a.y))), -1.0, 1.0); }
 vec2 hf_imin(vec2 a, vec2 b) { return min(a, b); }
@@ -159,7 +171,7 @@ vec2 hf_ipow(vec2 a, vec2 b) {
 // Their float error scales with the operands, not the result (a + sqrt(a^2 + b^2) cancels).
 vec2 hf_irw(vec2 r, vec2 a, vec2 b) {
   float m = max(abs(a.x), abs(a.y)) + max(abs(b.x), abs(b.y));
-  return hf_iwiden(r, 4.8e-7, 1e-30 + 6e-7 * m);
+  return hf_iov(hf_iwiden(r, 4.8e-7, 1e-30 + 6e-7 * m), a, b);
 }
 vec2 hf_iror(vec2 a, vec2 b) { return hf_irw(vec2(hf_ror(a.x, b.x), hf_ror(a.y, b.y)), a, b); }
 vec2 hf_irand(vec2 a, vec2 b) { return hf_irw(vec2(hf_rand(a.x, b.x), hf_rand(a.y, b.y)), a, b); }
