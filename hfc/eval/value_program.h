@@ -10,8 +10,8 @@ namespace hfc {
 
 // Every instruction whose value flows only into stores to attribute slots (directly or
 // through other such instructions; a store to s[] by index included) becomes the constant 0,
-// so it can raise no error (a store of a value to an attribute slot stays, storing 0). Where an attribute
-// slot is read by the model (s[] used in f's own computation), the program is returned
+// so it can raise no error (a store of a value to an attribute slot stays, storing 0). Where an
+// attribute slot is read by the model (s[] used in f's own computation), the program is returned
 // unchanged: an attribute's error is then f's.
 Program valueProgram(const Program& p);
 

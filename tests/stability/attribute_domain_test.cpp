@@ -49,8 +49,7 @@ TEST(AttributeDomain, ValueProgramGivesFItsValue) {
   // Where f reads the attribute, its error is f's.
   hfc::Program q;
   ASSERT_TRUE(test::compileText(
-      "m(x[3], a[1], s[1]) { s[1] = sqrt(-x[1]); m = s[1] + 16 - x[1]^2 - x[2]^2; }", q,
-      &err))
+      "m(x[3], a[1], s[1]) { s[1] = sqrt(-x[1]); m = s[1] + 16 - x[1]^2 - x[2]^2; }", q, &err))
       << err;
   EXPECT_EQ(hfc::PointEvaluator(hfc::valueProgram(q)).eval(x, a).status,
             hfc::EvalStatus::DomainError);
