@@ -57,20 +57,28 @@ CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
   addInteger(*cmd, "--frames", o.frames, 1, 100000,
              "render N frames of the scene and end with one line frames=N median_ms=M fps=F "
              "device=D; default: one frame, no timing line");
-  cmd->add_flag("--stats", o.stats,
-                "after the render print stats: points=N ops=M ops_per_point=R cells=C tapes=T "
-                "for the last frame (points evaluated, tape ops they ran after pruning, sign-grid "
-                "cells, distinct pruned tapes; the GPU gives its full tape length per point)");
+  cmd->add_flag(
+      "--stats", o.stats,
+      "after the render print stats: points=N ops=M ops_per_point=R cells=C tapes=T "
+      "for the last frame (points evaluated, tape ops they ran after pruning, sign-grid "
+      "cells, distinct pruned tapes; the GPU gives its full tape length per point, or with "
+      "its pruned search the ops per point estimated from the prune masks)");
   addBackendOptions(*cmd, o.backend);
   return cmd;
 }
 
 // The --stats line. The CPU counts its points and the ops of the (pruned) tapes they ran; the
-// GPU runs the full tape at every point it evaluates and counts no points.
+// GPU counts no points: it runs the full tape at every point it evaluates, or with the pruned
+// search the ops its prune masks leave (an estimate).
 static void printStats(const RenderInfo& info, const hfc::Program& program) {
   if (info.points > 0) {
     std::printf("stats: points=%ld ops=%ld ops_per_point=%.1f cells=%ld tapes=%ld\n", info.points,
                 info.ops, static_cast<double>(info.ops) / info.points, info.cells, info.tapes);
+  } else if (info.estimatedOpsPerPoint > 0) {
+    std::printf(
+        "stats: points=n/a ops=n/a ops_per_point=%.1f cells=%ld tapes=%ld (estimated from "
+        "the prune masks; full tape %d)\n",
+        info.estimatedOpsPerPoint, info.cells, info.tapes, hfc::evaluationOps(program));
   } else {
     std::printf("stats: points=n/a ops=n/a ops_per_point=%d cells=0 tapes=1 (the full tape)\n",
                 hfc::evaluationOps(program));

@@ -71,6 +71,12 @@ class GpuRenderer : public Renderer {
     if (!textures_) textures_ = std::make_unique<gpu::RayTextures>();
     if (secondary.any()) bindEnvironment(scene, chain);
     chain.run(scene, *textures_, opts_.tileSize, opts_.submitBudgetMs);
+    if (pruned) {
+      const hfc::PruneMask& m = pruned_.mask();
+      info.cells = static_cast<long>(m.dims()[0]) * m.dims()[1] * m.dims()[2];
+      info.tapes = m.guards().empty() ? 1 : m.distinctChoices();
+      info.estimatedOpsPerPoint = m.guards().empty() ? m.fullOps() : m.meanOps();
+    }
     Frame f = readBack(window.width, window.height, info);
     if (secondary.any()) info.stackOverflows += secondaryStackFull(secondary);
     info.nonFiniteSamples = makeColorFinite(f);

@@ -55,7 +55,8 @@ const hfc::PruneMask* PrunedSearch::prepare(const hfc::Program& program, const S
     const double hi[3] = {scene.boxMax[0], scene.boxMax[1], scene.boxMax[2]};
     hfc::SignGridOptions opt;
     opt.resolution = res;
-    grid_ = std::make_unique<hfc::SignGrid>(hfc::SignGrid::build(program, scene.params, lo, hi, opt));
+    grid_ =
+        std::make_unique<hfc::SignGrid>(hfc::SignGrid::build(program, scene.params, lo, hi, opt));
     boxMin_ = scene.boxMin, boxMax_ = scene.boxMax, params_ = scene.params, res_ = res;
     mask_.reset();
   }
@@ -63,8 +64,8 @@ const hfc::PruneMask* PrunedSearch::prepare(const hfc::Program& program, const S
   if (!mask_ || guards_ != maxGuards) {
     hfc::PruneMaskOptions opt;
     opt.maxGuards = maxGuards;
-    mask_ = std::make_unique<hfc::PruneMask>(
-        hfc::PruneMask::build(program, scene.params, *grid_, opt));
+    mask_ =
+        std::make_unique<hfc::PruneMask>(hfc::PruneMask::build(program, scene.params, *grid_, opt));
     guards_ = maxGuards;
     if (std::getenv("FREP_GPU_STATS")) {
       const hfc::SignGridStats& st = grid_->stats();

@@ -177,11 +177,11 @@ class Emitter {
     const std::string whole =
         glsl::valueForm().pure(in.op, val(in.a), val(in.b), select ? val(in.c) : std::string());
     if (select)
-      def(i, c + " == 2u ? " + val(in.b) + " : (" + c + " == 3u ? " + val(in.c) + " : " + whole +
-                 ")");
+      def(i,
+          c + " == 2u ? " + val(in.b) + " : (" + c + " == 3u ? " + val(in.c) + " : " + whole + ")");
     else
-      def(i, c + " == 1u ? " + val(in.a) + " : (" + c + " == 2u ? " + val(in.b) + " : " + whole +
-                 ")");
+      def(i,
+          c + " == 1u ? " + val(in.a) + " : (" + c + " == 2u ? " + val(in.b) + " : " + whole + ")");
   }
 
   const Program& p_;

@@ -93,7 +93,8 @@ PruneMask PruneMask::build(const Program& program, std::span<const double> param
       Interval box[3];
       for (int a = 0; a < 3; ++a) {
         const double lo = grid.lo()[a], size = grid.cellSize()[a];
-        box[a] = {lo + (idx[a] - CellTapes::kPad) * size, lo + (idx[a] + 1 + CellTapes::kPad) * size};
+        box[a] = {lo + (idx[a] - CellTapes::kPad) * size,
+                  lo + (idx[a] + 1 + CellTapes::kPad) * size};
       }
       pruner.choose(box, pv, &choice[q * np]);
     }

@@ -37,8 +37,8 @@ class PruneMask {
   // distance (in cells, capped at 255) to the nearest cell not proven outside, as
   // SignGrid::distances(Outside): a sample in a cell with distance >= 1 (proven outside, with
   // the grid's margin and a thousandth of a cell around it) is negative and the entry search
-  // need not evaluate it; all cells within distance - 1 of it are proven outside too. Words 1..3: guard g's choice in bits 2g..2g+1
-  // of words 1.. (0: both operands, 1: operand a, 2: b, 3: c).
+  // need not evaluate it; all cells within distance - 1 of it are proven outside too. Words 1..3:
+  // guard g's choice in bits 2g..2g+1 of words 1.. (0: both operands, 1: operand a, 2: b, 3: c).
   const std::vector<uint32_t>& words() const { return words_; }
   // The instructions guarded by the choice bits, in bit order (an empty list: no choice bits).
   const std::vector<int>& guards() const { return guards_; }

@@ -14,6 +14,7 @@
 #include "hfc/compile.h"
 #include "hfc/glsl/guarded_value.h"
 #include "hfc/ir/ir.h"
+#include "hfc/methods/cell_tapes.h"
 #include "hfc/methods/prune_mask.h"
 #include "render/scene_file.h"
 
@@ -69,21 +70,26 @@ Diff compare(const Frame& a, const Frame& b) {
   return d;
 }
 
-Frame render(const hfc::Program& p, Scene s, bool prune, int guards) {
+Frame render(const hfc::Program& p, Scene s, bool prune, int guards, RenderInfo& info) {
   s.method.prune = prune;
   GpuOptions o;
   o.pruneGuards = guards;
-  RenderInfo info;
   return makeGpuRenderer(p, "", o)->render(s, info);
 }
 
 // Renders with pruning off, then on (with `guards` choice bits); returns the hit count.
-long check(const hfc::Program& p, Scene s, const std::string& name, int guards, int size = 64) {
+// infoOn: the pruned frame's (--stats: cells, distinct choices, estimated ops per point).
+long check(const hfc::Program& p, Scene s, const std::string& name, int guards, int size = 64,
+           RenderInfo* infoOn = nullptr) {
   s.width = s.height = size;
   s.method.method = Method::Approx;
   s.method.signGrid = 40;
-  const Frame off = render(p, s, false, 0);
-  const Frame on = render(p, s, true, guards);
+  RenderInfo a, b;
+  const Frame off = render(p, s, false, 0, a);
+  const Frame on = render(p, s, true, guards, b);
+  EXPECT_EQ(a.estimatedOpsPerPoint, 0) << name;  // the plain search: no estimate
+  EXPECT_GT(b.cells, 0) << name;
+  if (infoOn) *infoOn = b;
   const Diff d = compare(off, on);
   std::printf("%s (%d guards): %ld hits, max depth %.2g rel, max normal %.2g deg, colour %.2g\n",
               name.c_str(), guards, d.hits, d.maxDepthRel, d.maxAngleDeg, d.maxColour);
@@ -119,7 +125,12 @@ TEST(GpuPrune, GuardedShaderSameImageOnShikki) {
   ASSERT_TRUE(m.ok);
   ASSERT_TRUE(hfc::guardedValueApplies(m.program));
   const Scene s = loadSceneFile((assets / "scenes" / "shikki.scene").string());
-  EXPECT_GT(check(m.program, s, "shikki.hf", hfc::PruneMask::kMaxGuards, 48), 300);
+  RenderInfo info;
+  EXPECT_GT(check(m.program, s, "shikki.hf", hfc::PruneMask::kMaxGuards, 48, &info), 300);
+  // --stats: the masks leave far fewer ops than the full tape's 431, in many distinct choices
+  EXPECT_GT(info.estimatedOpsPerPoint, 10);
+  EXPECT_LT(info.estimatedOpsPerPoint, 0.5 * hfc::evaluationOps(m.program));
+  EXPECT_GT(info.tapes, 10);
 }
 
 // f = (sphere r 1 at -2) | (sphere r 1 at +2), each sphere its own 7 ops.
@@ -128,8 +139,8 @@ hfc::Program twoSpheres() {
   hfc::Builder b(p);
   auto sphere = [&](double cx) {
     hfc::ValueId dx = b.sub(b.input(0), b.constant(cx));
-    hfc::ValueId r2 = b.add(b.add(b.mul(dx, dx), b.mul(b.input(1), b.input(1))),
-                            b.mul(b.input(2), b.input(2)));
+    hfc::ValueId r2 =
+        b.add(b.add(b.mul(dx, dx), b.mul(b.input(1), b.input(1))), b.mul(b.input(2), b.input(2)));
     return b.sub(b.constant(1.0), r2);
   };
   const hfc::ValueId left = sphere(-2.0), right = sphere(2.0);
