@@ -38,6 +38,26 @@ bool isPrunableOp(Op op) {
          op == Op::Select;
 }
 
+// An addend x of y that float addition never sees: |x| below 2^-30 of |y|'s smallest magnitude
+// (round to nearest returns y exactly once |x| is below half an ulp of y, 2^-25 |y|; the
+// rest is room for the float values' rounding against the enclosures).
+constexpr double kNegligible = 0x1p-30;
+bool negligible(const Interval& x, const Interval& y) {
+  if (x.empty() || y.empty() || !std::isfinite(x.lo) || !std::isfinite(x.hi)) return false;
+  const double yMin = y.lo > 0 ? y.lo : (y.hi < 0 ? -y.hi : 0.0);
+  return std::isfinite(yMin) && std::max(-x.lo, x.hi) < kNegligible * yMin;
+}
+
+// An add or subtract of an exponential: where its magnitude falls below 2^-30 of the other
+// operand's, the sum is the other operand bit for bit (a log-sum-exp blend far from one of its
+// shapes). Only these are analysed: sums of other terms rarely differ by 2^30 over a cell.
+// The value is exact but the gradient is not (a component of the dropped operand's gradient
+// may exceed the kept one's), so only the search's tapes (with sign choices) take them.
+bool isExpSum(const Program& p, const Instr& in) {
+  if (in.op != Op::Add && in.op != Op::Sub) return false;
+  return p.code[in.b].op == Op::Exp || (in.op == Op::Add && p.code[in.a].op == Op::Exp);
+}
+
 // Whether an op may raise a point-mode domain error somewhere in the box of its operands.
 bool mayFail(Op op, const Interval& a, const Interval& b) {
   if (op == Op::Div) return !(b.lo >= kEps || b.hi <= -kEps);
@@ -115,7 +135,9 @@ TapePruner::TapePruner(const Program& p, bool signChoices) : prog_(p) {
   sign_.assign(n, 0);
   for (int i = 0; i < n; ++i) {
     sign_[i] = signChoices && ctx[i] == 1;
-    if (ctx[i] != 0 && !inRegion_[i] && isPrunableOp(p.code[i].op)) prunable_.push_back(i);
+    if (ctx[i] != 0 && !inRegion_[i] &&
+        (isPrunableOp(p.code[i].op) || (signChoices && isExpSum(p, p.code[i]))))
+      prunable_.push_back(i);
   }
 }
 
@@ -126,10 +148,13 @@ int TapePruner::removableOps() const {
   std::vector<ValueId> stack;
   for (int i : prunable_) {
     const Instr& in = p.code[i];
-    const bool choosable = in.op == Op::Min || in.op == Op::Max || in.op == Op::Select || sign_[i];
+    const bool choosable = in.op == Op::Min || in.op == Op::Max || in.op == Op::Select ||
+                           in.op == Op::Add || in.op == Op::Sub || sign_[i];
     if (!choosable) continue;
-    if (in.op != Op::Select) stack.push_back(in.a);
-    stack.push_back(in.b);
+    // an exponential sum drops only its exponential operand(s)
+    const bool expSum = in.op == Op::Add || in.op == Op::Sub;
+    if (in.op != Op::Select && (!expSum || p.code[in.a].op == Op::Exp)) stack.push_back(in.a);
+    if (!expSum || p.code[in.b].op == Op::Exp) stack.push_back(in.b);
     if (in.op == Op::Select) stack.push_back(in.c);
   }
   int count = 0;
@@ -206,7 +231,12 @@ void TapePruner::choose(const Interval box[3], std::span<const double> params,
     }
     const bool s = sign_[i];
     const Op op = in.op;
-    if (op == Op::Min) {
+    if (op == Op::Add || op == Op::Sub) {  // exact: the negligible exponential drops out
+      if (p.code[in.b].op == Op::Exp && negligible(b, a))
+        ch = 1;
+      else if (op == Op::Add && p.code[in.a].op == Op::Exp && negligible(a, b))
+        ch = 2;
+    } else if (op == Op::Min) {
       if (below(a, b))
         ch = 1;
       else if (below(b, a))
