@@ -1,7 +1,7 @@
 # Tape pruning per cell: images with pruning on and off agree on every model of assets/models
 # (and the stability suite when present), and on the peer models of ../shared when present.
 add_executable(prune_render_tests prune_render_test.cpp)
-target_link_libraries(prune_render_tests PRIVATE frep_cpu hfc_lower frep_render GTest::gtest_main)
+target_link_libraries(prune_render_tests PRIVATE frep_cpu hfc_lower hfc_batch frep_render GTest::gtest_main)
 frep_headers(prune_render_tests bench/eval/random_model.h)
 target_compile_definitions(prune_render_tests PRIVATE
   FREP_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -13,7 +14,9 @@
 
 #include "bench/eval/random_model.h"
 #include "cpu/cpu_renderer.h"
+#include "hfc/batch/batch_evaluator.h"
 #include "hfc/compile.h"
+#include "hfc/methods/cell_tapes.h"
 #include "render/scene_file.h"
 
 namespace frep::cpu::test {
@@ -158,6 +161,39 @@ TEST(PruneRender, SameImagesOnRandomModels) {
     hits += checkProgram(p, s, "random model " + std::to_string(seed), 48);
   }
   EXPECT_GT(hits, 200);  // many trees are mostly intersections and differences: few hits
+}
+
+// A log-sum-exp blend far from one of its shapes: over a box where exp(-30 (x + 2)) is below
+// 2^-30 of exp(-30 x), the search's tape drops it and its subtree, the refinement's keeps it,
+// and the search's value is the full tape's bit for bit.
+TEST(PruneRender, NegligibleExponentialDropsOut) {
+  hfc::CompiledModel m = hfc::compileSource(
+      "m(x[3], a[1]) { m = -log(exp(-30 * x[1]) + exp(-30 * (x[1] + 2 + sin(x[2] * x[3])))) / 30 "
+      "- 0.5; }",
+      "lse.hf");
+  ASSERT_TRUE(m.ok);
+  const hfc::Interval box[3] = {{0.1, 0.3}, {-1, 1}, {-1, 1}};
+  int ops[2];
+  for (int sign = 0; sign < 2; ++sign) {
+    hfc::TapePruner pr(m.program, sign == 1);
+    std::vector<uint8_t> choice(pr.prunableCount(), 0);
+    pr.choose(box, {}, choice.data());
+    ops[sign] = hfc::TapePruner::opCount(pr.prune(choice.data()));
+  }
+  const int full = hfc::evaluationOps(m.program);
+  EXPECT_EQ(ops[0], full);              // exact-choice tapes: the gradient needs the exponential
+  EXPECT_LE(ops[1] + 6, full) << full;  // sin, two muls, add, exp, the sum
+  hfc::TapePruner pr(m.program, true);
+  std::vector<uint8_t> choice(pr.prunableCount(), 0);
+  pr.choose(box, {}, choice.data());
+  hfc::BatchEvaluator a(m.program), b(pr.prune(choice.data()));
+  float xs[64], ys[64], zs[64], fa[64], fb[64];
+  for (int i = 0; i < 64; ++i)
+    xs[i] = 0.1f + 0.2f * i / 63, ys[i] = std::sin(i * 0.7f), zs[i] = std::cos(i * 1.3f);
+  a.eval(xs, ys, zs, fa, 64);
+  b.eval(xs, ys, zs, fb, 64);
+  for (int i = 0; i < 64; ++i)
+    EXPECT_EQ(std::bit_cast<uint32_t>(fa[i]), std::bit_cast<uint32_t>(fb[i]));
 }
 
 }  // namespace
