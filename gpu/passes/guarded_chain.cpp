@@ -49,7 +49,14 @@ bool PrunedSearch::applies(const Scene& scene, const hfc::Program& program, bool
 const hfc::PruneMask* PrunedSearch::prepare(const hfc::Program& program, const Scene& scene,
                                             int maxGuards) {
   const int res = scene.method.signGrid;
-  if (!grid_ || boxMin_ != scene.boxMin || boxMax_ != scene.boxMax || params_ != scene.params ||
+  // The parameters the model never reads do not change the grid (an animation of one keeps it).
+  std::vector<double> read = scene.params;
+  for (size_t i = 0; i < read.size(); ++i)
+    if (std::none_of(program.code.begin(), program.code.end(), [i](const hfc::Instr& in) {
+          return in.op == hfc::Op::Param && in.ia == static_cast<int>(i);
+        }))
+      read[i] = 0.0;
+  if (!grid_ || boxMin_ != scene.boxMin || boxMax_ != scene.boxMax || params_ != read ||
       res_ != res) {
     const double lo[3] = {scene.boxMin[0], scene.boxMin[1], scene.boxMin[2]};
     const double hi[3] = {scene.boxMax[0], scene.boxMax[1], scene.boxMax[2]};
@@ -57,7 +64,7 @@ const hfc::PruneMask* PrunedSearch::prepare(const hfc::Program& program, const S
     opt.resolution = res;
     grid_ =
         std::make_unique<hfc::SignGrid>(hfc::SignGrid::build(program, scene.params, lo, hi, opt));
-    boxMin_ = scene.boxMin, boxMax_ = scene.boxMax, params_ = scene.params, res_ = res;
+    boxMin_ = scene.boxMin, boxMax_ = scene.boxMax, params_ = read, res_ = res;
     mask_.reset();
   }
   if (grid_->empty()) return nullptr;
