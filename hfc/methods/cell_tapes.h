@@ -4,7 +4,8 @@
 // operand needed. Cells with the same choices share one pruned Program. Two kinds of choice
 // (docs/ray_methods.md, "Tape pruning per cell"):
 //   exact: min/max with one operand below the other by a margin, a Select with a decided
-//     condition: the value is the same, bit for bit, at every point of the cell;
+//     condition: the value is the same, bit for bit, at every point of the cell; with sign
+//     choices also a sum with an exp below 2^-30 of the other operand (the gradient is not);
 //   sign: where only the sign and zero set of a value matter (the result, and the operands of
 //     R-functions, min, max, Neg, Select branches and positive scalings of such values), an
 //     R-function, min or max whose sign is decided by one operand (f1 | f2 with f2 < 0: the
