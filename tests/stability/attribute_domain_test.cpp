@@ -11,6 +11,7 @@
 #include "hfc/eval/evaluators.h"
 #include "hfc/eval/value_program.h"
 #include "tests/renderer/assets.h"
+#include "tests/stability/hit_pixels.h"
 
 namespace frep {
 namespace {
@@ -18,12 +19,6 @@ namespace {
 const char* const kSphere =
     "m(x[3], a[1], s[3]) { s[1] = sqrt(-x[1]); s[2] = 0.5; s[3] = 0.5; "
     "m = 16 - x[1]^2 - x[2]^2 - x[3]^2; }";
-
-long hits(const Frame& f) {
-  long n = 0;
-  for (size_t i = 0; i < f.pixels(); ++i) n += f.hit[i] != 0.0f;
-  return n;
-}
 
 Scene scene(Method m) {
   Scene s;
@@ -68,17 +63,17 @@ TEST(AttributeDomain, ReferenceDrawsTheSurfaceWithNaNColours) {
   ASSERT_TRUE(test::compileText(kSphere, p, &err)) << err;
   RenderInfo fi;
   const Frame fl = makeCpuRenderer(p, CpuOptions{})->render(scene(Method::Approx), fi);
-  ASSERT_GT(hits(fl), 48 * 48 / 10);
-  ASSERT_GT(fi.nonFiniteSamples, hits(fl) / 4);  // the half with x > 0
+  ASSERT_GT(test::hitPixels(fl), 48 * 48 / 10);
+  ASSERT_GT(fi.nonFiniteSamples, test::hitPixels(fl) / 4);  // the half with x > 0
   CpuOptions ref;
   ref.reference = true;
   RenderInfo ri;
   const Frame r = makeCpuRenderer(p, ref)->render(scene(Method::Approx), ri);
-  EXPECT_EQ(hits(r), hits(fl)) << "reference against the CPU's float approx";
+  EXPECT_EQ(test::hitPixels(r), test::hitPixels(fl)) << "reference against the CPU's float approx";
   EXPECT_EQ(ri.nonFiniteSamples, fi.nonFiniteSamples);
   RenderInfo ii;
   const Frame iv = makeCpuRenderer(p, CpuOptions{})->render(scene(Method::Interval), ii);
-  EXPECT_EQ(hits(iv), hits(fl)) << "CPU interval (double point values)";
+  EXPECT_EQ(test::hitPixels(iv), test::hitPixels(fl)) << "CPU interval (double point values)";
 }
 
 }  // namespace

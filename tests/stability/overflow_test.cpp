@@ -12,6 +12,7 @@
 #include "hfc/compile.h"
 #include "hfc/methods/cell_tapes.h"
 #include "render/scene_file.h"
+#include "tests/stability/hit_pixels.h"
 
 namespace frep {
 namespace {
@@ -33,12 +34,6 @@ Case load() {
   return c;
 }
 
-long hits(const Frame& f) {
-  long n = 0;
-  for (size_t i = 0; i < f.pixels(); ++i) n += f.hit[i] != 0.0f;
-  return n;
-}
-
 TEST(Overflow, PruningKeepsTheFullTapesOverflow) {
   Case c = load();
   Scene s = c.scene;
@@ -47,7 +42,8 @@ TEST(Overflow, PruningKeepsTheFullTapesOverflow) {
     s.method.prune = prune;
     RenderInfo info;
     const Frame f = makeCpuRenderer(c.program, CpuOptions{})->render(s, info);
-    EXPECT_EQ(hits(f), 0) << "prune " << prune << ": 9e40 is inf in float, inf - inf NaN";
+    EXPECT_EQ(test::hitPixels(f), 0)
+        << "prune " << prune << ": 9e40 is inf in float, inf - inf NaN";
   }
 }
 
@@ -87,7 +83,7 @@ TEST(Overflow, CpuIntervalIsTheReferenceWithoutSplittingToTheTolerance) {
   ref.reference = true;
   s.method.method = Method::Approx;
   const Frame r = makeCpuRenderer(c.program, ref)->render(s, ri);
-  ASSERT_GT(hits(r), 64 * 64 / 4);
+  ASSERT_GT(test::hitPixels(r), 64 * 64 / 4);
   const CompareResult cr = compareFrames(iv, r, CompareThresholds{});
   EXPECT_EQ(cr.maskDiff - cr.maskDiffSilhouette, 0);
   // Every ray ended by its enclosures, none after 4 x max_steps ranges (it was every ray).

@@ -237,7 +237,9 @@ TEST(RunawayLoopBackends, SameRaysEndedOnBothBackends) {
       const Frame c = makeCpuRenderer(p, CpuOptions{})->render(s, ci);
       const std::string what = std::string(src) + " " + hfc::rayMethodName(m);
       EXPECT_GT(ci.loopCapHits, 0) << what;
-      if (m == Method::Approx) EXPECT_EQ(gi.loopCapHits, ci.loopCapHits) << what;
+      if (m == Method::Approx) {
+        EXPECT_EQ(gi.loopCapHits, ci.loopCapHits) << what;
+      }
       CompareResult r = compareFrames(g, c, CompareThresholds{});
       EXPECT_EQ(r.maskDiff - r.maskDiffSilhouette, 0) << what;
     }

@@ -15,6 +15,7 @@
 #include "render/camera.h"
 #include "tests/renderer/assets.h"
 #include "tests/renderer/backend.h"
+#include "tests/stability/hit_pixels.h"
 
 namespace frep::test {
 namespace {
@@ -40,11 +41,6 @@ class Semantics : public BackendTest {
     }
     return render(p, s, info);
   }
-  static long hits(const Frame& f) {
-    long n = 0;
-    for (size_t i = 0; i < f.pixels(); ++i) n += f.hit[i] != 0.0f;
-    return n;
-  }
   static long nonFinite(const Frame& f) {
     long n = 0;
     for (size_t i = 0; i < f.pixels(); ++i)
@@ -62,11 +58,11 @@ TEST_P(Semantics, ZeroTouchedWithoutSignChangeIsNoSurface) {
   const std::string withSphere =
       "m(x[3], a[1]) { array c[3]; c = [2, 0, 0]; m = hfSphere(x, c, 2) | -(x[2] * x[2]); }";
   for (Method m : {Method::Approx, Method::Interval, Method::Analytic}) {
-    EXPECT_EQ(hits(renderText(plane, m)), 0) << hfc::rayMethodName(m);
+    EXPECT_EQ(hitPixels(renderText(plane, m)), 0) << hfc::rayMethodName(m);
     const Frame f = renderText(withSphere, m);
     const Frame sphereOnly =
         renderText("m(x[3], a[1]) { array c[3]; c = [2, 0, 0]; m = hfSphere(x, c, 2); }", m);
-    EXPECT_NEAR(hits(f), hits(sphereOnly), 2) << hfc::rayMethodName(m);
+    EXPECT_NEAR(hitPixels(f), hitPixels(sphereOnly), 2) << hfc::rayMethodName(m);
   }
 }
 
@@ -74,7 +70,7 @@ TEST_P(Semantics, ZeroTouchedWithoutSignChangeIsNoSurface) {
 TEST_P(Semantics, NaNIsOutsideAndNeverAPixel) {
   for (Method m : kSearches) {
     const Frame f = renderText("m(x[3], a[1]) { m = sqrt(-1 - x[1] * x[1]); }", m);
-    EXPECT_EQ(hits(f), 0) << hfc::rayMethodName(m);
+    EXPECT_EQ(hitPixels(f), 0) << hfc::rayMethodName(m);
     EXPECT_EQ(nonFinite(f), 0) << hfc::rayMethodName(m);
   }
 }
@@ -87,9 +83,9 @@ TEST_P(Semantics, DomainHoleCutsTheSolid) {
   RenderInfo info;
   const Frame a = renderText(src, Method::Approx, &info);
   const Frame i = renderText(src, Method::Interval, &info);
-  const long h = hits(a);
+  const long h = hitPixels(a);
   EXPECT_GT(h, 100);
-  EXPECT_NEAR(hits(i), h, 3);
+  EXPECT_NEAR(hitPixels(i), h, 3);
   // the camera looks from +x+y+z: every hit point has x >= 0 (within a step)
   for (const Frame* f : {&a, &i}) {
     Scene s;
@@ -120,7 +116,7 @@ TEST_P(Semantics, RunTimeDomainErrorsHaveNoValue) {
     for (Method m : kSearches) {
       if (m == Method::Interval && src == models[0]) continue;
       const Frame f = renderText(src, m);
-      EXPECT_EQ(hits(f), 0) << src << " " << hfc::rayMethodName(m);
+      EXPECT_EQ(hitPixels(f), 0) << src << " " << hfc::rayMethodName(m);
       EXPECT_EQ(nonFinite(f), 0) << src << " " << hfc::rayMethodName(m);
     }
 }
@@ -136,7 +132,7 @@ TEST_P(Semantics, LoopCapEndsTheRayAndIsCounted) {
   const Frame f = renderText(src, Method::Approx, &info, 32);
   EXPECT_GT(info.loopCapHits, 100);
   EXPECT_LE(info.loopCapHits, 32 * 32);
-  EXPECT_LT(hits(f), 32);
+  EXPECT_LT(hitPixels(f), 32);
   EXPECT_EQ(nonFinite(f), 0);
 }
 
