@@ -17,6 +17,7 @@
 #include "hfc/methods/cell_tapes.h"
 #include "hfc/methods/prune_mask.h"
 #include "render/scene_file.h"
+#include "tests/prune/frame_diff.h"
 
 namespace frep::gpu::test {
 namespace {
@@ -30,44 +31,6 @@ bool haveGl() {
   } catch (const ContextError&) {
     return false;
   }
-}
-
-struct Diff {
-  long hits = 0, maskDiffs = 0, stepDiffs = 0, depthDiffs = 0, normalDiffs = 0, colourDiffs = 0;
-  double maxDepthRel = 0, maxAngleDeg = 0, maxColour = 0;
-};
-
-Diff compare(const Frame& a, const Frame& b) {
-  Diff d;
-  for (size_t i = 0; i < a.pixels(); ++i) {
-    d.hits += a.hit[i] != 0.0f;
-    d.stepDiffs += a.steps[i] != b.steps[i];
-    if (a.hit[i] != b.hit[i]) {
-      ++d.maskDiffs;
-      continue;
-    }
-    if (a.hit[i] != 0.0f) {
-      const double rel = std::fabs(double(a.depth[i]) - b.depth[i]) / std::fabs(double(a.depth[i]));
-      d.maxDepthRel = std::max(d.maxDepthRel, rel);
-      d.depthDiffs += rel > 1e-6;
-      double dot = 0, na = 0, nb = 0;
-      for (int k = 0; k < 3; ++k) {
-        dot += double(a.normal[3 * i + k]) * b.normal[3 * i + k];
-        na += double(a.normal[3 * i + k]) * a.normal[3 * i + k];
-        nb += double(b.normal[3 * i + k]) * b.normal[3 * i + k];
-      }
-      const double c = std::clamp(dot / std::sqrt(na * nb), -1.0, 1.0);
-      const double deg = std::acos(c) * 180.0 / M_PI;
-      d.maxAngleDeg = std::max(d.maxAngleDeg, deg);
-      d.normalDiffs += deg > 0.01;
-    }
-    for (int k = 0; k < 4; ++k) {
-      const double c = std::fabs(a.color[4 * i + k] - b.color[4 * i + k]);
-      d.maxColour = std::max(d.maxColour, c);
-      d.colourDiffs += c > 1.0 / 1024;
-    }
-  }
-  return d;
 }
 
 Frame render(const hfc::Program& p, Scene s, bool prune, int guards, RenderInfo& info) {
@@ -90,7 +53,7 @@ long check(const hfc::Program& p, Scene s, const std::string& name, int guards, 
   EXPECT_EQ(a.estimatedOpsPerPoint, 0) << name;  // the plain search: no estimate
   EXPECT_GT(b.cells, 0) << name;
   if (infoOn) *infoOn = b;
-  const Diff d = compare(off, on);
+  const frep::test::FrameDiff d = frep::test::diffFrames(off, on);
   std::printf("%s (%d guards): %ld hits, max depth %.2g rel, max normal %.2g deg, colour %.2g\n",
               name.c_str(), guards, d.hits, d.maxDepthRel, d.maxAngleDeg, d.maxColour);
   EXPECT_EQ(d.maskDiffs, 0) << name;

@@ -18,47 +18,12 @@
 #include "hfc/compile.h"
 #include "hfc/methods/cell_tapes.h"
 #include "render/scene_file.h"
+#include "tests/prune/frame_diff.h"
 
 namespace frep::cpu::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Diff {
-  long hits = 0, maskDiffs = 0, depthDiffs = 0, normalDiffs = 0, colourDiffs = 0;
-  double maxDepthRel = 0, maxAngleDeg = 0, maxColour = 0;
-};
-
-Diff compare(const Frame& a, const Frame& b) {
-  Diff d;
-  for (size_t i = 0; i < a.pixels(); ++i) {
-    d.hits += a.hit[i] != 0.0f;
-    if (a.hit[i] != b.hit[i]) {
-      ++d.maskDiffs;
-      continue;
-    }
-    if (a.hit[i] != 0.0f) {
-      const double rel = std::fabs(double(a.depth[i]) - b.depth[i]) / std::fabs(double(a.depth[i]));
-      d.maxDepthRel = std::max(d.maxDepthRel, rel);
-      d.depthDiffs += rel > 1e-6;
-      double x[3], y[3];
-      for (int k = 0; k < 3; ++k) x[k] = a.normal[3 * i + k], y[k] = b.normal[3 * i + k];
-      const double cx = x[1] * y[2] - x[2] * y[1], cy = x[2] * y[0] - x[0] * y[2],
-                   cz = x[0] * y[1] - x[1] * y[0];
-      const double deg = std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz),
-                                    x[0] * y[0] + x[1] * y[1] + x[2] * y[2]) *
-                         180.0 / M_PI;
-      d.maxAngleDeg = std::max(d.maxAngleDeg, deg);
-      d.normalDiffs += deg > 0.01;
-    }
-    for (int k = 0; k < 4; ++k) {
-      const double c = std::fabs(a.color[4 * i + k] - b.color[4 * i + k]);
-      d.maxColour = std::max(d.maxColour, c);
-      d.colourDiffs += c > 1.0 / 1024;  // the same 8-bit colour, with room for rounding
-    }
-  }
-  return d;
-}
 
 Frame render(const hfc::Program& p, Scene s, bool prune, RenderInfo* out = nullptr) {
   s.method.prune = prune;
@@ -81,7 +46,7 @@ long checkProgram(const hfc::Program& p, Scene s, const std::string& name, int s
     EXPECT_GT(infoOn.tapes, 10);
     EXPECT_LT(infoOn.ops * 3, infoOff.ops);
   }
-  const Diff d = compare(off, on);
+  const frep::test::FrameDiff d = frep::test::diffFrames(off, on);
   std::printf("%s: %ld hits, max depth %.2g rel, max normal %.2g deg, max colour %.2g\n",
               name.c_str(), d.hits, d.maxDepthRel, d.maxAngleDeg, d.maxColour);
   const std::string model = name;
