@@ -1,11 +1,12 @@
 // The memory a render will take, estimated before anything is allocated, against what the
-// machine can give: MemAvailable, the address-space limit (ulimit -v) and the
-// cgroup's memory.max. A render past it is refused with both numbers in the message.
+// machine can give (render/available_memory.h). A render past it is refused with both
+// numbers in the message.
 #pragma once
 
 #include <cstddef>
 #include <string>
 
+#include "render/available_memory.h"
 #include "render/scene.h"
 
 namespace frep {
@@ -18,14 +19,8 @@ constexpr size_t kHostBytesPerPixel = 56;
 // The estimate for a width x height frame of the scene (host memory).
 size_t renderMemoryEstimate(const Scene& scene);
 
-// The bytes this process may still allocate; SIZE_MAX when nothing says.
-size_t availableMemory();
-
 // Throws AppError "a WxH render needs about X GiB of memory (N bytes per pixel); only Y GiB
 // are available (...): use a smaller --size" when the estimate is over what is available.
 void checkRenderMemory(const Scene& scene);
-
-// "1.5 GiB", "320 MiB": for messages.
-std::string formatBytes(double bytes);
 
 }  // namespace frep

@@ -12,7 +12,8 @@ foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
   endif()
 endforeach()
 
-add_library(frep_image atomic_file.cpp environment_loader.cpp exr_io.cpp png_check.cpp png_io.cpp)
+add_library(frep_image atomic_file.cpp decode_budget.cpp environment_loader.cpp exr_io.cpp oiio_pixels.cpp
+  png_check.cpp png_io.cpp)
 frep_headers(frep_image image)
 target_link_libraries(frep_image PUBLIC frep_render PRIVATE OpenEXR::OpenEXR OpenImageIO::OpenImageIO
   PNG::PNG)

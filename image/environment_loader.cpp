@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 #include "image/environment_loader.h"
+#include "image/oiio_pixels.h"
 #include "image/png_check.h"
 
 namespace frep {
@@ -23,39 +25,39 @@ std::string faceFile(const std::filesystem::path& dir, const char* name) {
                            ": environment face missing (expected px nx py ny pz nz .png or .exr)");
 }
 
-// Reads a whole image as float RGB (row 0 at the top); width and height out.
-std::vector<float> readRgb(const std::string& path, int& width, int& height, const char* what) {
+// Float RGB (row 0 at the top) of an open image whose spec the caller has checked.
+std::vector<float> readRgb(OIIO::ImageInput& in, const std::string& path, const char* what) {
+  const int ch = in.spec().nchannels;
+  const size_t n = static_cast<size_t>(in.spec().width) * in.spec().height;
+  const std::vector<float> px = readFloatPixels(in, path, what);
+  in.close();
+  std::vector<float> rgb(n * 3);
+  for (size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) rgb[3 * i + k] = px[i * ch + std::min(k, ch - 1)];
+  return rgb;
+}
+
+std::unique_ptr<OIIO::ImageInput> openImage(const std::string& path, const char* what) {
   if (std::string bad = pngProblem(path); !bad.empty())
     throw std::runtime_error(path + ": cannot read " + what + ": " + bad);
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw std::runtime_error(path + ": cannot read " + what + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  width = spec.width, height = spec.height;
-  const int ch = spec.nchannels;
-  if (width <= 0 || height <= 0 || ch <= 0)
-    throw std::runtime_error(path + ": " + what + " has no pixels");
-  std::vector<float> px(static_cast<size_t>(width) * height * ch);
-  if (!in->read_image(0, 0, 0, ch, OIIO::TypeDesc::FLOAT, px.data()))
-    throw std::runtime_error(path + ": cannot read " + what + ": " + in->geterror());
-  in->close();
-  std::vector<float> rgb(static_cast<size_t>(width) * height * 3);
-  for (size_t i = 0; i < static_cast<size_t>(width) * height; ++i)
-    for (int k = 0; k < 3; ++k) rgb[3 * i + k] = px[i * ch + std::min(k, ch - 1)];
-  return rgb;
+  return in;
 }
 
 // One image holding all six faces: a 6:1 strip (px nx py ny pz nz, left to right) or the
 // 4:3 horizontal cross (row 1: nx pz px nz; py above pz, ny below it), each face oriented
 // as cubeFace() reads it, which is how the cross unfolds the box seen from inside.
 EnvironmentMap loadEnvironmentImage(const std::string& path) {
-  int w, h;
-  const std::vector<float> rgb = readRgb(path, w, h, "environment image");
+  auto in = openImage(path, "environment image");
+  const int w = in->spec().width, h = in->spec().height;
+  const long long w64 = w, h64 = h;
   EnvironmentMap env;
   int cell[6][2];  // face -> (column, row) in units of the face size
-  if (w == 6 * h) {
+  if (w > 0 && w64 == 6 * h64) {
     env.size = h;
     for (int f = 0; f < 6; ++f) cell[f][0] = f, cell[f][1] = 0;
-  } else if (3 * w == 4 * h && w % 4 == 0) {
+  } else if (w > 0 && 3 * w64 == 4 * h64 && w % 4 == 0) {
     env.size = w / 4;
     const int layout[6][2] = {{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}};
     for (int f = 0; f < 6; ++f) cell[f][0] = layout[f][0], cell[f][1] = layout[f][1];
@@ -64,6 +66,7 @@ EnvironmentMap loadEnvironmentImage(const std::string& path) {
                              std::to_string(h) +
                              "; expected a 6:1 strip (px nx py ny pz nz) or a 4:3 cross");
   }
+  const std::vector<float> rgb = readRgb(*in, path, "environment image");
   const int n = env.size;
   for (int f = 0; f < 6; ++f) {
     std::vector<float>& out = env.faces[f];
@@ -89,25 +92,14 @@ EnvironmentMap loadEnvironmentMap(const std::string& folder) {
   EnvironmentMap env;
   for (int f = 0; f < 6; ++f) {
     const std::string path = faceFile(dir, kFaces[f]);
-    if (std::string bad = pngProblem(path); !bad.empty())
-      throw std::runtime_error(path + ": cannot read environment face: " + bad);
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw std::runtime_error(path + ": cannot read environment face: " + OIIO::geterror());
+    auto in = openImage(path, "environment face");
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width != spec.height || spec.width <= 0)
       throw std::runtime_error(path + ": environment face is not square");
     if (f == 0) env.size = spec.width;
     if (spec.width != env.size)
       throw std::runtime_error(path + ": environment faces differ in size");
-    const int ch = spec.nchannels;
-    std::vector<float> px(static_cast<size_t>(env.size) * env.size * ch);
-    if (!in->read_image(0, 0, 0, ch, OIIO::TypeDesc::FLOAT, px.data()))
-      throw std::runtime_error(path + ": cannot read environment face: " + in->geterror());
-    in->close();
-    std::vector<float>& out = env.faces[f];
-    out.resize(static_cast<size_t>(env.size) * env.size * 3);
-    for (size_t i = 0; i < static_cast<size_t>(env.size) * env.size; ++i)
-      for (int k = 0; k < 3; ++k) out[3 * i + k] = px[i * ch + std::min(k, ch - 1)];
+    env.faces[f] = readRgb(*in, path, "environment face");
   }
   return env;
 }

@@ -10,6 +10,7 @@
 #include <exception>
 
 #include "image/atomic_file.h"
+#include "image/decode_budget.h"
 #include "image/image_io.h"
 
 namespace frep {
@@ -36,6 +37,18 @@ Imf::Slice sliceFor(std::vector<float>& v, int stride, int offset, int width, do
   size_t xs = sizeof(float) * stride, ys = xs * width;
   char* base = reinterpret_cast<char*>(v.data() + offset) - originX * xs - originY * ys;
   return Imf::Slice(Imf::FLOAT, base, xs, ys, 1, 1, fill);
+}
+
+// The floats per pixel of a Frame's layers: colour 4, depth, normal 3, hit, steps.
+constexpr size_t kFrameFloats = 10;
+
+// Slices of f's layers for the channels the file has, f's row 0 at file row originY.
+Imf::FrameBuffer frameBufferFor(Frame& f, const Imf::ChannelList& have, int originX, int originY) {
+  Imf::FrameBuffer fb;
+  for (const ChannelRef& c : kChannels)
+    if (have.findChannel(c.name))
+      fb.insert(c.name, sliceFor(f.*c.layer, c.stride, c.offset, f.width, 0.0, originX, originY));
+  return fb;
 }
 
 void checkLayers(const Frame& f) {
@@ -72,20 +85,25 @@ Frame readExr(const std::string& path) {
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
-    Frame f;
-    f.resize(dw.max.x - dw.min.x + 1, dw.max.y - dw.min.y + 1);
-    std::fill(f.depth.begin(), f.depth.end(), INFINITY);
+    const long long width = 1LL + dw.max.x - dw.min.x, height = 1LL + dw.max.y - dw.min.y;
     const Imf::ChannelList& have = file.header().channels();
+    int channels = 0;
+    for (auto c = have.begin(); c != have.end(); ++c) ++channels;
+    checkDecodedSize(path, "EXR", width, height, channels, kFrameFloats * sizeof(float));
     for (const char* need : {"R", "G", "B"})
       if (!have.findChannel(need)) throw ImageError(path + ": EXR has no channel " + need);
-    Imf::FrameBuffer fb;
-    for (const ChannelRef& c : kChannels) {
-      if (!have.findChannel(c.name)) continue;
-      fb.insert(c.name, sliceFor(f.*c.layer, c.stride, c.offset, f.width, 0.0, dw.min.x, dw.min.y));
+    if (decodedBytes(width, height, kFrameFloats * sizeof(float)) > kProbeAboveBytes) {
+      Frame lastRow;
+      lastRow.resize(static_cast<int>(width), 1);
+      file.setFrameBuffer(frameBufferFor(lastRow, have, dw.min.x, dw.max.y));
+      file.readPixels(dw.max.y, dw.max.y);
     }
+    Frame f;
+    f.resize(static_cast<int>(width), static_cast<int>(height));
+    std::fill(f.depth.begin(), f.depth.end(), INFINITY);
     if (!have.findChannel("A"))
       for (size_t i = 0; i < f.pixels(); ++i) f.color[4 * i + 3] = 1.0f;
-    file.setFrameBuffer(fb);
+    file.setFrameBuffer(frameBufferFor(f, have, dw.min.x, dw.min.y));
     file.readPixels(dw.min.y, dw.max.y);
     return f;
   } catch (const ImageError&) {

@@ -9,6 +9,7 @@
 
 #include "image/atomic_file.h"
 #include "image/image_io.h"
+#include "image/oiio_pixels.h"
 #include "image/png_check.h"
 
 namespace frep {
@@ -53,14 +54,11 @@ Image readImage(const std::string& path) {
     throw ImageError(path + ": cannot read image: " + bad);
   auto file = OIIO::ImageInput::open(path);
   if (!file) throw ImageError(path + ": cannot read image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = file->spec();
   Image img;
-  img.width = spec.width;
-  img.height = spec.height;
-  img.channels = spec.nchannels;
-  img.pixels.resize(static_cast<size_t>(img.width) * img.height * img.channels);
-  if (!file->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
-    throw ImageError(path + ": cannot read image: " + file->geterror());
+  img.width = file->spec().width;
+  img.height = file->spec().height;
+  img.channels = file->spec().nchannels;
+  img.pixels = readFloatPixels(*file, path, "image");
   file->close();
   return img;
 }

@@ -1,7 +1,7 @@
 # tests/robustness: hostile input and hostile environments: output files on a full disk or
 # under a signal, scene numbers the renderers cannot handle, option values, input sizes,
 # budgets (unit for the libraries, render for the commands end to end).
-add_executable(robustness_tests atomic_output_test.cpp)
+add_executable(robustness_tests atomic_output_test.cpp crafted_image_test.cpp)
 target_link_libraries(robustness_tests PRIVATE frep_image GTest::gtest_main)
 gtest_discover_tests(robustness_tests PROPERTIES LABELS unit)
 
