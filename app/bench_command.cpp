@@ -105,6 +105,9 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& o) {
       ->type_name("m1,m2");
   addNumber(*s, "--timeout", o.stability.timeoutS, 0.001, 86400,
             "seconds each render (the reference included) may take; default: 60");
+  addInteger(*s, "--frames", o.stability.frames, 1, 1000,
+             "frames each render times (the first, with the GPU's shader compile, included); "
+             "render_ms is their median; default: 5");
   s->add_option("--frep", o.stability.childExe,
                 "the frep program the renders run in; default: this one")
       ->type_name("FILE");

@@ -45,6 +45,7 @@ struct StabilityOptions {
   std::vector<std::string> cases;
   std::vector<std::string> methods{"approx", "interval", "analytic", "auto"};
   double timeoutS = 60;
+  int frames = 5;        // frames each render times; render_ms is their median
   std::string childExe;  // the frep program the cases run in; "" for this one
 };
 

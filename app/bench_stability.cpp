@@ -2,7 +2,8 @@
 // reference and by each method on each backend, each render a `frep render` child process
 // with a time limit, so that a crash or a hang is a row of the table and not the end of the
 // run. Reports the exit, the time, interior mask errors against the reference, NaN and inf
-// pixels and the loop-cap count, and a contact sheet per case.
+// pixels and the loop-cap count, and a contact sheet per case. Each time is also given as a
+// multiple of the plain sphere's under the same method (the cost bound of the suite).
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -55,7 +56,7 @@ Run renderCase(const StabilityOptions& o, const std::string& hf, const std::stri
                                 "-o",
                                 r.exrPath,
                                 "--frames",
-                                "1"};
+                                std::to_string(o.frames)};
   if (o.common.size)
     argv.insert(argv.end(), {"--size", std::to_string(o.common.size->first) + "x" +
                                            std::to_string(o.common.size->second)});
@@ -101,6 +102,30 @@ std::vector<std::string> caseNames(const StabilityOptions& o, const std::string&
   return names;
 }
 
+// The cases whose times are the cost baselines: the plain sphere, and the same sphere
+// written so that no method recognises it as polynomial (the reference's sign search).
+bool isBaselineCase(const std::string& name) { return name == "sphere" || name == "sphere_search"; }
+
+// What a row's time is compared with: the baseline case's row on the same backend whose
+// method ran the same way (the method actually used; the reference with the reference).
+struct TimedRow {
+  std::string name, backend, method, used;
+  double renderMs = NAN;
+  bool reference() const { return method == "reference"; }
+};
+
+double baselineMs(const std::vector<TimedRow>& rows, const TimedRow& r) {
+  double best = NAN;
+  for (const TimedRow& b : rows) {
+    if (!isBaselineCase(b.name) || b.backend != r.backend || b.reference() != r.reference() ||
+        b.used != r.used || std::isnan(b.renderMs))
+      continue;
+    if (b.reference() || b.method == b.used) return b.renderMs;  // the method itself, not auto
+    if (std::isnan(best)) best = b.renderMs;
+  }
+  return best;
+}
+
 double hitPct(const Frame& f) {
   double n = 0;
   for (float h : f.hit) n += h > 0.5f;
@@ -121,23 +146,11 @@ int runStability(const StabilityOptions& opts) {
   makeOutDir(work);
 
   Table t;
-  t.columns = {"case",
-               "backend",
-               "method",
-               "status",
-               "exit",
-               "wall_s",
-               "render_ms",
-               "method_used",
-               "hit_pct",
-               "ref_hit_pct",
-               "missed_interior",
-               "extra_interior",
-               "mask_silhouette",
-               "nan_pixels",
-               "inf_pixels",
-               "loop_cap_hits",
-               "stack_overflows"};
+  t.columns = {"case",        "backend",         "method",         "status",          "exit",
+               "wall_s",      "render_ms",       "cost_x_sphere",  "method_used",     "hit_pct",
+               "ref_hit_pct", "missed_interior", "extra_interior", "mask_silhouette", "nan_pixels",
+               "inf_pixels",  "loop_cap_hits",   "stack_overflows"};
+  std::vector<TimedRow> timed;  // one per row of t
   DeviceLines lines;
   int w = o.common.size->first, h = o.common.size->second;
   for (const std::string& name : names) {
@@ -175,9 +188,10 @@ int runStability(const StabilityOptions& opts) {
       Cell exitCode =
           r.child.end == ChildResult::End::Exited ? Cell((long long)r.child.code) : Cell();
       Cell renderMs = std::isnan(r.renderMs) ? Cell() : Cell(r.renderMs);
-      t.add({name, r.backend, r.method, r.status, exitCode, r.child.wallS, renderMs, r.used, hit,
-             refHit, missed, extra, sil, nan, inf, (long long)r.loopCaps,
+      t.add({name, r.backend, r.method, r.status, exitCode, r.child.wallS, renderMs, Cell(), r.used,
+             hit, refHit, missed, extra, sil, nan, inf, (long long)r.loopCaps,
              (long long)r.stackOverflows});
+      timed.push_back({name, r.backend, r.method, r.used, r.renderMs});
       std::optional<Frame> tile = r.frame;
       if (tile && (tile->width != w || tile->height != h)) tile.reset();
       tiles.push_back(std::move(tile));
@@ -189,7 +203,14 @@ int runStability(const StabilityOptions& opts) {
       std::cerr << "frep: warning: contact sheet of " << name << ": " << e.what() << "\n";
     }
   }
+  const size_t costColumn = t.column("cost_x_sphere");
+  for (size_t i = 0; i < timed.size(); ++i) {
+    const double base = baselineMs(timed, timed[i]);
+    if (!std::isnan(base) && base > 0 && !std::isnan(timed[i].renderMs))
+      t.rows[i][costColumn] = timed[i].renderMs / base;
+  }
   DeviceStamp stamp = makeDeviceStamp(lines, w, h);
+  stamp.set("frames", std::to_string(o.frames) + " per render, median");
   stamp.set("timeout", std::to_string(o.timeoutS) + " s per render");
   std::string order = "reference";
   for (Backend b : o.common.backends)
@@ -201,6 +222,8 @@ int runStability(const StabilityOptions& opts) {
       "Each row is one `frep render` child process; the contact sheets stability_CASE.png show "
       "the tiles in the order above (dark red: no image; magenta: NaN or infinite colour). "
       "Mask errors are interior ones against the reference (silhouettes counted apart). "
+      "cost_x_sphere: render_ms over the plain sphere's (sphere, or sphere_search for the "
+      "reference's sign search) on the same backend with the same method used. "
       "Columns: docs/bench.md.";
   writeTableFiles(t, stamp, text, o.common.outDir, "stability");
   std::cout << "wrote " << o.common.outDir << "/stability.{md,csv,json}\n";

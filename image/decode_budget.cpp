@@ -13,7 +13,8 @@ namespace frep {
 
 size_t decodedBytes(long long width, long long height, size_t bytesPerPixel) {
   if (width <= 0 || height <= 0) return 0;
-  const auto w = static_cast<unsigned long long>(width), h = static_cast<unsigned long long>(height);
+  const auto w = static_cast<unsigned long long>(width),
+             h = static_cast<unsigned long long>(height);
   if (w > SIZE_MAX / h || w * h > SIZE_MAX / bytesPerPixel) return SIZE_MAX;
   return static_cast<size_t>(w * h) * bytesPerPixel;
 }

@@ -26,9 +26,9 @@ namespace fs = std::filesystem;
 
 // A 28-byte file with a WebP header claiming 16129 x 7168 pixels and no pixel data (found
 // by fuzz_image): read as float RGBA, the claim is 1.7 GiB.
-const unsigned char kCraftedWebp[] = {
-    0x2f, 0x00, 0xff, 0xff, 0x16, 0x00, 0x00, 0xfc, 0x00, 0x00, 0xff, 0xff, 0xff, 0xff,
-    0x24, 0x00, 0x00, 0x00, 0x19, 0xfe, 0xff, 0xff, 0xb6, 0xff, 0x24, 0x43, 0x00, 0x45};
+const unsigned char kCraftedWebp[] = {0x2f, 0x00, 0xff, 0xff, 0x16, 0x00, 0x00, 0xfc, 0x00, 0x00,
+                                      0xff, 0xff, 0xff, 0xff, 0x24, 0x00, 0x00, 0x00, 0x19, 0xfe,
+                                      0xff, 0xff, 0xb6, 0xff, 0x24, 0x43, 0x00, 0x45};
 
 // More memory than a refused read may take: the claims below are gigabytes.
 constexpr long kMaxGrowthKb = 400 * 1024;
@@ -40,7 +40,8 @@ fs::path tempFile(const std::string& name) {
 }
 
 void writeBytes(const fs::path& p, const std::string& bytes) {
-  std::ofstream(p, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(p, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 long peakRssKb() {
@@ -82,9 +83,9 @@ TEST(CraftedImage, WebpHeaderWithoutPixelsIsRefusedByReadImage) {
 TEST(CraftedImage, WebpHeaderWithoutPixelsIsRefusedAsAnEnvironmentImage) {
   const fs::path p = tempFile("crafted_env.webp");
   writeBytes(p, std::string(std::begin(kCraftedWebp), std::end(kCraftedWebp)));
-  EXPECT_EQ(readInChild([&] { (void)loadEnvironmentMap(p.string()); },
-                        "environment image is 16129x7168"),
-            0);
+  EXPECT_EQ(
+      readInChild([&] { (void)loadEnvironmentMap(p.string()); }, "environment image is 16129x7168"),
+      0);
 }
 
 // A real 16x16 EXR whose data window is then widened to side x side, with `padding` zero
