@@ -11,7 +11,6 @@
 
 #include "image/environment_loader.h"
 #include "image/oiio_pixels.h"
-#include "image/png_check.h"
 
 namespace frep {
 
@@ -37,19 +36,11 @@ std::vector<float> readRgb(OIIO::ImageInput& in, const std::string& path, const 
   return rgb;
 }
 
-std::unique_ptr<OIIO::ImageInput> openImage(const std::string& path, const char* what) {
-  if (std::string bad = pngProblem(path); !bad.empty())
-    throw std::runtime_error(path + ": cannot read " + what + ": " + bad);
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw std::runtime_error(path + ": cannot read " + what + ": " + OIIO::geterror());
-  return in;
-}
-
 // One image holding all six faces: a 6:1 strip (px nx py ny pz nz, left to right) or the
 // 4:3 horizontal cross (row 1: nx pz px nz; py above pz, ny below it), each face oriented
 // as cubeFace() reads it, which is how the cross unfolds the box seen from inside.
 EnvironmentMap loadEnvironmentImage(const std::string& path) {
-  auto in = openImage(path, "environment image");
+  auto in = openPngOrExr(path, "environment image");
   const int w = in->spec().width, h = in->spec().height;
   const long long w64 = w, h64 = h;
   EnvironmentMap env;
@@ -92,7 +83,7 @@ EnvironmentMap loadEnvironmentMap(const std::string& folder) {
   EnvironmentMap env;
   for (int f = 0; f < 6; ++f) {
     const std::string path = faceFile(dir, kFaces[f]);
-    auto in = openImage(path, "environment face");
+    auto in = openPngOrExr(path, "environment face");
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width != spec.height || spec.width <= 0)
       throw std::runtime_error(path + ": environment face is not square");

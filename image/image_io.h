@@ -36,7 +36,7 @@ Frame readExr(const std::string& path);
 void writeFrame(const Frame& frame, const std::string& path);
 bool isSupportedOutput(const std::string& path);
 
-// Any image OpenImageIO reads, as float (8-bit files scaled to 0..1). Throws ImageError.
+// A PNG or EXR image, as float (8-bit files scaled to 0..1). Throws ImageError.
 Image readImage(const std::string& path);
 
 }  // namespace frep

@@ -10,7 +10,6 @@
 #include "image/atomic_file.h"
 #include "image/image_io.h"
 #include "image/oiio_pixels.h"
-#include "image/png_check.h"
 
 namespace frep {
 
@@ -50,10 +49,7 @@ void writePng(const Frame& frame, const std::string& path) {
 }
 
 Image readImage(const std::string& path) {
-  if (std::string bad = pngProblem(path); !bad.empty())
-    throw ImageError(path + ": cannot read image: " + bad);
-  auto file = OIIO::ImageInput::open(path);
-  if (!file) throw ImageError(path + ": cannot read image: " + OIIO::geterror());
+  auto file = openPngOrExr(path, "image");
   Image img;
   img.width = file->spec().width;
   img.height = file->spec().height;

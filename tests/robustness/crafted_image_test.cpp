@@ -76,16 +76,46 @@ int readInChild(F read, const std::string& expect) {
 TEST(CraftedImage, WebpHeaderWithoutPixelsIsRefusedByReadImage) {
   const fs::path p = tempFile("crafted.exr");
   writeBytes(p, std::string(std::begin(kCraftedWebp), std::end(kCraftedWebp)));
-  EXPECT_EQ(readInChild([&] { (void)readImage(p.string()); }, p.string() + ": cannot read image"),
+  EXPECT_EQ(readInChild([&] { (void)readImage(p.string()); },
+                        p.string() + ": cannot read image: not a PNG or EXR file"),
             0);
 }
 
 TEST(CraftedImage, WebpHeaderWithoutPixelsIsRefusedAsAnEnvironmentImage) {
   const fs::path p = tempFile("crafted_env.webp");
   writeBytes(p, std::string(std::begin(kCraftedWebp), std::end(kCraftedWebp)));
-  EXPECT_EQ(
-      readInChild([&] { (void)loadEnvironmentMap(p.string()); }, "environment image is 16129x7168"),
-      0);
+  EXPECT_EQ(readInChild([&] { (void)loadEnvironmentMap(p.string()); }, "not a PNG or EXR file"), 0);
+}
+
+// CRC-32 (ISO 3309, as PNG chunks use) of bytes.
+uint32_t crc32Of(const std::string& bytes) {
+  uint32_t c = 0xffffffffu;
+  for (unsigned char b : bytes) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return c ^ 0xffffffffu;
+}
+
+void putBigEndian(std::string& bytes, size_t at, uint32_t v) {
+  for (int k = 0; k < 4; ++k) bytes[at + k] = static_cast<char>(v >> (24 - 8 * k));
+}
+
+// A real 16x16 PNG whose IHDR (with a correct CRC) claims 16000 x 16000 pixels: libpng's
+// check would allocate a gigabyte of RGBA before finding the data short.
+TEST(CraftedImage, PngClaimingFarMoreThanItsFileIsRefused) {
+  const fs::path p = tempFile("claims_more.png");
+  Frame f;
+  f.resize(16, 16);
+  writePng(f, p.string());
+  std::ifstream in(p, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_EQ(bytes.substr(12, 4), "IHDR");
+  putBigEndian(bytes, 16, 16000);
+  putBigEndian(bytes, 20, 16000);
+  putBigEndian(bytes, 29, crc32Of(bytes.substr(12, 17)));  // over "IHDR" and its 13 bytes
+  writeBytes(p, bytes);
+  EXPECT_EQ(readInChild([&] { (void)readImage(p.string()); }, "no image compresses that far"), 0);
 }
 
 // A real 16x16 EXR whose data window is then widened to side x side, with `padding` zero
