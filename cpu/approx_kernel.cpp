@@ -42,7 +42,8 @@ ApproxKernel::ApproxKernel(const hfc::Program& program)
       sDim_(program.sDim),
       hasLoops_(std::any_of(program.code.begin(), program.code.end(),
                             [](const hfc::Instr& in) { return in.op == hfc::Op::Loop; })),
-      eval_(program) {
+      eval_(program),
+      resampler_(program) {
   fullOps_ = hfc::evaluationOps(program);
   for (auto* v : {&px_, &py_, &pz_, &f_, &gx_, &gy_, &gz_}) v->resize(kCapacity);
   attrs_.resize(static_cast<size_t>(std::max(sDim_, 1)) * kCapacity);
@@ -56,6 +57,7 @@ void ApproxKernel::prepare(const MethodParams& method, const std::vector<double>
   for (size_t i = 0; i < p.size() && i < params.size(); ++i) p[i] = static_cast<float>(params[i]);
   eval_.setParams(p);
   params_ = p;
+  resampler_.setParams(params);
   if (cells_) cells_->setParams(p);
   if (refineCells_) refineCells_->setParams(p);
 }
@@ -96,11 +98,12 @@ void ApproxKernel::eval(int n) {
     cells_->eval(px_.data(), py_.data(), pz_.data(), f_.data(), n);
     stats_.ops += cells_->ops() - before;
     if (cells_->loopCapHit()) cells_->resetLoopCap();  // counted per ray by the search
-    return;
+  } else {
+    stats_.ops += static_cast<long>(n) * fullOps_;
+    eval_.eval(px_.data(), py_.data(), pz_.data(), f_.data(), n);
+    noteLoopCap();
   }
-  stats_.ops += static_cast<long>(n) * fullOps_;
-  eval_.eval(px_.data(), py_.data(), pz_.data(), f_.data(), n);
-  noteLoopCap();
+  if (resample_) resampler_.resample(px_.data(), py_.data(), pz_.data(), f_.data(), n);
 }
 
 void ApproxKernel::evalGrad(int n) {
@@ -114,12 +117,13 @@ void ApproxKernel::evalGrad(int n) {
                n);
     stats_.ops += c.ops() - before;
     if (c.loopCapHit()) c.resetLoopCap();
-    return;
+  } else {
+    stats_.ops += static_cast<long>(n) * fullOps_;
+    eval_.evalGrad(px_.data(), py_.data(), pz_.data(), f_.data(), gx_.data(), gy_.data(),
+                   gz_.data(), n);
+    noteLoopCap();
   }
-  stats_.ops += static_cast<long>(n) * fullOps_;
-  eval_.evalGrad(px_.data(), py_.data(), pz_.data(), f_.data(), gx_.data(), gy_.data(), gz_.data(),
-                 n);
-  noteLoopCap();
+  if (resample_) resampler_.resample(px_.data(), py_.data(), pz_.data(), f_.data(), n);
 }
 
 void ApproxKernel::intersect(RayBatch& rays) {
@@ -357,6 +361,7 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
   if (static_cast<int>(iters_.size()) < n) {
     for (auto* v : {&iters_, &live_}) v->resize(n);
     for (auto* v : {&g_, &egx_, &egy_, &egz_}) v->resize(n);
+    bisect_.resize(n);
   }
   int* iters = iters_.data();
   int* live = live_.data();
@@ -366,7 +371,12 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
   const float *dx = e.dx + base, *dy = e.dy + base, *dz = e.dz + base;
   float *A = e.a + base, *FA = e.fa + base, *B = e.b + base, *FB = e.fb + base;
   if (cells_) refineBracketValues(ox, oy, oz, dx, dy, dz, A, FA, B, FB, n);
+  uint8_t* bisect = bisect_.data();
   for (int q = 0; q < n; ++q) {
+    // docs/ray_methods.md, "Float overflow": an end whose sign came from double (float has
+    // no value there, nor a gradient) is refined by bisection on the samples' signs
+    bisect[q] = resample_ && (hfc::DoubleResampler::fromDouble(FA[q]) ||
+                              hfc::DoubleResampler::fromDouble(FB[q]));
     t[q] = A[q];  // Newton from the near end finds the first root of a multi-root bracket
     if (A[q] == B[q]) {
       iters[q] = 0;  // hit at t0
@@ -396,6 +406,10 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
   for (int it = 0; nLive > 0; ++it) {
     for (int j = 0; j < nLive; ++j) {
       const int q = live[j];
+      if (bisect[q]) {
+        t[q] = 0.5f * (A[q] + B[q]);
+        continue;
+      }
       const float gp = gxs[q] * dx[q] + gys[q] * dy[q] + gzs[q] * dz[q];
       const float step = g[q] / gp;
       float c = t[q] - step;
@@ -424,6 +438,14 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
   }
   for (int q = 0; q < n; ++q) {
     Vec3 nrm = safeNormalize(Vec3{-gxs[q], -gys[q], -gzs[q]});
+    if (resample_ && !std::isfinite(gxs[q] + gys[q] + gzs[q])) {
+      // no finite float gradient: central differences of the double value, as the GPU
+      float d[3];
+      const float tq = t[q];
+      if (resampler_.normalAt(ox[q] + tq * dx[q], oy[q] + tq * dy[q], oz[q] + tq * dz[q],
+                              kCentralStep, d))
+        nrm = {d[0], d[1], d[2]};
+    }
     if (!std::isfinite(nrm[0] + nrm[1] + nrm[2]) || glm::dot(nrm, nrm) == 0.0f)
       nrm = {-dx[q], -dy[q], -dz[q]};  // no gradient: face the ray
     e.nx[base + q] = nrm[0], e.ny[base + q] = nrm[1], e.nz[base + q] = nrm[2];
@@ -448,6 +470,7 @@ void ApproxKernel::refineBracketValues(const float* ox, const float* oy, const f
     hfc::CellTapeEvaluator& c = *refineCells_;
     const long before = c.ops();
     c.eval(px_.data(), py_.data(), pz_.data(), f_.data(), 2 * m);
+    if (resample_) resampler_.resample(px_.data(), py_.data(), pz_.data(), f_.data(), 2 * m);
     stats_.points += 2 * m;
     stats_.ops += c.ops() - before;
     for (int j = 0; j < m; ++j) {
@@ -487,6 +510,11 @@ void ApproxKernel::centralNormals(EntrySet& e, int base, int n) {
       Vec3 grad{(v[0] - v[1]) / (2 * kCentralStep), (v[2] - v[3]) / (2 * kCentralStep),
                 (v[4] - v[5]) / (2 * kCentralStep)};
       Vec3 nrm = safeNormalize(-grad);
+      float dn[3];
+      if (resample_ && std::any_of(v, v + 6, hfc::DoubleResampler::fromDouble) &&
+          resampler_.normalAt(e.ox[i] + e.t[i] * e.dx[i], e.oy[i] + e.t[i] * e.dy[i],
+                              e.oz[i] + e.t[i] * e.dz[i], kCentralStep, dn))
+        nrm = {dn[0], dn[1], dn[2]};  // a value came from double: differences in double
       if (!std::isfinite(nrm[0] + nrm[1] + nrm[2]) || glm::dot(nrm, nrm) == 0.0f)
         nrm = {-e.dx[i], -e.dy[i], -e.dz[i]};
       e.nx[i] = nrm[0], e.ny[i] = nrm[1], e.nz[i] = nrm[2];

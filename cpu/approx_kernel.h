@@ -10,6 +10,7 @@
 #include "hfc/batch/batch_evaluator.h"
 #include "hfc/ir/ir.h"
 #include "hfc/methods/cell_tape_evaluator.h"
+#include "hfc/methods/double_resample.h"
 #include "hfc/methods/sign_grid.h"
 
 namespace frep::cpu {
@@ -32,6 +33,10 @@ class ApproxKernel : public SurfaceKernel {
   // gradient normals its tape of exact choices only (`refine`: same values); central
   // differences and colours the full one. The tapes must outlive the intersect calls.
   void setCellTapes(const hfc::CellTapes* search, const hfc::CellTapes* refine);
+  // docs/ray_methods.md, "Float overflow": samples with no finite float value take the sign
+  // of their double value (hfc::DoubleResampler); on for models that can leave float's range
+  // over the frame's box (hfc::mayLeaveFloatRange), as the GPU's HF_DOUBLE_VALUE.
+  void setDoubleResample(bool on) { resample_ = on; }
 
  private:
   struct Lane;  // per-ray search state
@@ -60,6 +65,9 @@ class ApproxKernel : public SurfaceKernel {
   std::vector<int> iters_, live_;  // refinement state per entry
   std::vector<float> g_, egx_, egy_, egz_;
   std::vector<float*> attrPtrs_;  // attrs_ rows, one per s[k]
+  hfc::DoubleResampler resampler_;
+  bool resample_ = false;
+  std::vector<uint8_t> bisect_;  // per refined entry: an end's value came from double
 };
 
 }  // namespace frep::cpu

@@ -23,6 +23,7 @@
 #include "cpu/tile_renderer.h"
 #include "cpu/user_geometry.h"
 #include "hfc/methods/cell_tapes.h"
+#include "hfc/methods/float_range.h"
 #include "hfc/methods/sign_grid.h"
 #include "image/environment_loader.h"
 #include "render/camera.h"
@@ -100,10 +101,17 @@ class CpuRenderer : public Renderer {
     if (tapes && tapes->stats().meanOpsUndecided > kPruneWorthwhile * tapes->stats().fullOps)
       tapes = nullptr;
     const hfc::CellTapes* refine = tapes ? cellTapesFor(*grid, false) : nullptr;
+    // docs/ray_methods.md, "Float overflow": the double re-evaluation of non-finite samples,
+    // for models that can leave float's range over this box (the GPU's choice too)
+    const float lo[3] = {scene.boxMin.x, scene.boxMin.y, scene.boxMin.z};
+    const float hi[3] = {scene.boxMax.x, scene.boxMax.y, scene.boxMax.z};
+    const bool dbl = !opts_.reference && hfc::mayLeaveFloatRange(program_, lo, hi, scene.params);
+    for (auto& s : searches_) s->setDoubleResample(dbl);
     for (size_t i = 0; i < kernels_.size(); ++i) {
       if (auto* fast = dynamic_cast<ApproxKernel*>(kernels_[i].get())) {
         fast->setSignGrid(grid);
         fast->setCellTapes(tapes, refine);
+        fast->setDoubleResample(dbl);
       }
       SurfaceKernel* k = approx ? kernels_[i].get() : methodKernels_[i].get();
       k->prepare(scene.method, scene.params);

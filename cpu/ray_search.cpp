@@ -70,7 +70,8 @@ RaySearch::RaySearch(const hfc::Program& program)
       point_(hfc::valueProgram(program)),
       grad_(hfc::valueProgram(program)),
       attrs_(program),
-      interval_(program) {
+      interval_(program),
+      resampler_(program) {
   for (auto* v : {&bx_, &by_, &bz_, &bf_, &bgx_, &bgy_, &bgz_}) v->resize(6 * kChunk);
   battrs_.resize(static_cast<size_t>(std::max(sDim_, 1)) * 6 * kChunk);
   for (int k = 0; k < sDim_; ++k)
@@ -93,6 +94,7 @@ void RaySearch::prepare(Method method, bool reference, const MethodParams& mp,
   for (size_t i = 0; i < params_.size() && i < params.size(); ++i) params_[i] = params[i];
   std::vector<float> pf(params_.begin(), params_.end());
   batch_.setParams(pf);
+  resampler_.setParams(params_);
 }
 
 void RaySearch::noteLoopCap() {
@@ -174,9 +176,28 @@ SearchHit RaySearch::findApproxFloat(Vec3 o, Vec3 d, float t0, float t1, bool se
     batch_.evalGrad(bx_.data(), by_.data(), bz_.data(), bf_.data(), bgx_.data(), bgy_.data(),
                     bgz_.data(), 1);
     noteLoopCap();
+    if (resample_) resampler_.resample(bx_.data(), by_.data(), bz_.data(), bf_.data(), 1);
     f = bf_[0];
     fp = bgx_[0] * d[0] + bgy_[0] * d[1] + bgz_[0] * d[2];
   };
+  if (resample_ && (hfc::DoubleResampler::fromDouble(fa) || hfc::DoubleResampler::fromDouble(fb))) {
+    // docs/ray_methods.md, "Float overflow": bisection on the samples' signs
+    const float tol = mp_.tolerance;
+    const int iters = static_cast<int>(
+        std::clamp<float>(std::ceil(std::log2((b - a) / tol)), 1, kNewtonMaxIterations));
+    float t = a, f, fp;
+    for (int it = 0; it < iters; ++it) {
+      t = 0.5f * (a + b);
+      vg(t, f, fp);
+      if (found(f, seekExit))
+        b = t;
+      else
+        a = t;
+      if (b - a < tol) break;
+    }
+    h.t = t;
+    return h;
+  }
   h.t = refineBracket<float>(a, b, fa, fb, mp_.tolerance, seekExit, false, vg);
   return h;
 }
@@ -194,6 +215,7 @@ bool RaySearch::approxBracket(Vec3 o, Vec3 d, float t0, float t1, bool seekExit,
     }
     batch_.eval(bx_.data(), by_.data(), bz_.data(), bf_.data(), n);
     noteLoopCap();
+    if (resample_) resampler_.resample(bx_.data(), by_.data(), bz_.data(), bf_.data(), n);
   };
   float ts[kChunk];
   ts[0] = t0;
@@ -321,9 +343,12 @@ void RaySearch::refineMany(int n, const Vec3* o, const Vec3* d, const float* a0,
     const int m = std::min(kSlice, n - base);
     float A[kSlice], B[kSlice], HA[kSlice], HB[kSlice], T[kSlice];
     int iters[kSlice], live[kSlice], nLive = 0;
+    bool bisect[kSlice];  // docs/ray_methods.md, "Float overflow": an end's sign from double
     for (int q = 0; q < m; ++q) {
       const int i = base + q;
       A[q] = a0[i], B[q] = b0[i], HA[q] = sgn * fa0[i], HB[q] = sgn * fb0[i], T[q] = A[q];
+      bisect[q] = resample_ && (hfc::DoubleResampler::fromDouble(fa0[i]) ||
+                                hfc::DoubleResampler::fromDouble(fb0[i]));
       if (A[q] == B[q]) continue;  // found at t0
       const float r = std::ceil(std::log2((B[q] - A[q]) / tol));
       iters[q] = r >= 1.0f ? static_cast<int>(std::min(r, float(kNewtonMaxIterations))) : 1;
@@ -340,6 +365,7 @@ void RaySearch::refineMany(int n, const Vec3* o, const Vec3* d, const float* a0,
       batch_.evalGrad(bx_.data(), by_.data(), bz_.data(), bf_.data(), bgx_.data(), bgy_.data(),
                       bgz_.data(), k);
       noteLoopCap();
+      if (resample_) resampler_.resample(bx_.data(), by_.data(), bz_.data(), bf_.data(), k);
       for (int j = 0; j < k; ++j) {
         const int q = which[j], i = base + q;
         G[q] = sgn * bf_[j];
@@ -352,6 +378,11 @@ void RaySearch::refineMany(int n, const Vec3* o, const Vec3* d, const float* a0,
       int evalList[kSlice], nEval = 0;
       for (int j = 0; j < nLive; ++j) {
         const int q = live[j];
+        if (bisect[q]) {
+          T[q] = 0.5f * (A[q] + B[q]);
+          evalList[nEval++] = q;
+          continue;
+        }
         const float step = G[q] / GP[q];
         float c = T[q] - step;
         if (GP[q] != 0.0f && std::fabs(step) < tol * kNewtonConverged && c >= A[q] && c <= B[q]) {
@@ -385,6 +416,16 @@ Vec3 RaySearch::normalAt(Vec3 p, Vec3 d) {
   float nx, ny, nz;
   normals(1, &p[0], &p[1], &p[2], &d[0], &d[1], &d[2], &nx, &ny, &nz);
   return {nx, ny, nz};
+}
+
+// docs/ray_methods.md, "Float overflow": the normal from central differences of the double
+// value where the float gradient is not finite; false where double has none either.
+bool RaySearch::doubleNormal(int i, const float* px, const float* py, const float* pz, float* nx,
+                             float* ny, float* nz) const {
+  float n[3];
+  if (!resampler_.normalAt(px[i], py[i], pz[i], kCentralStep, n)) return false;
+  nx[i] = n[0], ny[i] = n[1], nz[i] = n[2];
+  return true;
 }
 
 void RaySearch::normals(int n, const float* px, const float* py, const float* pz, const float* dx,
@@ -435,6 +476,9 @@ void RaySearch::normals(int n, const float* px, const float* py, const float* pz
       noteLoopCap();
       for (int q = 0; q < m; ++q) {
         const float* v = &bf_[6 * q];
+        if (resample_ && !std::isfinite(v[0] + v[1] + v[2] + v[3] + v[4] + v[5]) &&
+            doubleNormal(base + q, px, py, pz, nx, ny, nz))
+          continue;
         finish(base + q, (v[0] - v[1]) / (2 * kCentralStep), (v[2] - v[3]) / (2 * kCentralStep),
                (v[4] - v[5]) / (2 * kCentralStep));
       }
@@ -442,7 +486,12 @@ void RaySearch::normals(int n, const float* px, const float* py, const float* pz
       batch_.evalGrad(px + base, py + base, pz + base, bf_.data(), bgx_.data(), bgy_.data(),
                       bgz_.data(), m);
       noteLoopCap();
-      for (int q = 0; q < m; ++q) finish(base + q, bgx_[q], bgy_[q], bgz_[q]);
+      for (int q = 0; q < m; ++q) {
+        if (resample_ && !std::isfinite(bgx_[q] + bgy_[q] + bgz_[q]) &&
+            doubleNormal(base + q, px, py, pz, nx, ny, nz))
+          continue;
+        finish(base + q, bgx_[q], bgy_[q], bgz_[q]);
+      }
     }
   }
 }

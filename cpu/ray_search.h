@@ -15,6 +15,7 @@
 #include "hfc/ir/ir.h"
 #include "hfc/methods/analytic.h"
 #include "hfc/methods/analytic_packet.h"
+#include "hfc/methods/double_resample.h"
 #include "render/scene.h"
 
 namespace frep::cpu {
@@ -66,6 +67,9 @@ class RaySearch {
   // Model colour s[1..3] at n points (0 where the model sets none).
   void colors(const float* xs, const float* ys, const float* zs, float* r, float* g, float* b,
               int n);
+  // docs/ray_methods.md, "Float overflow": fast approx samples with no finite float value
+  // take the sign of their double value (ApproxKernel::setDoubleResample).
+  void setDoubleResample(bool on) { resample_ = on; }
   SearchStats& stats() { return stats_; }
   Method method() const { return method_; }
   bool reference() const { return reference_; }
@@ -75,6 +79,8 @@ class RaySearch {
   SearchHit findApproxDouble(Vec3 o, Vec3 d, float t0, float t1, bool seekExit);
   SearchHit findInterval(Vec3 o, Vec3 d, float t0, float t1, bool seekExit);
   double pointValue(const DVec3& p) const;
+  bool doubleNormal(int i, const float* px, const float* py, const float* pz, float* nx, float* ny,
+                    float* nz) const;
   void noteLoopCap();
 
   int aDim_, sDim_;
@@ -92,6 +98,8 @@ class RaySearch {
   std::vector<float> bx_, by_, bz_, bf_, bgx_, bgy_, bgz_, battrs_;
   std::vector<float*> attrPtrs_;
   std::vector<double> pattrs_;
+  hfc::DoubleResampler resampler_;
+  bool resample_ = false;
   SearchStats stats_;
 };
 

@@ -5,6 +5,7 @@
 
 #include "hfc/methods/analytic.h"
 #include "hfc/methods/analytic_glsl.h"
+#include "hfc/methods/float_range.h"
 #include "hfc/methods/method_choice.h"
 #include "render/renderer.h"
 
@@ -49,9 +50,10 @@ MethodChoice chooseMethod(const Scene& scene, const hfc::Program* program,
 }
 
 hfc::GlslModel emitForMethod(const hfc::Program& program, Method method,
-                             const std::string& analyticCode) {
+                             const std::string& analyticCode, bool emitDouble) {
   hfc::GlslOptions go;
   go.emitInterval = method == Method::Interval;
+  go.emitDouble = emitDouble && method != Method::Analytic;
   hfc::GlslModel m = hfc::emitGlsl(program, go);
   m.file = program.file;
   if (method == Method::Analytic) {
@@ -67,6 +69,12 @@ hfc::GlslModel emitForMethod(const hfc::Program& program, Method method,
     m.lineMap.resize(lines, 0);
   }
   return m;
+}
+
+bool needsDoubleValue(const Scene& scene, const hfc::Program& program) {
+  const float lo[3] = {scene.boxMin.x, scene.boxMin.y, scene.boxMin.z};
+  const float hi[3] = {scene.boxMax.x, scene.boxMax.y, scene.boxMax.z};
+  return hfc::mayLeaveFloatRange(program, lo, hi, scene.params);
 }
 
 void setAnalyticUniforms(PassChain& chain, const std::vector<float>& poly) {

@@ -25,9 +25,14 @@ MethodChoice chooseMethod(const Scene& scene, const hfc::Program* program,
                           const hfc::GlslModel& glsl);
 
 // The model code for a method: the value and gradient forms always, the interval form for
-// interval only (it is large and slows compiles), the analytic part appended for analytic.
+// interval only (it is large and slows compiles), the analytic part appended for analytic;
+// the double value form (hf_value_d) when emitDouble (docs/ray_methods.md, "Float overflow").
 hfc::GlslModel emitForMethod(const hfc::Program& program, Method method,
-                             const std::string& analyticCode);
+                             const std::string& analyticCode, bool emitDouble = false);
+
+// Whether the frame's model can leave float's range over the scene box
+// (hfc::mayLeaveFloatRange), so that its chain needs the double value form.
+bool needsDoubleValue(const Scene& scene, const hfc::Program& program);
 
 // Uploads hf_poly to every pass of the chain that has it (coefficients depend on a[]).
 void setAnalyticUniforms(PassChain& chain, const std::vector<float>& poly);

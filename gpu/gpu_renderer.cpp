@@ -62,10 +62,11 @@ class GpuRenderer : public Renderer {
     info.methodUsed = methodName(choice.method);
     info.methodReason = choice.reason;
     gpu::SecondaryPasses secondary = gpu::secondaryPasses(scene);
+    const bool dbl = program_ && gpu::needsDoubleValue(scene, *program_);
     gpu::PassChain* pruned =
-        choice.method == Method::Approx ? prunedChainFor(scene, secondary) : nullptr;
+        choice.method == Method::Approx ? prunedChainFor(scene, secondary, dbl) : nullptr;
     gpu::PassChain& chain =
-        pruned ? *pruned : chainFor(choice.method, choice.analyticCode, secondary);
+        pruned ? *pruned : chainFor(choice.method, choice.analyticCode, secondary, dbl);
     if (pruned) pruned_.bind(chain, kMaskUnit);
     if (choice.method == Method::Analytic) gpu::setAnalyticUniforms(chain, choice.analyticPoly);
     if (!textures_) textures_ = std::make_unique<gpu::RayTextures>();
@@ -90,33 +91,40 @@ class GpuRenderer : public Renderer {
   }
 
  private:
+  // dbl: with the double value form (docs/ray_methods.md, "Float overflow")
   gpu::PassChain& chainFor(Method method, const std::string& analyticCode,
-                           const gpu::SecondaryPasses& secondary = {}) {
+                           const gpu::SecondaryPasses& secondary = {}, bool dbl = false) {
     auto key = std::make_pair(method, secondary);
     auto it = chains_.find(key);
-    if (it != chains_.end() && it->second.analyticCode == analyticCode) return *it->second.chain;
-    hfc::GlslModel model = program_ ? gpu::emitForMethod(*program_, method, analyticCode) : glsl_;
+    if (it != chains_.end() && it->second.analyticCode == analyticCode &&
+        it->second.doubleValue == dbl)
+      return *it->second.chain;
+    hfc::GlslModel model =
+        program_ ? gpu::emitForMethod(*program_, method, analyticCode, dbl) : glsl_;
     if (opts_.glslHook) opts_.glslHook(model);
-    Built b{analyticCode, std::make_unique<gpu::PassChain>(
-                              secondary.any() ? gpu::secondaryChain(model, method, secondary)
-                                              : gpu::primaryChain(model, method))};
+    Built b{analyticCode, dbl,
+            std::make_unique<gpu::PassChain>(secondary.any()
+                                                 ? gpu::secondaryChain(model, method, secondary)
+                                                 : gpu::primaryChain(model, method))};
     auto& slot = chains_[key] = std::move(b);
     return *slot.chain;
   }
 
   // The pruned search's chain (guarded_chain.h) when the frame can take it, else nullptr.
-  gpu::PassChain* prunedChainFor(const Scene& scene, const gpu::SecondaryPasses& secondary) {
+  gpu::PassChain* prunedChainFor(const Scene& scene, const gpu::SecondaryPasses& secondary,
+                                 bool dbl) {
     if (!program_ || !gpu::PrunedSearch::applies(scene, *program_, secondary.any())) return nullptr;
     const int guards = gpu::PrunedSearch::guardsFor(*program_, opts_.pruneGuards);
     const hfc::PruneMask* mask = pruned_.prepare(*program_, scene, guards);
     if (!mask) return nullptr;
-    if (!prunedChain_ || prunedGuards_ != mask->guards()) {
-      hfc::GlslModel model = gpu::emitForMethod(*program_, Method::Approx, {});
+    if (!prunedChain_ || prunedGuards_ != mask->guards() || prunedDouble_ != dbl) {
+      hfc::GlslModel model = gpu::emitForMethod(*program_, Method::Approx, {}, dbl);
       const bool guarded = !mask->guards().empty();
       if (guarded) gpu::appendGuardedValue(model, *program_, mask->guards());
       if (opts_.glslHook) opts_.glslHook(model);
       prunedChain_ = std::make_unique<gpu::PassChain>(gpu::guardedPrimaryChain(model, guarded));
       prunedGuards_ = mask->guards();
+      prunedDouble_ = dbl;
     }
     return prunedChain_.get();
   }
@@ -180,6 +188,7 @@ class GpuRenderer : public Renderer {
 
   struct Built {
     std::string analyticCode;
+    bool doubleValue = false;
     std::unique_ptr<gpu::PassChain> chain;
   };
 
@@ -193,6 +202,7 @@ class GpuRenderer : public Renderer {
   gpu::PrunedSearch pruned_;
   std::unique_ptr<gpu::PassChain> prunedChain_;
   std::vector<int> prunedGuards_;  // the guards prunedChain_'s code was emitted for
+  bool prunedDouble_ = false;      // prunedChain_ has the double value form
   std::map<std::pair<Method, gpu::SecondaryPasses>, Built> chains_;
   std::unique_ptr<gpu::RayTextures> textures_;
   std::unique_ptr<gpu::EnvironmentTexture> env_;

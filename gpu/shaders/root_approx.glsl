@@ -6,7 +6,22 @@ uniform float u_tol;       // root tolerance in t
 uniform int u_maxSteps;    // cap on sign-search steps
 bool hf_search_capped = false;  // a search of this invocation ended at a loop cap
 
-float hfAlong(vec3 o, vec3 d, float t) { return hf_value(o + t * d); }
+// docs/ray_methods.md, "Float overflow": a sample whose float value is not finite is
+// evaluated again in double with the full model (hf_value_d, emitted only for models that can
+// leave float's range: HF_DOUBLE_VALUE), and the double value's sign decides, carried as
+// +-HF_FLT_MAX (a double NaN stays NaN: no value). The CPU's twin: hfc::resampleInDouble.
+const float HF_FLT_MAX = 3.40282347e38;
+float hfValueAt(vec3 p) {
+  float f = hf_value(p);
+#if defined(HF_DOUBLE_VALUE)
+  if ((isnan(f) || isinf(f)) && !hf_last_capped()) {
+    double g = hf_value_d(dvec3(p));
+    f = g > 0.0LF ? HF_FLT_MAX : (g <= 0.0LF ? -HF_FLT_MAX : hf_nan());
+  }
+#endif
+  return f;
+}
+float hfAlong(vec3 o, vec3 d, float t) { return hfValueAt(o + t * d); }
 
 // Whether f ends the search (docs/ray_methods.md, "What counts as a surface"): inside is
 // f > 0, so an entry needs f > 0 and an exit f <= 0 or no value (NaN).
@@ -18,6 +33,19 @@ float refineRootDir(vec3 o, vec3 d, float a, float fa, float b, float fb, float 
   float ratio = (b - a) / u_tol;
   int n = ratio > 1.0 ? clamp(int(ceil(log2(ratio))), 1, HF_NEWTON_MAX_ITERATIONS) : 1;
   float t = a;  // Newton from the near end finds the first root of a multi-root bracket
+#if defined(HF_DOUBLE_VALUE)
+  // an end with no finite float value (its sign came from double): bisection on the samples'
+  // signs to the tolerance, as the CPU (float values and gradients there are inf or NaN)
+  if (!(abs(fa) < HF_FLT_MAX) || !(abs(fb) < HF_FLT_MAX)) {
+    for (int i = 0; i < n; ++i) {
+      float c = 0.5 * (a + b);
+      if (foundSide(hfAlong(o, d, c), sgn)) b = c; else a = c;
+      t = c;
+      if (b - a < u_tol) break;
+    }
+    return t;
+  }
+#endif
   for (int i = 0; i < n; ++i) {
     vec4 g = hf_gradient(o + t * d);
     float gp = dot(g.xyz, d);

@@ -23,7 +23,7 @@ bool hf_point_capped = false;
 bool insideAt(vec3 o, vec3 d, float t, float sgn) {
   bool capBefore = hf_loop_cap_hit;
   hf_loop_cap_hit = false;
-  float f = hf_value(o + t * d);
+  float f = hfValueAt(o + t * d);  // float, or double where float overflows (root_approx)
   hf_point_capped = hf_point_capped || hf_loop_cap_hit;
   hf_loop_cap_hit = capBefore || hf_loop_cap_hit;
   return !hf_point_capped && foundSide(f, sgn);

@@ -9,6 +9,7 @@ namespace hfc::glsl {
 extern const char* const kPrelude_value;
 extern const char* const kPrelude_dual;
 extern const char* const kPrelude_interval;
+extern const char* const kPrelude_double;
 }  // namespace hfc::glsl
 
 namespace hfc {
@@ -53,6 +54,13 @@ GlslModel emitGlsl(const Program& p, const GlslOptions& opts) {
   w.block(glsl::kPrelude_value);
   if (opts.emitGradient) w.block(glsl::kPrelude_dual);
   if (opts.emitInterval) w.block(glsl::kPrelude_interval);
+  if (opts.emitDouble) {
+    w.line("#define HF_DOUBLE_VALUE 1");
+    // whether the last evaluation stopped at a loop cap: that sample ends its ray, as is
+    w.line(hasLoop ? "bool hf_last_capped() { return hf_capped; }"
+                   : "bool hf_last_capped() { return false; }");
+    w.block(glsl::kPrelude_double);
+  }
 
   // One body for the value and the attributes: hf_value drops s, and the GLSL compiler
   // removes the attribute stores it does not need after inlining.
@@ -77,6 +85,13 @@ GlslModel emitGlsl(const Program& p, const GlslOptions& opts) {
                  {hasLoop ? "return hf_capped ? vec4(hf_nan()) : " + result + ";"
                           : "return " + result + ";"},
                  resetCap);
+  if (opts.emitDouble) {
+    // The same body in double; the attribute stores are dead there and compiled away.
+    emitFunction(
+        w, p, glsl::doubleForm(), layout, loopCap, "double hf_value_d(dvec3 p)",
+        {hasLoop ? "return hf_capped ? hf_nan_d() : " + result + ";" : "return " + result + ";"},
+        resetCap);
+  }
   if (opts.emitInterval) {
     // Without branches an op with no value anywhere on the box leaves none for the result.
     const bool branchFree = std::none_of(p.code.begin(), p.code.end(), [](const Instr& in) {

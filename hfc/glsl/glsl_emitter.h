@@ -16,6 +16,10 @@ struct GlslOptions {
                                   // (kDefaultLoopCap: each loop's own cap from the IR)
   bool emitGradient = true;       // hf_gradient
   bool emitInterval = true;       // hf_interval
+  // hf_value_d and HF_DOUBLE_VALUE: f in double, for the samples whose float value is not
+  // finite (docs/ray_methods.md, "Float overflow"); only for models that can leave float's
+  // range (hfc::mayLeaveFloatRange), since it adds a copy of the model to every search.
+  bool emitDouble = false;
 };
 
 // The emitted code defines (names are fixed; passes rely on them):
@@ -26,6 +30,8 @@ struct GlslOptions {
 //   void  hf_attrs(vec3 p, out float s[HF_S_DIM]); -- s after evaluating at p (from zeros)
 //   vec4  hf_gradient(vec3 p);                   -- (df/dx, df/dy, df/dz, f)
 //   vec2  hf_interval(vec3 lo, vec3 hi);         -- enclosure [x, y] of f over the box
+//   double hf_value_d(dvec3 p);                  -- f(p) in double (emitDouble; defines
+//                                                   HF_DOUBLE_VALUE)
 //   bool  hf_loop_cap_hit;                       -- global, set when a loop hit its cap
 // Helpers are prefixed hf_; coordinates beyond x[3] read as 0.
 struct GlslModel {

@@ -1,7 +1,8 @@
 // The emitter's inner interface: one walker over the IR's structured regions, and one Form
 // per kind of generated function (value/attributes in float, gradient in vec4 duals,
-// interval in vec2). A form spells the constants, inputs and pure ops in its own type and
-// may override how indexed memory and control flow are written (the interval form does).
+// interval in vec2, the value again in double). A form spells the constants, inputs and pure ops in
+// its own type and may override how indexed memory and control flow are written (the interval form
+// does).
 #pragma once
 
 #include <string>
@@ -80,5 +81,6 @@ inline std::string call(const char* f, const std::string& a, const std::string& 
 const Form& valueForm();
 const Form& gradientForm();
 const Form& intervalForm();
+const Form& doubleForm();
 
 }  // namespace hfc::glsl

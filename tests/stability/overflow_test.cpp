@@ -1,8 +1,9 @@
 // Float overflow (docs/ray_methods.md, "Float overflow") on the stability suite's overflow
-// case: tape pruning leaves the float evaluation's overflow as it is (the approximate method
-// draws nothing, pruned or not), no pruning choice rests on a value past float's range or on
-// an R-function whose operands' squares overflow, and the CPU's interval method, double,
-// draws the reference's mask without splitting any ray to the tolerance.
+// case: a float sample with no finite value is evaluated again in double, so the approximate
+// and interval methods draw the reference's mask on both backends, with tape pruning on and
+// off giving the same frame; no pruning choice rests on a value past float's range or on an
+// R-function whose operands' squares overflow; the CPU's interval method splits no ray to the
+// tolerance.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -12,6 +13,7 @@
 #include "hfc/compile.h"
 #include "hfc/methods/cell_tapes.h"
 #include "render/scene_file.h"
+#include "tests/renderer/backend.h"
 #include "tests/stability/hit_pixels.h"
 
 namespace frep {
@@ -20,31 +22,74 @@ namespace {
 struct Case {
   hfc::Program program;
   Scene scene;
+  std::string path;
 };
 
 Case load() {
   Case c;
-  const std::string path = std::string(FREP_ASSETS_DIR) + "/models/stability/overflow.hf";
-  hfc::CompiledModel cm = hfc::compileFile(path);
-  EXPECT_TRUE(cm.ok) << path;
+  c.path = std::string(FREP_ASSETS_DIR) + "/models/stability/overflow.hf";
+  hfc::CompiledModel cm = hfc::compileFile(c.path);
+  EXPECT_TRUE(cm.ok) << c.path;
   c.program = cm.program;
-  c.scene = loadSceneFile(findSceneFor(path));
-  c.scene.modelPath = path;
+  c.scene = loadSceneFile(findSceneFor(c.path));
+  c.scene.modelPath = c.path;
   c.scene.width = c.scene.height = 64;
   return c;
 }
 
-TEST(Overflow, PruningKeepsTheFullTapesOverflow) {
-  Case c = load();
+// The reference (double) frame of the case: the solid, 42.8% of the pixels.
+Frame reference(const Case& c) {
   Scene s = c.scene;
   s.method.method = Method::Approx;
-  for (bool prune : {false, true}) {
-    s.method.prune = prune;
-    RenderInfo info;
-    const Frame f = makeCpuRenderer(c.program, CpuOptions{})->render(s, info);
-    EXPECT_EQ(test::hitPixels(f), 0)
-        << "prune " << prune << ": 9e40 is inf in float, inf - inf NaN";
+  CpuOptions ref;
+  ref.reference = true;
+  RenderInfo ri;
+  return makeCpuRenderer(c.program, ref)->render(s, ri);
+}
+
+long interiorErrors(const Frame& a, const Frame& b) {
+  const CompareResult r = compareFrames(a, b, CompareThresholds{});
+  return r.maskDiff - r.maskDiffSilhouette;
+}
+
+bool sameFrame(const Frame& a, const Frame& b) {
+  return a.hit == b.hit && a.depth == b.depth && a.normal == b.normal && a.color == b.color;
+}
+
+// Approx and interval on one backend: the reference's mask, pruning on and off the same frame.
+void expectReferenceMask(const std::string& backend) {
+  Case c = load();
+  const Frame r = reference(c);
+  ASSERT_GT(test::hitPixels(r), 64 * 64 / 4);
+  for (Method m : {Method::Approx, Method::Interval}) {
+    Frame frames[2];
+    for (bool prune : {false, true}) {
+      Scene s = c.scene;
+      s.method.method = m;
+      s.method.prune = prune;
+      RenderInfo info;
+      frames[prune] = backend == "cpu"
+                          ? makeCpuRenderer(c.program, CpuOptions{})->render(s, info)
+                          : test::backendNamed(backend).make(c.program, c.path)->render(s, info);
+      const std::string what =
+          backend + " " + hfc::rayMethodName(m) + " prune " + (prune ? "on" : "off");
+      // before: approx drew nothing on both backends (every float sample NaN), and so did
+      // the GPU's interval method
+      EXPECT_GT(test::hitPixels(frames[prune]), 64 * 64 / 4) << what;
+      EXPECT_EQ(interiorErrors(frames[prune], r), 0) << what;
+      EXPECT_EQ(info.stackOverflows, 0) << what << ": no ray split to the tolerance";
+    }
+    EXPECT_TRUE(sameFrame(frames[0], frames[1]))
+        << backend << " " << hfc::rayMethodName(m) << ": pruning changed the frame";
   }
+}
+
+TEST(Overflow, CpuApproxAndIntervalDrawTheReferenceMask) { expectReferenceMask("cpu"); }
+
+TEST(Overflow, GpuApproxAndIntervalDrawTheReferenceMask) {
+  test::skipUnlessAvailable(test::backendNamed("gpu"));
+  if (IsSkipped()) return;
+  expectReferenceMask("gpu");
 }
 
 TEST(Overflow, NoChoiceRestsOnAValuePastFloatRange) {
@@ -71,23 +116,6 @@ TEST(Overflow, NoChoiceRestsOnAValuePastFloatRange) {
   int made = 0;
   for (uint8_t ch : c2) made += ch != 0;
   EXPECT_GT(made, 0);
-}
-
-TEST(Overflow, CpuIntervalIsTheReferenceWithoutSplittingToTheTolerance) {
-  Case c = load();
-  Scene s = c.scene;
-  s.method.method = Method::Interval;
-  RenderInfo ii, ri;
-  const Frame iv = makeCpuRenderer(c.program, CpuOptions{})->render(s, ii);
-  CpuOptions ref;
-  ref.reference = true;
-  s.method.method = Method::Approx;
-  const Frame r = makeCpuRenderer(c.program, ref)->render(s, ri);
-  ASSERT_GT(test::hitPixels(r), 64 * 64 / 4);
-  const CompareResult cr = compareFrames(iv, r, CompareThresholds{});
-  EXPECT_EQ(cr.maskDiff - cr.maskDiffSilhouette, 0);
-  // Every ray ended by its enclosures, none after 4 x max_steps ranges (it was every ray).
-  EXPECT_EQ(ii.stackOverflows, 0);
 }
 
 }  // namespace

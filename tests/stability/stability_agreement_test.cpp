@@ -21,8 +21,8 @@ namespace frep {
 namespace {
 
 // The cases whose every render finishes in seconds, every method agreeing on both backends.
-// overflow: approx sees nothing on both (float overflow is inf, inf - inf NaN, outside);
-// interval is compared apart (intervalPrecisionDiffers), since its CPU form is double.
+// overflow: every method finds the object on both (a float sample with no finite value takes
+// the sign of its double value, docs/ray_methods.md "Float overflow").
 const char* const kCases[] = {"sphere",
                               "overflow",
                               "thin_shell",
@@ -36,7 +36,8 @@ const char* const kCases[] = {"sphere",
                               "runaway_loop",
                               "tiny_feature",
                               "far_origin",
-                              "huge_box"};
+                              "huge_box",
+                              "sphere_search"};
 
 // The default method matches the reference on every case of the suite: overflow too (auto
 // takes the analytic method there, whose leaves are scaled into float's range), tiny_feature
@@ -55,7 +56,8 @@ const char* const kAutoExactCases[] = {"sphere",
                                        "runaway_loop",
                                        "tiny_feature",
                                        "far_origin",
-                                       "huge_box"};
+                                       "huge_box",
+                                       "sphere_search"};
 
 // Cases where a float method is expected to fail against the reference (README.md of the
 // suite): only there may a method other than auto have interior mask errors; GPU and CPU
@@ -96,12 +98,6 @@ long interiorMaskErrors(const Frame& a, const Frame& b) {
   return r.maskDiff - r.maskDiffSilhouette;
 }
 
-// Where the interval method's precision decides (docs/ray_methods.md, "Float overflow"): its
-// CPU enclosures and point values are double and see what the reference sees; the GPU's float
-// enclosures overflow and the range is searched on float point values, which see what the
-// GPU's approximate method sees.
-bool intervalPrecisionDiffers(const std::string& name) { return name == "overflow"; }
-
 class Stability : public testing::TestWithParam<const char*> {};
 class StabilityAuto : public testing::TestWithParam<const char*> {};
 
@@ -132,20 +128,6 @@ TEST_P(Stability, GpuAndCpuAgreePerMethod) {
       continue;
     }
     EXPECT_EQ(gi.methodUsed, ci.methodUsed) << what;
-    if (m == Method::Interval && intervalPrecisionDiffers(GetParam())) {
-      CpuOptions ref;
-      ref.reference = true;
-      RenderInfo ri, ai;
-      Scene sr = l.scene;
-      sr.method.method = Method::Approx;
-      const Frame r = makeCpuRenderer(l.program, ref)->render(sr, ri);
-      const Frame ga = test::backendNamed("gpu").make(l.program, l.path)->render(sr, ai);
-      EXPECT_EQ(interiorMaskErrors(c, r), 0) << what << ": CPU (double) vs reference";
-      EXPECT_EQ(interiorMaskErrors(g, ga), 0) << what << ": GPU vs GPU approx";
-      EXPECT_EQ(ci.stackOverflows, 0) << what << ": no CPU ray split to the tolerance";
-      EXPECT_EQ(gi.stackOverflows, 0) << what << ": no GPU ray split to the tolerance";
-      continue;
-    }
     EXPECT_EQ(interiorMaskErrors(g, c), 0) << what << ": GPU vs CPU";
     EXPECT_EQ(nonFinitePixels(g), 0) << what << " on the GPU";
     EXPECT_EQ(nonFinitePixels(c), 0) << what << " on the CPU";

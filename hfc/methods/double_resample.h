@@ -1,0 +1,42 @@
+// The double re-evaluation of float samples with no finite value (docs/ray_methods.md, "Float
+// overflow"), for the CPU's float searches: a sample whose float value is NaN or +-inf is
+// evaluated again in double on the model's full value program (never a pruned tape) and
+// replaced by the sign of that value, carried as +-FLT_MAX (NaN where the double evaluation
+// has no value either: a domain error stays outside). A bracket with such an end is refined by
+// bisection on the samples' signs, and a hit whose float gradient is not finite takes its
+// normal from central differences of the double value. The GPU's twin is hfValueAt (gpu/shaders/root_approx.glsl).
+#pragma once
+
+#include <cfloat>
+#include <cmath>
+#include <span>
+#include <vector>
+
+#include "hfc/eval/evaluators.h"
+#include "hfc/ir/ir.h"
+
+namespace hfc {
+
+class DoubleResampler {
+ public:
+  explicit DoubleResampler(const Program& p);
+  void setParams(std::span<const double> params);
+  // Replaces every f[j] that is not finite, except a loop cap's NaN (the ray ends there).
+  void resample(const float* x, const float* y, const float* z, float* f, int n) const;
+  // The sign of f at one point, as resample() spells it.
+  float valueAt(float x, float y, float z) const;
+  // The outward unit normal -g / |g| at a point, g the central differences of the double
+  // value with step h per axis (as the GPU): the exact gradient of a model whose operands
+  // differ by 20 orders of magnitude (an R-function's) jumps between the operands' normals
+  // with the sign of rounding noise at the surface, the differences do not. False where it has
+  // none (no value, zero or not finite).
+  bool normalAt(float x, float y, float z, float h, float n[3]) const;
+  // Whether a bracket end's value came from double: the refinement bisects there.
+  static bool fromDouble(float f) { return !(std::fabs(f) < FLT_MAX); }
+
+ private:
+  PointEvaluator point_;
+  std::vector<double> params_;
+};
+
+}  // namespace hfc
