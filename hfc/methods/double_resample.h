@@ -4,7 +4,8 @@
 // replaced by the sign of that value, carried as +-FLT_MAX (NaN where the double evaluation
 // has no value either: a domain error stays outside). A bracket with such an end is refined by
 // bisection on the samples' signs, and a hit whose float gradient is not finite takes its
-// normal from central differences of the double value. The GPU's twin is hfValueAt (gpu/shaders/root_approx.glsl).
+// normal from central differences of the double value. The GPU's twin is hfValueAt
+// (gpu/shaders/root_approx.glsl).
 #pragma once
 
 #include <cfloat>
@@ -35,8 +36,23 @@ class DoubleResampler {
   static bool fromDouble(float f) { return !(std::fabs(f) < FLT_MAX); }
 
  private:
+  // The value program as one straight line of pure ops when it has no branch, loop or
+  // computed index (most models): the same double values as the strict point evaluator, in
+  // a fraction of its time (it is what a search on an overflowing model mostly runs).
+  struct Step {
+    Op op;
+    int a, b, c;  // operand steps; Input: the axis; Param: the index
+    double imm;   // Const
+  };
+  bool buildStraight(const Program& p);
+  double value(const double x[3]) const;  // NaN where the model has no value
+  // value() at m points at once (structure of arrays), one pass over the line per step
+  void values(const double* x, const double* y, const double* z, int m, double* out) const;
+
   PointEvaluator point_;
   std::vector<double> params_;
+  std::vector<Step> steps_;  // empty: the point evaluator
+  int result_ = -1;
 };
 
 }  // namespace hfc

@@ -6,14 +6,20 @@
 // and agrees with the CPU's double values on a model past float's range.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cfloat>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
 #include "app/compare.h"
 #include "cpu/cpu_renderer.h"
 #include "gpu/gpu_renderer.h"
+#include "hfc/batch/batch_evaluator.h"
 #include "hfc/compile.h"
+#include "hfc/eval/evaluators.h"
 #include "hfc/glsl/glsl_emitter.h"
+#include "hfc/methods/double_resample.h"
 #include "hfc/methods/float_range.h"
 #include "render/scene_file.h"
 #include "tests/renderer/backend.h"
@@ -83,6 +89,47 @@ TEST(FloatRange, ValuesBranchesAndLoops) {
   EXPECT_FALSE(leavesFloatRange(compiled("m(x[3], a[1]) { m = a[1] * a[1] * x[1]; }"), p));
 }
 
+// The CPU's resampling (a straight line of ops, or the point evaluator for a model with
+// branches) gives the double value's sign at every non-finite float sample, leaves finite
+// ones and a loop cap's NaN alone.
+TEST(FloatRange, ResampleIsTheDoubleValuesSign) {
+  for (const char* src :
+       {"m(x[3], a[1]) { y = x[1] * 1e20; z = x[2] * 1e20; m = 4e40 - y * y - z * z + a[1]; }",
+        "m(x[3], a[1]) { y = x[1] * 1e20; z = x[2] * 1e20; w = 4e40 - y * y - z * z;"
+        " if (x[3] > 0) then w = w - 1e40; endif; m = w + a[1] + 0 * sqrt(x[3] + 0.5); }"}) {
+    const hfc::Program p = compiled(src);
+    hfc::DoubleResampler r(p);
+    r.setParams(std::vector<double>{1e39});
+    hfc::PointEvaluator ref(p);
+    const std::vector<double> params{1e39};
+    std::vector<float> x, y, z, f;
+    for (int i = 0; i < 300; ++i) {
+      x.push_back(-2.5f + 0.017f * static_cast<float>(i));
+      y.push_back(1.5f - 0.011f * static_cast<float>(i));
+      z.push_back(-1.0f + 0.0071f * static_cast<float>(i));
+      f.push_back(i % 7 == 3 ? 1.5f : (i % 2 ? INFINITY : NAN));
+    }
+    f[5] = std::bit_cast<float>(hfc::kLoopCapNaNBits);
+    std::vector<float> g = f;
+    r.resample(x.data(), y.data(), z.data(), g.data(), static_cast<int>(g.size()));
+    int checked = 0;
+    for (size_t i = 0; i < f.size(); ++i) {
+      if (i == 5 || f[i] == 1.5f) {
+        EXPECT_EQ(std::bit_cast<uint32_t>(g[i]), std::bit_cast<uint32_t>(f[i])) << src << " " << i;
+        continue;
+      }
+      const double pt[3] = {x[i], y[i], z[i]};
+      const hfc::PointResult pr = ref.eval(pt, params);
+      if (pr.status != hfc::EvalStatus::Ok)
+        EXPECT_TRUE(std::isnan(g[i])) << src << " " << i;
+      else
+        EXPECT_EQ(g[i], pr.value > 0 ? FLT_MAX : -FLT_MAX) << src << " " << i;
+      ++checked;
+    }
+    EXPECT_GT(checked, 200);
+  }
+}
+
 Scene overflowScene() {
   const std::string path = std::string(FREP_ASSETS_DIR) + "/models/stability/overflow.hf";
   Scene s = loadSceneFile(findSceneFor(path));
@@ -110,8 +157,7 @@ TEST(FloatRange, GpuChainHasTheDoubleFormOnlyWhereNeeded) {
       };
       RenderInfo info;
       makeGpuRenderer(cm.program, path, o)->render(s, info);
-      EXPECT_EQ(sawDouble, std::string(name) == "overflow") << name << " "
-                                                            << hfc::rayMethodName(m);
+      EXPECT_EQ(sawDouble, std::string(name) == "overflow") << name << " " << hfc::rayMethodName(m);
     }
   }
 }
