@@ -17,8 +17,8 @@ std::string dinfix(const std::string& a, const char* op, const std::string& b) {
 // A GLSL double literal ("%.17g" with a decimal point and the LF suffix) that parses to v.
 std::string doubleLiteral(double v) {
   if (std::isnan(v)) return "hf_nan_d()";
-  if (std::isinf(v)) return v > 0 ? "double(uintBitsToFloat(0x7f800000u))"
-                                   : "double(uintBitsToFloat(0xff800000u))";
+  if (std::isinf(v))
+    return v > 0 ? "double(uintBitsToFloat(0x7f800000u))" : "double(uintBitsToFloat(0xff800000u))";
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.17g", std::fabs(v));
   std::string s = buf;

@@ -57,9 +57,8 @@ struct RangeWalk {
         case Op::Const: val[i] = iv::point(in.imm); break;
         case Op::Input: val[i] = in.ia >= 0 && in.ia < 3 ? box[in.ia] : iv::point(0); break;
         case Op::Param:
-          val[i] = iv::point(in.ia >= 0 && static_cast<size_t>(in.ia) < params.size()
-                                 ? params[in.ia]
-                                 : 0.0);
+          val[i] = iv::point(
+              in.ia >= 0 && static_cast<size_t>(in.ia) < params.size() ? params[in.ia] : 0.0);
           break;
         case Op::LoadVar: val[i] = slot[in.ia]; break;
         case Op::StoreVar: store(in.ia, val[in.a], depth); break;
@@ -157,8 +156,12 @@ struct RangeWalk {
 
 bool mayLeaveFloatRange(const Program& p, const Interval box[3], std::span<const double> params) {
   const int n = static_cast<int>(p.code.size());
-  RangeWalk w{p, box, params, std::vector<Interval>(n, iv::point(0)),
-              std::vector<Interval>(p.slotCount(), iv::point(0)), std::vector<int>(n, -1)};
+  RangeWalk w{p,
+              box,
+              params,
+              std::vector<Interval>(n, iv::point(0)),
+              std::vector<Interval>(p.slotCount(), iv::point(0)),
+              std::vector<int>(n, -1)};
   std::vector<int> open;
   for (int i = 0; i < n; ++i) {
     const Op op = p.code[i].op;
@@ -182,9 +185,8 @@ bool mayLeaveFloatRange(const Program& p, const Interval box[3], std::span<const
 
 bool mayLeaveFloatRange(const Program& p, const float lo[3], const float hi[3],
                         std::span<const double> params) {
-  const Interval box[3] = {{lo[0] - 1e-2, hi[0] + 1e-2},
-                           {lo[1] - 1e-2, hi[1] + 1e-2},
-                           {lo[2] - 1e-2, hi[2] + 1e-2}};
+  const Interval box[3] = {
+      {lo[0] - 1e-2, hi[0] + 1e-2}, {lo[1] - 1e-2, hi[1] + 1e-2}, {lo[2] - 1e-2, hi[2] + 1e-2}};
   std::vector<double> a(std::max<size_t>(p.aDim, params.size()), 0.0);
   std::copy(params.begin(), params.end(), a.begin());
   return mayLeaveFloatRange(p, box, a);
