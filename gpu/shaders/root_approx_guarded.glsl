@@ -83,6 +83,11 @@ bool prunedFirstHit(vec3 o, vec3 d, float t0, float t1, out float t, out int ste
     float tq = redo ? ta : hfSample(k, t0, t1);
 #if defined(HF_GUARDED_VALUE)
     float fq = hf_value_guarded(o + tq * d, w.yzw);
+#if defined(HF_DOUBLE_VALUE)
+    // docs/ray_methods.md, "Float overflow": no finite guarded value, so the full model's, in
+    // double where float has none either
+    if (isnan(fq) || isinf(fq)) fq = hfAlong(o, d, tq);
+#endif
 #else
     float fq = hfAlong(o, d, tq);
 #endif

@@ -10,6 +10,7 @@
 
 #include "app/compare.h"
 #include "cpu/cpu_renderer.h"
+#include "gpu/gpu_renderer.h"
 #include "hfc/compile.h"
 #include "hfc/methods/cell_tapes.h"
 #include "render/scene_file.h"
@@ -90,6 +91,24 @@ TEST(Overflow, GpuApproxAndIntervalDrawTheReferenceMask) {
   test::skipUnlessAvailable(test::backendNamed("gpu"));
   if (IsSkipped()) return;
   expectReferenceMask("gpu");
+}
+
+// The GPU's guarded shader (pruned branches per cell, off by default) gives the same frame.
+TEST(Overflow, GpuGuardedSearchIsThePlainOne) {
+  test::skipUnlessAvailable(test::backendNamed("gpu"));
+  if (IsSkipped()) return;
+  Case c = load();
+  Scene s = c.scene;
+  s.method.method = Method::Approx;
+  RenderInfo pi, gi;
+  s.method.prune = false;
+  const Frame plain = test::backendNamed("gpu").make(c.program, c.path)->render(s, pi);
+  s.method.prune = true;
+  GpuOptions o;
+  o.pruneGuards = 48;
+  const Frame guarded = makeGpuRenderer(c.program, c.path, o)->render(s, gi);
+  EXPECT_GT(test::hitPixels(guarded), 64 * 64 / 4);
+  EXPECT_TRUE(sameFrame(plain, guarded));
 }
 
 TEST(Overflow, NoChoiceRestsOnAValuePastFloatRange) {
