@@ -80,8 +80,9 @@ std::vector<Cell> cells(const Row& r) {
           r.status};
 }
 
-// The verdict for one model and backend: the default on the front, or what dominates it.
-std::string verdict(const std::vector<Row>& rows, size_t begin, size_t end) {
+// The verdict for one model and backend: the default on the front, on it within the timing
+// noise (nothing at most as wrong is more than `margin` times faster), or what beats it.
+std::string verdict(const std::vector<Row>& rows, size_t begin, size_t end, double margin) {
   const Row* def = nullptr;
   for (size_t i = begin; i < end; ++i)
     if (rows[i].config.isDefault) def = &rows[i];
@@ -97,7 +98,8 @@ std::string verdict(const std::vector<Row>& rows, size_t begin, size_t end) {
     if (&r == def || r.status != "ok" || !(r.score <= def->score) || !(r.ms <= def->ms)) continue;
     if (!best || r.ms < best->ms) best = &r;
   }
-  o << " is NOT on the front";
+  const bool beaten = best && best->ms * margin < def->ms;
+  o << (beaten ? " is NOT on the front" : " is on the front within the timing noise");
   if (best)
     o << ": " << configLabel(best->config.params) << " takes " << best->ms << " ms ("
       << best->ms / def->ms << "x) at error " << best->score;
@@ -202,7 +204,7 @@ int runAccuracy(const AccuracyOptions& o) {
   answer << "Is the default on the Pareto front (ms against error_score, per model and "
             "backend)?\n\n";
   for (auto [b, e] : groups) {
-    std::string v = verdict(rows, b, e);
+    std::string v = verdict(rows, b, e, o.margin);
     if (!v.empty()) {
       answer << "- " << v << "\n";
       std::cout << v << "\n";

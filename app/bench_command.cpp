@@ -85,7 +85,10 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& o) {
   addCommon(*a, o.accuracy.common, "128x128");
   addModels(*a, o.accuracy.models);
   addInteger(*a, "--frames", o.accuracy.frames, 1, 1000,
-             "timed frames per configuration (after one warm-up); default: 3");
+             "timed frames per configuration (after one warm-up); default: 7");
+  addNumber(*a, "--margin", o.accuracy.margin, 1, 100,
+            "the verdict counts the default as beaten only by a configuration at most as "
+            "wrong and more than this factor faster (the timing noise); default: 1.25");
   a->add_flag("--quick", o.accuracy.quick, "a reduced sweep (two values per knob)");
   o.accuracyCmd = a;
 

@@ -35,8 +35,9 @@ struct Table1Options {
 struct AccuracyOptions {
   BenchCommon common;
   std::vector<std::string> models;  // empty: the five of Table 1
-  int frames = 3;                   // timed frames per configuration (after one warm-up)
+  int frames = 7;                   // timed frames per configuration (after one warm-up)
   bool quick = false;               // a reduced sweep (two values per knob), for tests
+  double margin = 1.25;             // how much faster a config must be to beat the default
 };
 
 struct StabilityOptions {

@@ -214,23 +214,11 @@ fs::path sphereCase(const fs::path& d) {
   return cases;
 }
 
-const std::vector<std::string> kStabilityColumns{"case",
-                                                 "backend",
-                                                 "method",
-                                                 "status",
-                                                 "exit",
-                                                 "wall_s",
-                                                 "render_ms",
-                                                 "method_used",
-                                                 "hit_pct",
-                                                 "ref_hit_pct",
-                                                 "missed_interior",
-                                                 "extra_interior",
-                                                 "mask_silhouette",
-                                                 "nan_pixels",
-                                                 "inf_pixels",
-                                                 "loop_cap_hits",
-                                                 "stack_overflows"};
+const std::vector<std::string> kStabilityColumns{
+    "case",        "backend",         "method",         "status",          "exit",
+    "wall_s",      "render_ms",       "cost_x_sphere",  "method_used",     "hit_pct",
+    "ref_hit_pct", "missed_interior", "extra_interior", "mask_silhouette", "nan_pixels",
+    "inf_pixels",  "loop_cap_hits",   "stack_overflows"};
 
 TEST(BenchStability, RunsEachMethodAgainstTheReferenceAndDrawsTheSheet) {
   fs::path d = tempDir("stability");
@@ -253,6 +241,41 @@ TEST(BenchStability, RunsEachMethodAgainstTheReferenceAndDrawsTheSheet) {
   frep::Image sheet = frep::readImage((d / "out/stability_ball.png").string());
   EXPECT_EQ(sheet.width, 3 * 16 + 2 * 2);  // three tiles, two gaps
   EXPECT_EQ(sheet.height, 16);
+}
+
+// The cost column: each time over the plain sphere's with the same method used (the
+// sphere's own rows are 1), empty where no baseline ran that method.
+TEST(BenchStability, GivesEachTimeAsAMultipleOfTheSpheres) {
+  fs::path d = tempDir("stability_cost");
+  fs::path cases = sphereCase(d);
+  for (const char* name : {"sphere", "sphere_search"})
+    for (const char* ext : {".hf", ".scene"})
+      fs::copy_file(fs::path(FREP_ASSETS_DIR) / "models/stability" / (std::string(name) + ext),
+                    cases / (std::string(name) + ext));
+  ASSERT_EQ(run(frep("bench stability --cases-dir " + cases.string() +
+                     " --backends cpu --methods approx --frames 1 --size 16x16 -o " +
+                     (d / "out").string())),
+            0);
+  auto rows = readCsv(d / "out/stability.csv");
+  ASSERT_EQ(rows.size(), 7u);  // the header, then reference and approx of three cases
+  for (size_t r = 1; r < rows.size(); ++r) {
+    const std::string cost = cell(rows, r, "cost_x_sphere");
+    ASSERT_FALSE(cost.empty()) << "row " << r;
+    const double ratio = std::stod(cost), ms = std::stod(cell(rows, r, "render_ms"));
+    EXPECT_GT(ratio, 0) << "row " << r;
+    if (cell(rows, r, "case") == "sphere") EXPECT_DOUBLE_EQ(ratio, 1.0) << "row " << r;
+    // the time over a baseline row (sphere or sphere_search) of the same method used
+    bool matched = false;
+    for (size_t b = 1; b < rows.size(); ++b) {
+      const std::string name = cell(rows, b, "case");
+      if ((name == "sphere" || name == "sphere_search") &&
+          cell(rows, b, "method") == cell(rows, r, "method") &&
+          cell(rows, b, "method_used") == cell(rows, r, "method_used") &&
+          std::abs(ratio - ms / std::stod(cell(rows, b, "render_ms"))) <= 1e-3 * ratio)
+        matched = true;
+    }
+    EXPECT_TRUE(matched) << "row " << r << ": " << cost;
+  }
 }
 
 // A sphere whose red channel has no value on its +x half: the renderer writes those
