@@ -436,14 +436,20 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
     }
     nLive = still;
   }
+  if (resample_) {
+    // a bisected bracket's hit is its found end, B (as the GPU): the gradient there
+    int m = 0;
+    for (int q = 0; q < n; ++q)
+      if (bisect[q] && A[q] != B[q]) t[q] = B[q], live[m++] = q;
+    if (m > 0) evalAt(live, m);
+  }
   for (int q = 0; q < n; ++q) {
     Vec3 nrm = safeNormalize(Vec3{-gxs[q], -gys[q], -gzs[q]});
     if (resample_ && !std::isfinite(gxs[q] + gys[q] + gzs[q])) {
-      // no finite float gradient: central differences of the double value, as the GPU
+      // no finite float gradient: the double one, as the GPU
       float d[3];
       const float tq = t[q];
-      if (resampler_.normalAt(ox[q] + tq * dx[q], oy[q] + tq * dy[q], oz[q] + tq * dz[q],
-                              kCentralStep, d))
+      if (resampler_.normalAt(ox[q] + tq * dx[q], oy[q] + tq * dy[q], oz[q] + tq * dz[q], d))
         nrm = {d[0], d[1], d[2]};
     }
     if (!std::isfinite(nrm[0] + nrm[1] + nrm[2]) || glm::dot(nrm, nrm) == 0.0f)
@@ -513,8 +519,8 @@ void ApproxKernel::centralNormals(EntrySet& e, int base, int n) {
       float dn[3];
       if (resample_ && std::any_of(v, v + 6, hfc::DoubleResampler::fromDouble) &&
           resampler_.normalAt(e.ox[i] + e.t[i] * e.dx[i], e.oy[i] + e.t[i] * e.dy[i],
-                              e.oz[i] + e.t[i] * e.dz[i], kCentralStep, dn))
-        nrm = {dn[0], dn[1], dn[2]};  // a value came from double: differences in double
+                              e.oz[i] + e.t[i] * e.dz[i], dn))
+        nrm = {dn[0], dn[1], dn[2]};  // a value came from double: the double gradient
       if (!std::isfinite(nrm[0] + nrm[1] + nrm[2]) || glm::dot(nrm, nrm) == 0.0f)
         nrm = {-e.dx[i], -e.dy[i], -e.dz[i]};
       e.nx[i] = nrm[0], e.ny[i] = nrm[1], e.nz[i] = nrm[2];

@@ -185,9 +185,9 @@ SearchHit RaySearch::findApproxFloat(Vec3 o, Vec3 d, float t0, float t1, bool se
     const float tol = mp_.tolerance;
     const int iters = static_cast<int>(
         std::clamp<float>(std::ceil(std::log2((b - a) / tol)), 1, kNewtonMaxIterations));
-    float t = a, f, fp;
+    float f, fp;
     for (int it = 0; it < iters; ++it) {
-      t = 0.5f * (a + b);
+      const float t = 0.5f * (a + b);
       vg(t, f, fp);
       if (found(f, seekExit))
         b = t;
@@ -195,7 +195,7 @@ SearchHit RaySearch::findApproxFloat(Vec3 o, Vec3 d, float t0, float t1, bool se
         a = t;
       if (b - a < tol) break;
     }
-    h.t = t;
+    h.t = b;  // the found end, as the GPU
     return h;
   }
   h.t = refineBracket<float>(a, b, fa, fb, mp_.tolerance, seekExit, false, vg);
@@ -408,7 +408,8 @@ void RaySearch::refineMany(int n, const Vec3* o, const Vec3* d, const float* a0,
       }
       nLive = still;
     }
-    for (int q = 0; q < m; ++q) t[base + q] = T[q];
+    // a bisected bracket's hit is its found end, as the GPU
+    for (int q = 0; q < m; ++q) t[base + q] = bisect[q] && A[q] != B[q] ? B[q] : T[q];
   }
 }
 
@@ -418,12 +419,12 @@ Vec3 RaySearch::normalAt(Vec3 p, Vec3 d) {
   return {nx, ny, nz};
 }
 
-// docs/ray_methods.md, "Float overflow": the normal from central differences of the double
-// value where the float gradient is not finite; false where double has none either.
+// docs/ray_methods.md, "Float overflow": the normal from the double gradient where the float
+// one is not finite; false where double has none either.
 bool RaySearch::doubleNormal(int i, const float* px, const float* py, const float* pz, float* nx,
                              float* ny, float* nz) const {
   float n[3];
-  if (!resampler_.normalAt(px[i], py[i], pz[i], kCentralStep, n)) return false;
+  if (!resampler_.normalAt(px[i], py[i], pz[i], n)) return false;
   nx[i] = n[0], ny[i] = n[1], nz[i] = n[2];
   return true;
 }

@@ -18,17 +18,10 @@ vec3 surfaceNormal(vec3 p) {
     g = hf_gradient(p).xyz;
   }
 #if defined(HF_DOUBLE_VALUE)
-  // docs/ray_methods.md, "Float overflow": no finite float gradient, so central differences of
-  // the double value, normalised in double (the CPU: its double gradient)
+  // docs/ray_methods.md, "Float overflow": no finite float gradient, so the double one,
+  // normalised in double (the CPU's too)
   if (any(isnan(g)) || any(isinf(g))) {
-    const double h = double(HF_CENTRAL_H);
-    double v[6];
-    for (int i = 0; i < 6; ++i) {  // one call site
-      dvec3 e = dvec3(0.0LF);
-      e[i / 2] = (i % 2 == 0) ? h : -h;
-      v[i] = hf_value_d(dvec3(p) + e);
-    }
-    dvec3 gd = dvec3(v[0] - v[1], v[2] - v[3], v[4] - v[5]);
+    dvec3 gd = hf_gradient_d(dvec3(p)).xyz;
     double l = length(gd);
     g = l > 0.0LF ? vec3(gd / l) : vec3(hf_nan());
   }

@@ -35,15 +35,15 @@ float refineRootDir(vec3 o, vec3 d, float a, float fa, float b, float fb, float 
   float t = a;  // Newton from the near end finds the first root of a multi-root bracket
 #if defined(HF_DOUBLE_VALUE)
   // an end with no finite float value (its sign came from double): bisection on the samples'
-  // signs to the tolerance, as the CPU (float values and gradients there are inf or NaN)
+  // signs to the tolerance, as the CPU (float values and gradients there are inf or NaN); the
+  // hit is the found end, where the normal is taken on the sought side of the surface
   if (!(abs(fa) < HF_FLT_MAX) || !(abs(fb) < HF_FLT_MAX)) {
     for (int i = 0; i < n; ++i) {
       float c = 0.5 * (a + b);
       if (foundSide(hfAlong(o, d, c), sgn)) b = c; else a = c;
-      t = c;
       if (b - a < u_tol) break;
     }
-    return t;
+    return b;
   }
 #endif
   for (int i = 0; i < n; ++i) {

@@ -1,7 +1,7 @@
 # hfc_glsl: GLSL 4.50 from the IR (value, attributes, gradient and interval forms).
 # The prelude .glsl files are embedded at build time.
 set(glsl_prelude_sources)
-foreach(part value dual interval double)
+foreach(part value dual interval double double_dual)
   set(in ${CMAKE_CURRENT_SOURCE_DIR}/prelude/${part}.glsl)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/prelude_${part}.cpp)
   add_custom_command(OUTPUT ${out}
@@ -19,6 +19,7 @@ add_library(hfc_glsl
   glsl_gradient_form.cpp
   glsl_interval_form.cpp
   glsl_double_form.cpp
+  glsl_double_gradient_form.cpp
   glsl_emitter.cpp
   glsl_log_map.cpp
   guarded_value.cpp

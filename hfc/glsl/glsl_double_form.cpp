@@ -8,13 +8,7 @@
 #include "hfc/glsl/glsl_form.h"
 
 namespace hfc::glsl {
-namespace {
 
-std::string dinfix(const std::string& a, const char* op, const std::string& b) {
-  return "(" + a + " " + op + " " + b + ")";
-}
-
-// A GLSL double literal ("%.17g" with a decimal point and the LF suffix) that parses to v.
 std::string doubleLiteral(double v) {
   if (std::isnan(v)) return "hf_nan_d()";
   if (std::isinf(v))
@@ -26,6 +20,12 @@ std::string doubleLiteral(double v) {
   s += "LF";
   if (std::signbit(v) && v != 0.0) return "(-" + s + ")";
   return s;
+}
+
+namespace {
+
+std::string dinfix(const std::string& a, const char* op, const std::string& b) {
+  return "(" + a + " " + op + " " + b + ")";
 }
 
 class DoubleForm final : public Form {

@@ -10,6 +10,7 @@ extern const char* const kPrelude_value;
 extern const char* const kPrelude_dual;
 extern const char* const kPrelude_interval;
 extern const char* const kPrelude_double;
+extern const char* const kPrelude_double_dual;
 }  // namespace hfc::glsl
 
 namespace hfc {
@@ -60,6 +61,7 @@ GlslModel emitGlsl(const Program& p, const GlslOptions& opts) {
     w.line(hasLoop ? "bool hf_last_capped() { return hf_capped; }"
                    : "bool hf_last_capped() { return false; }");
     w.block(glsl::kPrelude_double);
+    w.block(glsl::kPrelude_double_dual);
   }
 
   // One body for the value and the attributes: hf_value drops s, and the GLSL compiler
@@ -91,6 +93,10 @@ GlslModel emitGlsl(const Program& p, const GlslOptions& opts) {
         w, p, glsl::doubleForm(), layout, loopCap, "double hf_value_d(dvec3 p)",
         {hasLoop ? "return hf_capped ? hf_nan_d() : " + result + ";" : "return " + result + ";"},
         resetCap);
+    emitFunction(w, p, glsl::doubleGradientForm(), layout, loopCap, "dvec4 hf_gradient_d(dvec3 p)",
+                 {hasLoop ? "return hf_capped ? dvec4(hf_nan_d()) : " + result + ";"
+                          : "return " + result + ";"},
+                 resetCap);
   }
   if (opts.emitInterval) {
     // Without branches an op with no value anywhere on the box leaves none for the result.

@@ -16,9 +16,10 @@ struct GlslOptions {
                                   // (kDefaultLoopCap: each loop's own cap from the IR)
   bool emitGradient = true;       // hf_gradient
   bool emitInterval = true;       // hf_interval
-  // hf_value_d and HF_DOUBLE_VALUE: f in double, for the samples whose float value is not
-  // finite (docs/ray_methods.md, "Float overflow"); only for models that can leave float's
-  // range (hfc::mayLeaveFloatRange), since it adds a copy of the model to every search.
+  // hf_value_d, hf_gradient_d and HF_DOUBLE_VALUE: f and its gradient in double, for the samples
+  // whose float value is not finite (docs/ray_methods.md, "Float overflow"); only for models that
+  // can leave float's range (hfc::mayLeaveFloatRange), since it adds a copy of the model to every
+  // search.
   bool emitDouble = false;
 };
 
@@ -32,6 +33,7 @@ struct GlslOptions {
 //   vec2  hf_interval(vec3 lo, vec3 hi);         -- enclosure [x, y] of f over the box
 //   double hf_value_d(dvec3 p);                  -- f(p) in double (emitDouble; defines
 //                                                   HF_DOUBLE_VALUE)
+//   dvec4 hf_gradient_d(dvec3 p);                -- hf_gradient in double (emitDouble)
 //   bool  hf_loop_cap_hit;                       -- global, set when a loop hit its cap
 // Helpers are prefixed hf_; coordinates beyond x[3] read as 0.
 struct GlslModel {

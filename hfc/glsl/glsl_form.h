@@ -1,8 +1,8 @@
 // The emitter's inner interface: one walker over the IR's structured regions, and one Form
 // per kind of generated function (value/attributes in float, gradient in vec4 duals,
-// interval in vec2, the value again in double). A form spells the constants, inputs and pure ops in
-// its own type and may override how indexed memory and control flow are written (the interval form
-// does).
+// interval in vec2, the value and the gradient again in double). A form spells the constants,
+// inputs and pure ops in its own type and may override how indexed memory and control flow are
+// written (the interval form does).
 #pragma once
 
 #include <string>
@@ -82,5 +82,10 @@ const Form& valueForm();
 const Form& gradientForm();
 const Form& intervalForm();
 const Form& doubleForm();
+const Form& doubleGradientForm();
+
+// A GLSL double literal ("%.17g" with a decimal point and the LF suffix) that parses to v;
+// negative values parenthesised, infinities and NaN spelled through float.
+std::string doubleLiteral(double v);
 
 }  // namespace hfc::glsl

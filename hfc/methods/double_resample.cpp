@@ -12,7 +12,7 @@
 namespace hfc {
 
 DoubleResampler::DoubleResampler(const Program& p)
-    : point_(valueProgram(p)), params_(std::max(p.aDim, 1), 0.0) {
+    : point_(valueProgram(p)), grad_(valueProgram(p)), params_(std::max(p.aDim, 1), 0.0) {
   if (!buildStraight(valueProgram(p))) steps_.clear();
 }
 
@@ -216,19 +216,13 @@ void DoubleResampler::resample(const float* x, const float* y, const float* z, f
   }
 }
 
-bool DoubleResampler::normalAt(float x, float y, float z, float h, float n[3]) const {
-  double g[3];
-  for (int k = 0; k < 3; ++k) {
-    double p[3] = {x, y, z};
-    const double c = p[k];
-    p[k] = c + static_cast<double>(h);
-    const double hi = value(p);
-    p[k] = c - static_cast<double>(h);
-    g[k] = hi - value(p);
-  }
-  const double l = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+bool DoubleResampler::normalAt(float x, float y, float z, float n[3]) const {
+  const double p[3] = {x, y, z};
+  const GradientResult r = grad_.eval(p, params_);
+  if (r.status != EvalStatus::Ok) return false;
+  const double l = std::sqrt(r.grad[0] * r.grad[0] + r.grad[1] * r.grad[1] + r.grad[2] * r.grad[2]);
   if (!(l > 0) || !std::isfinite(l)) return false;
-  for (int k = 0; k < 3; ++k) n[k] = static_cast<float>(-g[k] / l);
+  for (int k = 0; k < 3; ++k) n[k] = static_cast<float>(-r.grad[k] / l);
   return true;
 }
 

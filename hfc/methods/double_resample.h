@@ -3,8 +3,8 @@
 // evaluated again in double on the model's full value program (never a pruned tape) and
 // replaced by the sign of that value, carried as +-FLT_MAX (NaN where the double evaluation
 // has no value either: a domain error stays outside). A bracket with such an end is refined by
-// bisection on the samples' signs, and a hit whose float gradient is not finite takes its
-// normal from central differences of the double value. The GPU's twin is hfValueAt
+// bisection on the samples' signs (the hit its found end), and a hit whose float gradient is
+// not finite takes its normal from the double gradient. The GPU's twin is hfValueAt
 // (gpu/shaders/root_approx.glsl).
 #pragma once
 
@@ -26,12 +26,9 @@ class DoubleResampler {
   void resample(const float* x, const float* y, const float* z, float* f, int n) const;
   // The sign of f at one point, as resample() spells it.
   float valueAt(float x, float y, float z) const;
-  // The outward unit normal -g / |g| at a point, g the central differences of the double
-  // value with step h per axis (as the GPU): the exact gradient of a model whose operands
-  // differ by 20 orders of magnitude (an R-function's) jumps between the operands' normals
-  // with the sign of rounding noise at the surface, the differences do not. False where it has
-  // none (no value, zero or not finite).
-  bool normalAt(float x, float y, float z, float h, float n[3]) const;
+  // The outward unit normal -grad f / |grad f| at a point from the double gradient (the GPU's
+  // hf_gradient_d); false where it has none (no value, zero or not finite).
+  bool normalAt(float x, float y, float z, float n[3]) const;
   // Whether a bracket end's value came from double: the refinement bisects there.
   static bool fromDouble(float f) { return !(std::fabs(f) < FLT_MAX); }
 
@@ -50,6 +47,7 @@ class DoubleResampler {
   void values(const double* x, const double* y, const double* z, int m, double* out) const;
 
   PointEvaluator point_;
+  GradientEvaluator grad_;
   std::vector<double> params_;
   std::vector<Step> steps_;  // empty: the point evaluator
   int result_ = -1;

@@ -78,6 +78,12 @@ void expectReferenceMask(const std::string& backend) {
       // the GPU's interval method
       EXPECT_GT(test::hitPixels(frames[prune]), 64 * 64 / 4) << what;
       EXPECT_EQ(interiorErrors(frames[prune], r), 0) << what;
+      if (m == Method::Approx) {
+        // the hit is the bisected bracket's inside end and the normal the double gradient's
+        // there (with the R-functions' gradient free of cancellation): the reference's normals
+        const CompareResult cr = compareFrames(frames[prune], r, CompareThresholds{});
+        EXPECT_LT(cr.normalOver, cr.bothHit / 100) << what << ": normals against the reference";
+      }
       EXPECT_EQ(info.stackOverflows, 0) << what << ": no ray split to the tolerance";
     }
     EXPECT_TRUE(sameFrame(frames[0], frames[1]))
