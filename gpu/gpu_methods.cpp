@@ -53,7 +53,7 @@ hfc::GlslModel emitForMethod(const hfc::Program& program, Method method,
                              const std::string& analyticCode, bool emitDouble) {
   hfc::GlslOptions go;
   go.emitInterval = method == Method::Interval;
-  go.emitDouble = emitDouble && method != Method::Analytic;
+  go.emitDouble = emitDouble;  // every method: the normal of a hit with no float gradient
   hfc::GlslModel m = hfc::emitGlsl(program, go);
   m.file = program.file;
   if (method == Method::Analytic) {
