@@ -9,7 +9,7 @@ bool hf_search_capped = false;  // a search of this invocation ended at a loop c
 // docs/ray_methods.md, "Float overflow": a sample whose float value is not finite is
 // evaluated again in double with the full model (hf_value_d, emitted only for models that can
 // leave float's range: HF_DOUBLE_VALUE), and the double value's sign decides, carried as
-// +-HF_FLT_MAX (a double NaN stays NaN: no value). The CPU's twin: hfc::resampleInDouble.
+// +-HF_FLT_MAX (a double NaN stays NaN: no value). The CPU's twin: hfc::DoubleResampler.
 const float HF_FLT_MAX = 3.40282347e38;
 float hfValueAt(vec3 p) {
   float f = hf_value(p);
