@@ -3,12 +3,16 @@
 // evaluator's value is finite, moderate, and barely moves when the point moves by a few float
 // ulps), the batch value must have a value and lie within float error of the double one.
 // Points near a domain edge or a discontinuity, and points with no value, are left out: float
-// and double may legitimately fall on different sides there.
+// and double may legitimately fall on different sides there. So are points where an
+// intermediate value may leave float's range (hfc::mayLeaveFloatRange over the point's box):
+// there float is IEEE float, inf or NaN, and the searches evaluate the sample again in double
+// (docs/ray_methods.md, "Float overflow"; tests/batch/float_overflow_test.cpp).
 #include <algorithm>
 #include <array>
 
 #include "hfc/batch/batch_evaluator.h"
 #include "hfc/eval/evaluators.h"
+#include "hfc/methods/float_range.h"
 #include "tests/fuzz/fuzz_util.h"
 
 namespace {
@@ -28,6 +32,17 @@ std::optional<double> spreadAround(const hfc::PointEvaluator& pe, const std::vec
       hi = std::max(hi, r.value);
     }
   return hi - lo;
+}
+
+// Whether some value the model computes within a relative 1e-6 of p may leave float's range.
+bool mayOverflowFloatNear(const hfc::Program& prog, const std::vector<double>& p,
+                          const std::vector<double>& a) {
+  hfc::Interval box[3];
+  for (int k = 0; k < 3; ++k) {
+    const double pad = 1e-6 * std::max(1.0, std::fabs(p[k]));
+    box[k] = {p[k] - pad, p[k] + pad};
+  }
+  return hfc::mayLeaveFloatRange(prog, box, a);
 }
 
 }  // namespace
@@ -55,6 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     hfc::PointResult r = pe.eval(x, a);
     if (r.status != hfc::EvalStatus::Ok || !std::isfinite(r.value) || std::fabs(r.value) > 1e6)
       continue;
+    if (mayOverflowFloatNear(*p, x, a)) continue;
     std::optional<double> spread = spreadAround(pe, x, a, r.value);
     if (!spread || *spread > 1e-3 * std::max(1.0, std::fabs(r.value))) continue;
     double tolerance = 1e-3 * std::max(1.0, std::fabs(r.value)) + 100 * *spread;

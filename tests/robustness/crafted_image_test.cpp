@@ -118,6 +118,25 @@ TEST(CraftedImage, PngClaimingFarMoreThanItsFileIsRefused) {
   EXPECT_EQ(readInChild([&] { (void)readImage(p.string()); }, "no image compresses that far"), 0);
 }
 
+// A real 16x16 PNG with a tEXt chunk after its IHDR that claims 1.5 GiB (found by
+// fuzz_image): libpng would allocate the claimed length before finding the file short.
+TEST(CraftedImage, PngChunkClaimingMoreThanTheFileIsRefused) {
+  const fs::path p = tempFile("long_chunk.png");
+  Frame f;
+  f.resize(16, 16);
+  writePng(f, p.string());
+  std::ifstream in(p, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  std::string chunk(8, '\0');
+  putBigEndian(chunk, 0, 0x60000000u);
+  chunk.replace(4, 4, "tEXt");
+  bytes.insert(33, chunk + "Comment");  // after the signature and the 25-byte IHDR chunk
+  writeBytes(p, bytes);
+  EXPECT_EQ(readInChild([&] { (void)readImage(p.string()); },
+                        "chunk 'tEXt' at byte 33 claims 1610612736 bytes, past the end"),
+            0);
+}
+
 // A real 16x16 EXR whose data window is then widened to side x side, with `padding` zero
 // bytes appended: the pixel data behind it covers 16 rows.
 fs::path widenedExr(const std::string& name, int32_t side, size_t padding) {
