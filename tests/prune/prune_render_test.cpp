@@ -88,15 +88,12 @@ TEST(PruneRender, SameImagesOnTheStabilitySuite) {
   int cases = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ".hf") continue;
-    // overflow's values pass float range, where the full and the pruned tapes meet inf at
-    // different ops; its overflow handling is still open (assets/models/stability/README.md).
-    if (e.path().stem() == "overflow") continue;
     ++cases;
     fs::path scene = e.path();
     scene.replace_extension(".scene");
     checkModel(e.path(), scene, false);
   }
-  EXPECT_GE(cases, 13);
+  EXPECT_GE(cases, 15);
 }
 
 // The peer models of ../shared (bench/render/peer's scenes, at 64 px): the same images, and on
