@@ -92,17 +92,20 @@ std::string verdict(const std::vector<Row>& rows, size_t begin, size_t end, doub
   if (def->status != "ok") return o.str() + " failed: " + def->status;
   o << " (" << def->ms << " ms, error " << def->score << ")";
   if (def->front) return o.str() + " is on the Pareto front";
-  const Row* best = nullptr;  // the fastest configuration at most as wrong
+  const Row* best = nullptr;  // the fastest other search at most as wrong
   for (size_t i = begin; i < end; ++i) {
     const Row& r = rows[i];
     if (&r == def || r.status != "ok" || !(r.score <= def->score) || !(r.ms <= def->ms)) continue;
+    // auto with the scene's knobs that chose the default's method runs the default's search:
+    // the difference between their times is noise.
+    if (r.config.params.method == Method::Auto && r.used == def->used) continue;
     if (!best || r.ms < best->ms) best = &r;
   }
-  const bool beaten = best && best->ms * margin < def->ms;
+  if (!best) return o.str() + " is on the front (only auto, the same search, measured faster)";
+  const bool beaten = best->ms * margin < def->ms;
   o << (beaten ? " is NOT on the front" : " is on the front within the timing noise");
-  if (best)
-    o << ": " << configLabel(best->config.params) << " takes " << best->ms << " ms ("
-      << best->ms / def->ms << "x) at error " << best->score;
+  o << ": " << configLabel(best->config.params) << " takes " << best->ms << " ms ("
+    << best->ms / def->ms << "x) at error " << best->score;
   return o.str();
 }
 
