@@ -5,6 +5,11 @@ include(GoogleTest)
 # Each test program is asked for its list of tests when ctest runs, not as a step of the
 # build: a build on a busy machine then never fails on the listing's time limit.
 set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE PRE_TEST)
+# The listing may take longer than gtest's default 5 s: a sanitizer build starts slowly,
+# and more so on a busy machine. A call's own DISCOVERY_TIMEOUT, given after, still wins.
+function(gtest_discover_tests target)
+  _gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 ${ARGN})
+endfunction()
 
 # frep_add_isa_tests(<name> <target> FILTER <gtest filter> [LABELS ...] [ENVIRONMENT ...]):
 # the filtered tests of <target> once more per instruction set the CPU renderer's kernels can
