@@ -5,6 +5,7 @@
 #include "hfc/methods/float_range.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "hfc/eval/interval_math.h"
@@ -190,6 +191,17 @@ bool mayLeaveFloatRange(const Program& p, const float lo[3], const float hi[3],
   std::vector<double> a(std::max<size_t>(p.aDim, params.size()), 0.0);
   std::copy(params.begin(), params.end(), a.begin());
   return mayLeaveFloatRange(p, box, a);
+}
+
+bool mayLeaveFloatRangeNear(const Program& p, std::span<const double> point,
+                            std::span<const double> params) {
+  Interval box[3];
+  for (int k = 0; k < 3; ++k) {
+    const double x = k < static_cast<int>(point.size()) ? point[k] : 0.0;
+    const double pad = 1e-6 * std::max(1.0, std::fabs(x));
+    box[k] = {x - pad, x + pad};
+  }
+  return mayLeaveFloatRange(p, box, params);
 }
 
 }  // namespace hfc

@@ -19,5 +19,9 @@ bool mayLeaveFloatRange(const Program& p, const Interval box[3], std::span<const
 // differences just outside it; params padded with zeros to the model's aDim.
 bool mayLeaveFloatRange(const Program& p, const float lo[3], const float hi[3],
                         std::span<const double> params);
+// The same within a relative 1e-6 of one point (each axis widened by 1e-6 x max(1, |x|)):
+// whether a float evaluation there may overflow where the double one does not.
+bool mayLeaveFloatRangeNear(const Program& p, std::span<const double> point,
+                            std::span<const double> params);
 
 }  // namespace hfc

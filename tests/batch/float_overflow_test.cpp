@@ -29,16 +29,6 @@ const char* kModel = R"(cup(x[3], a[1])
 }
 )";
 
-bool leavesFloatRangeAt(const Program& p, const std::vector<double>& x) {
-  Interval box[3];
-  for (int k = 0; k < 3; ++k) {
-    const double pad = 1e-6 * std::max(1.0, std::fabs(x[k]));
-    box[k] = {x[k] - pad, x[k] + pad};
-  }
-  const std::vector<double> params{0.5};
-  return mayLeaveFloatRange(p, box, params);
-}
-
 TEST(FloatOverflow, BatchValueHasNoFiniteValueOnlyWhereTheRangeCheckSaysSo) {
   CompiledModel cm = compileSource(kModel, "cup_x20.hf");
   ASSERT_TRUE(cm.ok);
@@ -55,7 +45,7 @@ TEST(FloatOverflow, BatchValueHasNoFiniteValueOnlyWhereTheRangeCheckSaysSo) {
     const PointResult r = pe.eval(x, params);
     ASSERT_EQ(r.status, EvalStatus::Ok);
     ASSERT_TRUE(std::isfinite(r.value));
-    const bool leaves = leavesFloatRangeAt(cm.program, x);
+    const bool leaves = mayLeaveFloatRangeNear(cm.program, x, params);
     if (x[0] == 10) {
       EXPECT_TRUE(leaves) << "the range check must see the overflow at (10, -10, 5)";
       EXPECT_FALSE(std::isfinite(out)) << "float: 1e20 squared is inf";

@@ -34,17 +34,6 @@ std::optional<double> spreadAround(const hfc::PointEvaluator& pe, const std::vec
   return hi - lo;
 }
 
-// Whether some value the model computes within a relative 1e-6 of p may leave float's range.
-bool mayOverflowFloatNear(const hfc::Program& prog, const std::vector<double>& p,
-                          const std::vector<double>& a) {
-  hfc::Interval box[3];
-  for (int k = 0; k < 3; ++k) {
-    const double pad = 1e-6 * std::max(1.0, std::fabs(p[k]));
-    box[k] = {p[k] - pad, p[k] + pad};
-  }
-  return hfc::mayLeaveFloatRange(prog, box, a);
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -70,7 +59,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     hfc::PointResult r = pe.eval(x, a);
     if (r.status != hfc::EvalStatus::Ok || !std::isfinite(r.value) || std::fabs(r.value) > 1e6)
       continue;
-    if (mayOverflowFloatNear(*p, x, a)) continue;
+    if (hfc::mayLeaveFloatRangeNear(*p, x, a)) continue;
     std::optional<double> spread = spreadAround(pe, x, a, r.value);
     if (!spread || *spread > 1e-3 * std::max(1.0, std::fabs(r.value))) continue;
     double tolerance = 1e-3 * std::max(1.0, std::fabs(r.value)) + 100 * *spread;
