@@ -43,6 +43,7 @@ ApproxKernel::ApproxKernel(const hfc::Program& program)
       hasLoops_(std::any_of(program.code.begin(), program.code.end(),
                             [](const hfc::Instr& in) { return in.op == hfc::Op::Loop; })),
       eval_(program),
+      interval_(program),
       resampler_(program) {
   fullOps_ = hfc::evaluationOps(program);
   for (auto* v : {&px_, &py_, &pz_, &f_, &gx_, &gy_, &gz_}) v->resize(kCapacity);
@@ -57,6 +58,8 @@ void ApproxKernel::prepare(const MethodParams& method, const std::vector<double>
   for (size_t i = 0; i < p.size() && i < params.size(); ++i) p[i] = static_cast<float>(params[i]);
   eval_.setParams(p);
   params_ = p;
+  paramsDouble_.assign(p.size(), 0.0);
+  for (size_t i = 0; i < p.size() && i < params.size(); ++i) paramsDouble_[i] = params[i];
   resampler_.setParams(params);
   if (cells_) cells_->setParams(p);
   if (refineCells_) refineCells_->setParams(p);
@@ -207,18 +210,21 @@ void ApproxKernel::signSearch(RayBatch& rays, Lane* lanes) {
     const float t0 = rays.t0[i], t1 = rays.t1[i];
     last[i] = hfc::lastSampleIndex(t0, t1, step, maxSteps);
     Lane& L = lanes[i];
+    const float o[3] = {rays.ox[i], rays.oy[i], rays.oz[i]};
+    const float d[3] = {rays.dx[i], rays.dy[i], rays.dz[i]};
     if (rays.haveSpans && rays.nSpans[i] >= 0) {
       L.nRanges = hfc::rangesFromSpans(rays.spans[i], rays.nSpans[i], t0, step, last[i], L.ranges,
                                        kMaxRanges);
     } else if (grid_) {
-      const float o[3] = {rays.ox[i], rays.oy[i], rays.oz[i]};
-      const float d[3] = {rays.dx[i], rays.dy[i], rays.dz[i]};
       L.nRanges = hfc::searchRanges(*grid_, o, d, t0, t1, step, last[i],
                                     rays.seekExit ? hfc::CellSign::Inside : hfc::CellSign::Outside,
                                     L.ranges, kMaxRanges);
     } else {
       L.nRanges = 1, L.ranges[0] = 0, L.ranges[1] = last[i];
     }
+    if (cull_)
+      L.nRanges = hfc::cullRanges(interval_, paramsDouble_, o, d, t0, t1, step, rays.seekExit,
+                                  L.ranges, L.nRanges, kMaxRanges);
     if (L.nRanges == 0) {
       miss(i);
       continue;

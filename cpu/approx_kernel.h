@@ -12,6 +12,7 @@
 #include "hfc/methods/cell_tape_evaluator.h"
 #include "hfc/methods/double_resample.h"
 #include "hfc/methods/sign_grid.h"
+#include "hfc/methods/span_cull.h"
 
 namespace frep::cpu {
 
@@ -37,6 +38,10 @@ class ApproxKernel : public SurfaceKernel {
   // of their double value (hfc::DoubleResampler); on for models that can leave float's range
   // over the frame's box (hfc::mayLeaveFloatRange), as the GPU's HF_DOUBLE_VALUE.
   void setDoubleResample(bool on) { resample_ = on; }
+  // docs/ray_methods.md, "Span culling": runs of samples an interval enclosure proves on the
+  // searched side are not evaluated (hfc::cullRanges); on where hfc::spanCullPays, as the
+  // GPU's HF_SPAN_CULL. The hits are the same either way.
+  void setSpanCull(bool on) { cull_ = on; }
 
  private:
   struct Lane;  // per-ray search state
@@ -58,6 +63,9 @@ class ApproxKernel : public SurfaceKernel {
   hfc::BatchEvaluator eval_;
   int fullOps_ = 0;  // ops per point of the full tape (the stats without pruning)
   std::vector<float> params_;
+  std::vector<double> paramsDouble_;  // the same for the interval enclosures of span culling
+  hfc::IntervalEvaluator interval_;   // the enclosures of span culling
+  bool cull_ = false;
   const hfc::CellTapes *cellTapes_ = nullptr, *refineTapes_ = nullptr;
   std::unique_ptr<hfc::CellTapeEvaluator> cells_, refineCells_;
   std::vector<float> px_, py_, pz_, f_, gx_, gy_, gz_;

@@ -25,6 +25,7 @@
 #include "hfc/methods/cell_tapes.h"
 #include "hfc/methods/float_range.h"
 #include "hfc/methods/sign_grid.h"
+#include "hfc/methods/span_cull.h"
 #include "image/environment_loader.h"
 #include "render/camera.h"
 #include "render/environment.h"
@@ -107,11 +108,15 @@ class CpuRenderer : public Renderer {
     const float hi[3] = {scene.boxMax.x, scene.boxMax.y, scene.boxMax.z};
     const bool dbl = !opts_.reference && hfc::mayLeaveFloatRange(program_, lo, hi, scene.params);
     for (auto& s : searches_) s->setDoubleResample(dbl);
+    // docs/ray_methods.md, "Span culling": where a ray can take thousands of samples
+    const bool cull = approx && !opts_.reference &&
+                      hfc::spanCullPays(lo, hi, scene.method.step, scene.method.maxSteps);
     for (size_t i = 0; i < kernels_.size(); ++i) {
       if (auto* fast = dynamic_cast<ApproxKernel*>(kernels_[i].get())) {
         fast->setSignGrid(grid);
         fast->setCellTapes(tapes, refine);
         fast->setDoubleResample(dbl);
+        fast->setSpanCull(cull);
       }
       SurfaceKernel* k = approx ? kernels_[i].get() : methodKernels_[i].get();
       k->prepare(scene.method, scene.params);

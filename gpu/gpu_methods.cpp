@@ -7,6 +7,7 @@
 #include "hfc/methods/analytic_glsl.h"
 #include "hfc/methods/float_range.h"
 #include "hfc/methods/method_choice.h"
+#include "hfc/methods/span_cull.h"
 #include "render/renderer.h"
 
 namespace frep::gpu {
@@ -49,32 +50,45 @@ MethodChoice chooseMethod(const Scene& scene, const hfc::Program* program,
   return c;
 }
 
+// Appends lines to the model code, keeping its line map whole.
+static void appendLines(hfc::GlslModel& m, const std::string& text) {
+  if (!m.code.empty() && m.code.back() != '\n') m.code += '\n';
+  m.code += text;
+  if (!m.code.empty() && m.code.back() != '\n') m.code += '\n';
+  int lines = 0;
+  for (char ch : m.code) lines += ch == '\n';
+  m.lineMap.resize(lines, 0);
+}
+
 hfc::GlslModel emitForMethod(const hfc::Program& program, Method method,
-                             const std::string& analyticCode, bool emitDouble) {
+                             const std::string& analyticCode, ModelForms forms) {
+  const bool cull = forms.spanCull && method == Method::Approx;
   hfc::GlslOptions go;
-  go.emitInterval = method == Method::Interval;
-  go.emitDouble = emitDouble;  // every method: the normal of a hit with no float gradient
+  go.emitInterval = method == Method::Interval || cull;
+  go.emitDouble = forms.doubleValue;  // every method: the normal of a hit with no float gradient
   hfc::GlslModel m = hfc::emitGlsl(program, go);
   m.file = program.file;
   if (method == Method::Analytic) {
-    if (!m.code.empty() && m.code.back() != '\n') m.code += '\n';
     // Only the passes that include root_analytic.glsl (HF_METHOD_ANALYTIC) get the part: it
     // calls solvePoly, which the shade pass does not have (a link error for coloured models).
-    m.code += "#if defined(HF_METHOD_ANALYTIC)\n";
-    m.code += analyticCode;
-    if (!m.code.empty() && m.code.back() != '\n') m.code += '\n';
-    m.code += "#endif\n";
-    int lines = 0;
-    for (char ch : m.code) lines += ch == '\n';
-    m.lineMap.resize(lines, 0);
+    appendLines(m, "#if defined(HF_METHOD_ANALYTIC)\n" + analyticCode);
+    appendLines(m, "#endif");
   }
+  if (cull && m.code.find("hf_interval(") != std::string::npos)
+    appendLines(m, "#define HF_SPAN_CULL 1\n#define HF_SPAN_CULL_FIRST " +
+                       std::to_string(hfc::kSpanCullFirstRun) + "\n#define HF_SPAN_CULL_LONGEST " +
+                       std::to_string(hfc::kSpanCullLongestRun));
   return m;
 }
 
-bool needsDoubleValue(const Scene& scene, const hfc::Program& program) {
+ModelForms formsFor(const Scene& scene, const hfc::Program& program, Method method) {
   const float lo[3] = {scene.boxMin.x, scene.boxMin.y, scene.boxMin.z};
   const float hi[3] = {scene.boxMax.x, scene.boxMax.y, scene.boxMax.z};
-  return hfc::mayLeaveFloatRange(program, lo, hi, scene.params);
+  ModelForms f;
+  f.doubleValue = hfc::mayLeaveFloatRange(program, lo, hi, scene.params);
+  f.spanCull = method == Method::Approx &&
+               hfc::spanCullPays(lo, hi, scene.method.step, scene.method.maxSteps);
+  return f;
 }
 
 void setAnalyticUniforms(PassChain& chain, const std::vector<float>& poly) {

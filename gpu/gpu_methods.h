@@ -24,15 +24,23 @@ struct MethodChoice {
 MethodChoice chooseMethod(const Scene& scene, const hfc::Program* program,
                           const hfc::GlslModel& glsl);
 
-// The model code for a method: the value and gradient forms always, the interval form for
-// interval only (it is large and slows compiles), the analytic part appended for analytic;
-// the double value form (hf_value_d) when emitDouble (docs/ray_methods.md, "Float overflow").
-hfc::GlslModel emitForMethod(const hfc::Program& program, Method method,
-                             const std::string& analyticCode, bool emitDouble = false);
+// The optional parts of a chain's model code, decided per scene.
+struct ModelForms {
+  bool doubleValue = false;  // hf_value_d (docs/ray_methods.md, "Float overflow")
+  bool spanCull = false;     // approx: hf_interval and HF_SPAN_CULL ("Span culling")
+  bool operator==(const ModelForms&) const = default;
+};
 
-// Whether the frame's model can leave float's range over the scene box
-// (hfc::mayLeaveFloatRange), so that its chain needs the double value form.
-bool needsDoubleValue(const Scene& scene, const hfc::Program& program);
+// The model code for a method: the value and gradient forms always, the interval form for
+// interval (it is large and slows compiles) and for approx with forms.spanCull, the analytic
+// part appended for analytic; the double value form when forms.doubleValue.
+hfc::GlslModel emitForMethod(const hfc::Program& program, Method method,
+                             const std::string& analyticCode, ModelForms forms = {});
+
+// The forms the frame's chain needs: the double value form where the model can leave float's
+// range over the scene box (hfc::mayLeaveFloatRange); span culling where a ray of the approx
+// search can take thousands of samples (hfc::spanCullPays) and the model has an interval form.
+ModelForms formsFor(const Scene& scene, const hfc::Program& program, Method method);
 
 // Uploads hf_poly to every pass of the chain that has it (coefficients depend on a[]).
 void setAnalyticUniforms(PassChain& chain, const std::vector<float>& poly);

@@ -62,11 +62,12 @@ class GpuRenderer : public Renderer {
     info.methodUsed = methodName(choice.method);
     info.methodReason = choice.reason;
     gpu::SecondaryPasses secondary = gpu::secondaryPasses(scene);
-    const bool dbl = program_ && gpu::needsDoubleValue(scene, *program_);
+    const gpu::ModelForms forms =
+        program_ ? gpu::formsFor(scene, *program_, choice.method) : gpu::ModelForms{};
     gpu::PassChain* pruned =
-        choice.method == Method::Approx ? prunedChainFor(scene, secondary, dbl) : nullptr;
+        choice.method == Method::Approx ? prunedChainFor(scene, secondary, forms) : nullptr;
     gpu::PassChain& chain =
-        pruned ? *pruned : chainFor(choice.method, choice.analyticCode, secondary, dbl);
+        pruned ? *pruned : chainFor(choice.method, choice.analyticCode, secondary, forms);
     if (pruned) pruned_.bind(chain, kMaskUnit);
     if (choice.method == Method::Analytic) gpu::setAnalyticUniforms(chain, choice.analyticPoly);
     if (!textures_) textures_ = std::make_unique<gpu::RayTextures>();
@@ -91,18 +92,17 @@ class GpuRenderer : public Renderer {
   }
 
  private:
-  // dbl: with the double value form (docs/ray_methods.md, "Float overflow")
+  // forms: the optional parts of the model code (gpu::formsFor)
   gpu::PassChain& chainFor(Method method, const std::string& analyticCode,
-                           const gpu::SecondaryPasses& secondary = {}, bool dbl = false) {
+                           const gpu::SecondaryPasses& secondary = {}, gpu::ModelForms forms = {}) {
     auto key = std::make_pair(method, secondary);
     auto it = chains_.find(key);
-    if (it != chains_.end() && it->second.analyticCode == analyticCode &&
-        it->second.doubleValue == dbl)
+    if (it != chains_.end() && it->second.analyticCode == analyticCode && it->second.forms == forms)
       return *it->second.chain;
     hfc::GlslModel model =
-        program_ ? gpu::emitForMethod(*program_, method, analyticCode, dbl) : glsl_;
+        program_ ? gpu::emitForMethod(*program_, method, analyticCode, forms) : glsl_;
     if (opts_.glslHook) opts_.glslHook(model);
-    Built b{analyticCode, dbl,
+    Built b{analyticCode, forms,
             std::make_unique<gpu::PassChain>(secondary.any()
                                                  ? gpu::secondaryChain(model, method, secondary)
                                                  : gpu::primaryChain(model, method))};
@@ -112,19 +112,19 @@ class GpuRenderer : public Renderer {
 
   // The pruned search's chain (guarded_chain.h) when the frame can take it, else nullptr.
   gpu::PassChain* prunedChainFor(const Scene& scene, const gpu::SecondaryPasses& secondary,
-                                 bool dbl) {
+                                 gpu::ModelForms forms) {
     if (!program_ || !gpu::PrunedSearch::applies(scene, *program_, secondary.any())) return nullptr;
     const int guards = gpu::PrunedSearch::guardsFor(*program_, opts_.pruneGuards);
     const hfc::PruneMask* mask = pruned_.prepare(*program_, scene, guards);
     if (!mask) return nullptr;
-    if (!prunedChain_ || prunedGuards_ != mask->guards() || prunedDouble_ != dbl) {
-      hfc::GlslModel model = gpu::emitForMethod(*program_, Method::Approx, {}, dbl);
+    if (!prunedChain_ || prunedGuards_ != mask->guards() || prunedForms_ != forms) {
+      hfc::GlslModel model = gpu::emitForMethod(*program_, Method::Approx, {}, forms);
       const bool guarded = !mask->guards().empty();
       if (guarded) gpu::appendGuardedValue(model, *program_, mask->guards());
       if (opts_.glslHook) opts_.glslHook(model);
       prunedChain_ = std::make_unique<gpu::PassChain>(gpu::guardedPrimaryChain(model, guarded));
       prunedGuards_ = mask->guards();
-      prunedDouble_ = dbl;
+      prunedForms_ = forms;
     }
     return prunedChain_.get();
   }
@@ -188,7 +188,7 @@ class GpuRenderer : public Renderer {
 
   struct Built {
     std::string analyticCode;
-    bool doubleValue = false;
+    gpu::ModelForms forms;
     std::unique_ptr<gpu::PassChain> chain;
   };
 
@@ -202,7 +202,7 @@ class GpuRenderer : public Renderer {
   gpu::PrunedSearch pruned_;
   std::unique_ptr<gpu::PassChain> prunedChain_;
   std::vector<int> prunedGuards_;  // the guards prunedChain_'s code was emitted for
-  bool prunedDouble_ = false;      // prunedChain_ has the double value form
+  gpu::ModelForms prunedForms_;    // the optional parts of prunedChain_'s model code
   std::map<std::pair<Method, gpu::SecondaryPasses>, Built> chains_;
   std::unique_ptr<gpu::RayTextures> textures_;
   std::unique_ptr<gpu::EnvironmentTexture> env_;

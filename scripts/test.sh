@@ -7,7 +7,8 @@
 #
 # scripts/test.sh --sanitize: instead, an ASan+UBSan build in build-asan/
 # (-DFREP_SANITIZE=address,undefined) and the unit, lang and golden tests and the CPU render
-# tests under it (the GPU ones are left out: Mesa's JIT is not instrumented). Any report
+# tests under it (those that open a GL context, GlslGl and the GPU renders, are left out:
+# Mesa's JIT is not instrumented and the driver keeps allocations until exit). Any report
 # fails the run (docs/robustness.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +18,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   ninja -C build-asan
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-    ctest --test-dir build-asan -L 'unit|lang|golden' --output-on-failure -j "$(nproc)"
+    ctest --test-dir build-asan -L 'unit|lang|golden' -E 'GlslGl' --output-on-failure -j "$(nproc)"
   # Leaks are not checked here: the drivers and TBB keep allocations until exit.
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
     ctest --test-dir build-asan -L render -E '[Gg]pu|GPU|[Vv]alidat|[Ww]indow|[Vv]iew' \

@@ -23,6 +23,55 @@ float hfValueAt(vec3 p) {
 }
 float hfAlong(vec3 o, vec3 d, float t) { return hfValueAt(o + t * d); }
 
+// Sample k of a search over [t0, t1]: t0, then t0 + k step clamped to t1.
+float hfSample(int k, float t0, float t1) { return k == 0 ? t0 : min(t0 + float(k) * u_step, t1); }
+
+#if defined(HF_SPAN_CULL)
+// docs/ray_methods.md, "Span culling" (CPU twin: hfc::cullRanges, the same rule): a run of
+// samples whose segment the model's enclosure puts wholly on the searched side, with the sign
+// grid's margin, is not evaluated; the run's last sample is, as a bracket's near end. Runs
+// start at HF_SPAN_CULL_FIRST samples; a proven run doubles the next (up to
+// HF_SPAN_CULL_LONGEST), an unproven one is halved down to the first length, past which that
+// many samples are evaluated.
+bool hfSegmentProven(vec3 o, vec3 d, float ta, float tb, float sgn) {
+  vec3 pa = o + ta * d, pb = o + tb * d;
+  vec3 pad = 4.0 * 1.1920929e-7 * (abs(o) + max(abs(ta), abs(tb)) * abs(d));
+  hf_ioverflow = false;
+  vec2 e = hf_interval(min(pa, pb) - pad, max(pa, pb) + pad);
+  if (hf_ioverflow || !(e.x <= e.y)) return false;  // overflowed, empty or NaN: no proof
+  float mag = max(isinf(e.x) ? 0.0 : abs(e.x), isinf(e.y) ? 0.0 : abs(e.y));
+  float m = 1e-4 * (1.0 + mag);  // hfc::kSignMargin
+  return sgn > 0.0 ? e.y < -m : e.x > m;
+}
+
+// The last sample index of a search over [t0, t1]: hfc::lastSampleIndex.
+int hfLastSample(float t0, float t1) {
+  float q = (t1 - t0) / u_step;
+  int k = !(q < float(u_maxSteps)) ? u_maxSteps + 1 : (q < 1.0 ? 1 : int(q + 1.0));
+  while (k > 1 && t0 + float(k - 1) * u_step >= t1) --k;
+  while (k <= u_maxSteps && t0 + float(k) * u_step < t1) ++k;
+  return min(k, u_maxSteps);
+}
+
+// The next sample to evaluate from k: the last sample of the run from k that is proven, or k
+// itself (then the samples up to plainUntil are evaluated without trying).
+int hfCullFrom(vec3 o, vec3 d, float t0, float t1, int k, int last, float sgn, inout int len,
+               inout int plainUntil) {
+  if (k < plainUntil) return k;
+  for (int run = len; run >= HF_SPAN_CULL_FIRST; run /= 2) {
+    int ke = min(k + run - 1, last);
+    if (ke <= k) break;
+    if (hfSegmentProven(o, d, hfSample(k, t0, t1), hfSample(ke, t0, t1), sgn)) {
+      len = min(2 * run, HF_SPAN_CULL_LONGEST);
+      return ke;
+    }
+  }
+  len = HF_SPAN_CULL_FIRST;
+  plainUntil = k + HF_SPAN_CULL_FIRST;
+  return k;
+}
+#endif
+
 // Whether f ends the search (docs/ray_methods.md, "What counts as a surface"): inside is
 // f > 0, so an entry needs f > 0 and an exit f <= 0 or no value (NaN).
 bool foundSide(float f, float sgn) { return sgn > 0.0 ? f > 0.0 : !(f > 0.0); }
@@ -85,8 +134,14 @@ bool approxHitDir(vec3 o, vec3 d, float t0, float t1, bool seekExit, out float t
   bool capBefore = hf_loop_cap_hit;
   hf_loop_cap_hit = false;
   int k = 0;
+#if defined(HF_SPAN_CULL)
+  int cullLen = HF_SPAN_CULL_FIRST, plainUntil = 0, last = hfLastSample(t0, t1);
+#endif
   for (;; ++k) {
-    float tk = k == 0 ? t0 : min(t0 + float(k) * u_step, t1);
+#if defined(HF_SPAN_CULL)
+    k = hfCullFrom(o, d, t0, t1, k, last, sgn, cullLen, plainUntil);
+#endif
+    float tk = hfSample(k, t0, t1);
     float fk = hfAlong(o, d, tk);
     if (hf_loop_cap_hit) break;
     if (foundSide(fk, sgn)) {

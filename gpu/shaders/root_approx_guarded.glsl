@@ -41,9 +41,6 @@ float hfBoxExit(vec3 o, vec3 d, vec3 lo, vec3 hi) {
   return e;
 }
 
-// Sample k of the search, rounded as approxHitDir's.
-float hfSample(int k, float t0, float t1) { return k == 0 ? t0 : min(t0 + float(k) * u_step, t1); }
-
 bool prunedFirstHit(vec3 o, vec3 d, float t0, float t1, out float t, out int steps) {
   float ta = t0, fa = 0.0, tb = t0, fb = 0.0;
   bool found = false, ended = false;
@@ -53,6 +50,9 @@ bool prunedFirstHit(vec3 o, vec3 d, float t0, float t1, out float t, out int ste
   hf_loop_cap_hit = false;
   int k = 0;
   uvec4 w = uvec4(0u);
+#if defined(HF_SPAN_CULL)
+  int cullLen = HF_SPAN_CULL_FIRST, plainUntil = 0, last = hfLastSample(t0, t1);
+#endif
   for (;;) {
     // Skip the samples of proven-outside cells.
     for (;;) {
@@ -80,6 +80,20 @@ bool prunedFirstHit(vec3 o, vec3 d, float t0, float t1, out float t, out int ste
       nearFull = false;
     }
     if (ended) break;
+#if defined(HF_SPAN_CULL)
+    // docs/ray_methods.md, "Span culling": a proven run of samples is jumped like the
+    // proven cells (its last sample is evaluated, with that sample's cell mask)
+    if (!redo) {
+      int kc = hfCullFrom(o, d, t0, t1, k, last, 1.0, cullLen, plainUntil);
+      if (kc != k) {
+        k = kc;
+        ta = hfSample(k - 1, t0, t1);
+        nearFull = false;
+        ivec3 c = hfMaskCell(o + hfSample(k, t0, t1) * d);
+        w = c.x < 0 ? uvec4(0u) : texelFetch(hf_maskTex, c, 0);
+      }
+    }
+#endif
     float tq = redo ? ta : hfSample(k, t0, t1);
 #if defined(HF_GUARDED_VALUE)
     float fq = hf_value_guarded(o + tq * d, w.yzw);

@@ -6,7 +6,7 @@ add_library(hfc_methods polynomial.cpp analytic.cpp analytic_glsl.cpp method_cho
   sign_grid.cpp span_walk.cpp span_walk_avx512.cpp span_walk_avx2.cpp
   analytic_packet.cpp analytic_packet_avx512.cpp analytic_packet_avx2.cpp
   cell_tapes.cpp cell_tape_evaluator.cpp prune_mask.cpp float_range.cpp
-  double_resample.cpp)
+  double_resample.cpp span_cull.cpp)
 # The packet kernels (span_walk_step.h, analytic_packet_lanes.h) once per instruction set,
 # chosen at run time. Each must round as its scalar twin does (no contraction to FMA);
 # without trapping math (and errno from sqrt) the compiler may compute both arms of their

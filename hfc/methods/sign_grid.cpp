@@ -19,19 +19,7 @@ struct Block {
   int lo[3], hi[3];
 };
 
-constexpr double kCellPad = 1e-3;     // each block's box grows by this share of a cell
-constexpr double kSignMargin = 1e-4;  // relative margin before a sign counts as proven
-
-CellSign classify(Interval v) {
-  if (v.empty() || !(v.hi < 0 || v.lo > 0)) return CellSign::Unknown;
-  double mag = 0;
-  for (double e : {v.lo, v.hi})
-    if (std::isfinite(e)) mag = std::max(mag, std::fabs(e));
-  const double m = kSignMargin * (1 + mag);
-  if (v.hi < -m) return CellSign::Outside;
-  if (v.lo > m) return CellSign::Inside;
-  return CellSign::Unknown;
-}
+constexpr double kCellPad = 1e-3;  // each block's box grows by this share of a cell
 
 // Splits every side longer than one cell in half.
 void split(const Block& b, std::vector<Block>& out) {
@@ -54,6 +42,17 @@ void split(const Block& b, std::vector<Block>& out) {
 }
 
 }  // namespace
+
+CellSign classifyEnclosure(Interval v) {
+  if (v.empty() || !(v.hi < 0 || v.lo > 0)) return CellSign::Unknown;
+  double mag = 0;
+  for (double e : {v.lo, v.hi})
+    if (std::isfinite(e)) mag = std::max(mag, std::fabs(e));
+  const double m = kSignMargin * (1 + mag);
+  if (v.hi < -m) return CellSign::Outside;
+  if (v.lo > m) return CellSign::Inside;
+  return CellSign::Unknown;
+}
 
 SignGrid SignGrid::build(const Program& program, std::span<const double> params, const double lo[3],
                          const double hi[3], const SignGridOptions& opt) {
@@ -83,7 +82,7 @@ SignGrid SignGrid::build(const Program& program, std::span<const double> params,
       const double c = ext[a] / g.dims_[a];
       x[a] = {lo[a] + (b.lo[a] - kCellPad) * c, lo[a] + (b.hi[a] + kCellPad) * c};
     }
-    return classify(interval.eval(std::span<const Interval>(x, 3), p));
+    return classifyEnclosure(interval.eval(std::span<const Interval>(x, 3), p));
   };
 
   const int threads = opt.threads > 0

@@ -12,11 +12,19 @@
 #include <span>
 #include <vector>
 
+#include "hfc/eval/evaluators.h"
 #include "hfc/ir/ir.h"
 
 namespace hfc {
 
 enum class CellSign : int8_t { Outside = -1, Unknown = 0, Inside = 1 };
+
+// The relative margin before an enclosure's sign counts as proven.
+constexpr double kSignMargin = 1e-4;
+// The sign an enclosure proves: Outside when hi < -m, Inside when lo > m, with
+// m = kSignMargin (1 + the larger finite |end|), so the float evaluator agrees with it at
+// every point; Unknown otherwise, and for an empty enclosure.
+CellSign classifyEnclosure(Interval v);
 
 struct SignGridOptions {
   int resolution = 64;  // cells along the box's longest side (0: no grid)

@@ -4,11 +4,11 @@
 # domain errors, loop caps and their cost, the compile-time warning for a constant index out
 # of range; runaway loops capped at once by the compiler on every path; float overflow (the
 # double re-evaluation of non-finite samples, and which models get it) and an attribute with
-# no value. The GPU instances skip
+# no value; span culling (the same hits with fewer samples). The GPU instances skip
 # only where no GL context can be made.
 add_executable(stability_tests stability_agreement_test.cpp semantics_test.cpp
                runaway_loop_test.cpp interval_cap_test.cpp attribute_domain_test.cpp
-               overflow_test.cpp float_range_test.cpp)
+               overflow_test.cpp float_range_test.cpp span_cull_test.cpp)
 target_link_libraries(stability_tests PRIVATE frep_test_backends frep_compare hfc_lower
                       hfc_eval hfc_batch hfc_glsl hfc_methods frep_render GTest::gtest_main)
 target_compile_definitions(stability_tests PRIVATE
