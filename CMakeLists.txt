@@ -54,6 +54,15 @@ set(FREP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "shared/ referenc
 
 enable_testing()
 
+# frep_git_commit: include/frep_git_commit/git_commit.h (FREP_GIT_COMMIT), re-stamped on every
+# build (cmake/git_commit.cmake); the targets that print the commit depend on it.
+set(FREP_GIT_COMMIT_DIR ${PROJECT_BINARY_DIR}/include/frep_git_commit)
+add_custom_target(frep_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DOUTPUT=${FREP_GIT_COMMIT_DIR}/git_commit.h -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${FREP_GIT_COMMIT_DIR}/git_commit.h
+  COMMENT "Stamping the git commit")
+
 add_subdirectory(hfc)
 # In layer order: each folder uses only those before it.
 foreach(mod render image gpu cpu viewer app tests bench)

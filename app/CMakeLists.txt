@@ -39,18 +39,12 @@ frep_headers(frep app)
 target_link_libraries(frep PRIVATE frep_compare frep_render frep_image hfc_lower hfc_methods
   frep_gpu frep_cpu frep_viewer CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-# `frep --version`: the project version and the commit this build was configured at.
-execute_process(COMMAND git rev-parse --short HEAD
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  OUTPUT_VARIABLE frep_git_commit OUTPUT_STRIP_TRAILING_WHITESPACE
-  RESULT_VARIABLE frep_git_result ERROR_QUIET)
-if(NOT frep_git_result EQUAL 0 OR frep_git_commit STREQUAL "")
-  set(frep_git_commit unknown)
-endif()
+# `frep --version` and the `frep bench` stamp: the project version, and the commit the binary
+# was built from (git_commit.h, re-stamped on every build).
+add_dependencies(frep frep_git_commit)
+target_include_directories(frep PRIVATE ${FREP_GIT_COMMIT_DIR})
 set_source_files_properties(main.cpp PROPERTIES COMPILE_DEFINITIONS
-  "FREP_VERSION=\"${PROJECT_VERSION}\";FREP_GIT_COMMIT=\"${frep_git_commit}\"")
-# `frep bench`: the stamp's commit, and the source tree's assets/ and chart script.
-set_source_files_properties(bench_device.cpp PROPERTIES COMPILE_DEFINITIONS
-  "FREP_GIT_COMMIT=\"${frep_git_commit}\"")
+  "FREP_VERSION=\"${PROJECT_VERSION}\"")
+# `frep bench`: the source tree's assets/ and chart script.
 set_source_files_properties(bench_common.cpp PROPERTIES COMPILE_DEFINITIONS
   "FREP_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

@@ -1,14 +1,12 @@
 // The device stamp: the backends' device lines taken apart, plus /proc/cpuinfo, the commit
-// configured into the build (FREP_GIT_COMMIT) and the UTC date.
+// the binary was built from (FREP_GIT_COMMIT, "-dirty" for a changed tree) and the UTC date.
 #include "app/bench_device.h"
 
 #include <ctime>
 #include <fstream>
 #include <thread>
 
-#ifndef FREP_GIT_COMMIT
-#define FREP_GIT_COMMIT "unknown"
-#endif
+#include "git_commit.h"
 
 namespace frep {
 

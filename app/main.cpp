@@ -14,10 +14,11 @@
 #include "app/gpu_budget.h"
 #include "app/options.h"
 #include "app/view_command.h"
+#include "git_commit.h"
 
 namespace {
 
-// FREP_VERSION and FREP_GIT_COMMIT come from CMake (the commit is the one configured).
+// FREP_VERSION comes from CMake, FREP_GIT_COMMIT from git_commit.h (the commit built).
 const char* const kVersion = "frep " FREP_VERSION " (git " FREP_GIT_COMMIT ")";
 
 int usageError(const std::string& where, const std::string& message) {

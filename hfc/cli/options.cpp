@@ -9,12 +9,14 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "git_commit.h"
+
 namespace hfc {
 
 namespace {
 
-// HFC_VERSION and HFC_GIT_COMMIT come from CMake (the commit is the one configured).
-const char* const kVersion = "hfc (frep " HFC_VERSION ", git " HFC_GIT_COMMIT ")";
+// HFC_VERSION comes from CMake, FREP_GIT_COMMIT from git_commit.h (the commit built).
+const char* const kVersion = "hfc (frep " HFC_VERSION ", git " FREP_GIT_COMMIT ")";
 
 // Finite numbers separated by commas (strtod syntax each); false on an empty, malformed or
 // non-finite (nan, inf) item.

@@ -27,8 +27,8 @@ bool segmentProven(const IntervalEvaluator& f, std::span<const double> params, c
     // the samples are o + t d in float: a few units in the last place from the exact points
     const double pa = static_cast<double>(o[a]) + static_cast<double>(ta) * d[a];
     const double pb = static_cast<double>(o[a]) + static_cast<double>(tb) * d[a];
-    const double pad = 4.0 * FLT_EPSILON * (std::fabs(o[a]) + std::max(std::fabs(ta), std::fabs(tb)) *
-                                                                   std::fabs(d[a]));
+    const double pad = 4.0 * FLT_EPSILON *
+                       (std::fabs(o[a]) + std::max(std::fabs(ta), std::fabs(tb)) * std::fabs(d[a]));
     box[a] = {std::min(pa, pb) - pad, std::max(pa, pb) + pad};
     if (!std::isfinite(box[a].lo) || !std::isfinite(box[a].hi)) return false;
   }
@@ -53,7 +53,7 @@ int cullRanges(const IntervalEvaluator& f, std::span<const double> params, const
   };
   for (int r = 0; r < nRanges; ++r) {
     const int first = ranges[2 * r], end = ranges[2 * r + 1];
-    int keepStart = first;      // the run of samples kept so far: [keepStart, k - 1]
+    int keepStart = first;       // the run of samples kept so far: [keepStart, k - 1]
     bool neighbourOnly = false;  // that run is only a proven run's last sample
     int len = kSpanCullFirstRun;
     for (int k = first; k <= end;) {

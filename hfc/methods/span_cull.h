@@ -14,7 +14,7 @@
 
 namespace hfc {
 
-constexpr int kSpanCullFirstRun = 32;    // samples in the first run tried, and the smallest
+constexpr int kSpanCullFirstRun = 32;      // samples in the first run tried, and the smallest
 constexpr int kSpanCullLongestRun = 4096;  // a proven run doubles the next one, up to this
 // Culling pays where a ray can take this many samples: fewer, and the enclosures cost about
 // what the samples they save do.

@@ -117,7 +117,7 @@ TEST(Cli, HelpOfEveryCommand) {
 
 TEST(Cli, VersionNamesReleaseAndCommit) {
   std::regex version(R"(\d+\.\d+\.\d+, |\d+\.\d+\.\d+ \()");
-  std::regex commit(R"(git ([0-9a-f]{4,}|unknown)\))");
+  std::regex commit(R"(git ([0-9a-f]{4,}(-dirty)?|unknown)\))");
   CmdResult r = frep("--version");
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_EQ(r.out.rfind("frep ", 0), 0u) << r.out;

@@ -66,8 +66,7 @@ TEST(SpanCull, OnlyTheHugeBoxPays) {
   for (const char* dir : {"/scenes", "/models/stability"})
     for (const auto& e : fs::directory_iterator(std::string(FREP_ASSETS_DIR) + dir)) {
       if (e.path().extension() != ".scene") continue;
-      EXPECT_EQ(pays(loadSceneFile(e.path().string())), e.path().stem() == "huge_box")
-          << e.path();
+      EXPECT_EQ(pays(loadSceneFile(e.path().string())), e.path().stem() == "huge_box") << e.path();
       ++scenes;
     }
   EXPECT_GE(scenes, 20);
@@ -110,8 +109,7 @@ void checkRanges(const Model& m, const std::string& name, bool seekExit, double 
     }
     batch.eval(xs.data(), ys.data(), zs.data(), f.data(), last + 1);
     int ranges[2 * 16] = {0, last};
-    const int n =
-        hfc::cullRanges(interval, params, o, d, t0, t1, step, seekExit, ranges, 1, 16);
+    const int n = hfc::cullRanges(interval, params, o, d, t0, t1, step, seekExit, ranges, 1, 16);
     std::vector<bool> keep(last + 1, false);
     for (int q = 0; q < n; ++q)
       for (int k = ranges[2 * q]; k <= ranges[2 * q + 1]; ++k) keep[k] = true;
@@ -119,7 +117,8 @@ void checkRanges(const Model& m, const std::string& name, bool seekExit, double 
     for (int k = 0; k <= last && first < 0; ++k)
       if ((f[k] > 0.0f) != seekExit) first = k;
     for (int k = 0; k <= (first < 0 ? last : first); ++k)
-      if (!keep[k]) EXPECT_NE((f[k] > 0.0f) != seekExit, true) << name << " ray " << r << " k " << k;
+      if (!keep[k])
+        EXPECT_NE((f[k] > 0.0f) != seekExit, true) << name << " ray " << r << " k " << k;
     if (first >= 0) {
       EXPECT_TRUE(keep[first]) << name << " ray " << r << " first " << first;
       if (first > 0) EXPECT_TRUE(keep[first - 1]) << name << " ray " << r << " first " << first;
