@@ -110,7 +110,7 @@ class CpuRenderer : public Renderer {
     for (auto& s : searches_) s->setDoubleResample(dbl);
     // docs/ray_methods.md, "Span culling": where a ray can take thousands of samples
     const bool cull = approx && !opts_.reference &&
-                      hfc::spanCullPays(lo, hi, scene.method.step, scene.method.maxSteps);
+                      hfc::spanCullPays(program_, lo, hi, scene.method.step, scene.method.maxSteps);
     for (size_t i = 0; i < kernels_.size(); ++i) {
       if (auto* fast = dynamic_cast<ApproxKernel*>(kernels_[i].get())) {
         fast->setSignGrid(grid);

@@ -87,7 +87,7 @@ ModelForms formsFor(const Scene& scene, const hfc::Program& program, Method meth
   ModelForms f;
   f.doubleValue = hfc::mayLeaveFloatRange(program, lo, hi, scene.params);
   f.spanCull = method == Method::Approx &&
-               hfc::spanCullPays(lo, hi, scene.method.step, scene.method.maxSteps);
+               hfc::spanCullPays(program, lo, hi, scene.method.step, scene.method.maxSteps);
   return f;
 }
 

@@ -10,7 +10,11 @@
 
 namespace hfc {
 
-bool spanCullPays(const float lo[3], const float hi[3], float step, int maxSteps) {
+bool spanCullPays(const Program& program, const float lo[3], const float hi[3], float step,
+                  int maxSteps) {
+  if (std::any_of(program.code.begin(), program.code.end(),
+                  [](const Instr& in) { return in.op == Op::Loop; }))
+    return false;
   double d2 = 0;
   for (int a = 0; a < 3; ++a) {
     const double e = static_cast<double>(hi[a]) - lo[a];

@@ -11,6 +11,7 @@
 #include <span>
 
 #include "hfc/eval/evaluators.h"
+#include "hfc/ir/ir.h"
 
 namespace hfc {
 
@@ -21,8 +22,11 @@ constexpr int kSpanCullLongestRun = 4096;  // a proven run doubles the next one,
 constexpr int kSpanCullMinSamples = 2048;
 
 // Whether a scene's search culls spans: its box's diagonal takes at least kSpanCullMinSamples
-// steps, and maxSteps allows as many (the rule of both backends).
-bool spanCullPays(const float lo[3], const float hi[3], float step, int maxSteps);
+// steps, maxSteps allows as many, and the model has no while loop (an enclosure of a loop
+// runs it until its test is decided or the cap is reached, and mostly proves nothing). The
+// rule of both backends.
+bool spanCullPays(const Program& program, const float lo[3], const float hi[3], float step,
+                  int maxSteps);
 
 // Whether f's enclosure proves every point of the segment o + t d, t in [ta, tb], on the
 // outside (seekExit: the inside) with the sign grid's margin (classifyEnclosure); the box is

@@ -1,7 +1,7 @@
 // Span culling (docs/ray_methods.md, "Span culling"): only the stability suite's huge box
-// turns it on; the sample runs it takes out of a search are all on the searched side and
-// never the first bracket's two samples; the CPU kernel gives the same hits with it and far
-// fewer evaluated points; the GPU gives the same image with it as without.
+// turns it on, and no model with a loop; the sample runs it takes out of a search are all on the
+// searched side and never the first bracket's two samples; the CPU kernel gives the same hits with
+// it and far fewer evaluated points; the GPU gives the same image with it as without.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,10 +44,24 @@ Model load(const std::string& dir, const std::string& name) {
   return m;
 }
 
-bool pays(const Scene& s) {
+bool pays(const hfc::Program& p, const Scene& s) {
   const float lo[3] = {s.boxMin.x, s.boxMin.y, s.boxMin.z};
   const float hi[3] = {s.boxMax.x, s.boxMax.y, s.boxMax.z};
-  return hfc::spanCullPays(lo, hi, s.method.step, s.method.maxSteps);
+  return hfc::spanCullPays(p, lo, hi, s.method.step, s.method.maxSteps);
+}
+
+// A loop that ends at every point of the huge box but not on its enclosures (j - j/2 widens
+// an interval each time).
+hfc::Program loopModel() {
+  hfc::CompileOptions opt;
+  opt.loopCap = 64;
+  const hfc::CompiledModel cm = hfc::compileSource(
+      "widening(x[3], a[1]) { array c[3]; c = [0, 0, 0]; j = x[1] * x[1] + 2;"
+      " while (j > 1) loop j = j - 0.5 * j; endloop;"
+      " widening = hfSphere(x, c, 1) - 1e-30 * j; }",
+      "widening.hf", opt);
+  EXPECT_TRUE(cm.ok);
+  return cm.program;
 }
 
 // The ray's parameter range inside the scene box (false when it misses the box).
@@ -62,19 +76,22 @@ bool clipToBox(const Scene& s, const float o[3], const float d[3], float& t0, fl
 }
 
 TEST(SpanCull, OnlyTheHugeBoxPays) {
-  int scenes = 0;
-  for (const char* dir : {"/scenes", "/models/stability"})
+  int models = 0;
+  for (const char* dir : {"/models/", "/models/stability/"})
     for (const auto& e : fs::directory_iterator(std::string(FREP_ASSETS_DIR) + dir)) {
-      if (e.path().extension() != ".scene") continue;
-      EXPECT_EQ(pays(loadSceneFile(e.path().string())), e.path().stem() == "huge_box") << e.path();
-      ++scenes;
+      if (e.path().extension() != ".hf") continue;
+      const Model m = load(dir, e.path().stem().string());
+      EXPECT_EQ(pays(m.program, m.scene), e.path().stem() == "huge_box") << e.path();
+      ++models;
     }
-  EXPECT_GE(scenes, 20);
-  // the same box with a step coarse enough, or a step cap low enough, does not
-  Scene s = load("/models/stability/", "huge_box").scene;
-  EXPECT_TRUE(pays(s));
+  EXPECT_GE(models, 20);
+  // the huge box with a low step cap, or with a model that has a loop, does not
+  const Model box = load("/models/stability/", "huge_box");
+  EXPECT_TRUE(pays(box.program, box.scene));
+  EXPECT_FALSE(pays(loopModel(), box.scene));
+  Scene s = box.scene;
   s.method.maxSteps = 1000;
-  EXPECT_FALSE(pays(s));
+  EXPECT_FALSE(pays(box.program, s));
 }
 
 // Every sample of rays across the box evaluated (float batch evaluator) against the ranges
@@ -197,37 +214,47 @@ TEST(SpanCull, CpuKernelHitsTheSameWithFarFewerPoints) {
   EXPECT_LT(culledPoints * 10, plainPoints) << culledPoints << " against " << plainPoints;
 }
 
-// The GPU's chain carries HF_SPAN_CULL for the huge box only, and the image is the one the
-// chain without it draws, bit for bit.
+// A GPU render of the program with its chain as made and with HF_SPAN_CULL taken out: the
+// same image, bit for bit. Returns whether the chain had the define.
+bool expectSameGpuImageWithAndWithout(const hfc::Program& program, const std::string& path,
+                                      Scene s) {
+  s.width = s.height = 48;
+  s.method.method = Method::Approx;
+  auto render = [&](bool strip, bool& saw) {
+    GpuOptions o;
+    o.glslHook = [&](hfc::GlslModel& g) {
+      const std::string def = "#define HF_SPAN_CULL 1";
+      const size_t at = g.code.find(def);
+      saw = saw || at != std::string::npos;
+      if (strip && at != std::string::npos) g.code.replace(at, def.size(), "");
+    };
+    RenderInfo info;
+    return makeGpuRenderer(program, path, o)->render(s, info);
+  };
+  bool sawCulled = false, sawPlain = false;
+  const Frame culled = render(false, sawCulled), plain = render(true, sawPlain);
+  EXPECT_GT(test::hitPixels(culled), 48 * 48 / 5) << path;
+  EXPECT_EQ(culled.hit, plain.hit) << path;
+  EXPECT_EQ(culled.depth, plain.depth) << path;
+  EXPECT_EQ(culled.normal, plain.normal) << path;
+  EXPECT_EQ(culled.color, plain.color) << path;
+  EXPECT_EQ(culled.steps, plain.steps) << path;
+  return sawCulled;
+}
+
+// The GPU's chain carries HF_SPAN_CULL for the huge box only (not for a model with a loop in
+// the same box), and draws the image the chain without it draws.
 TEST(SpanCull, GpuImageIsTheSameWithAndWithout) {
   test::skipUnlessAvailable(test::backendNamed("gpu"));
   if (IsSkipped()) return;
   for (const char* name : {"huge_box", "sphere"}) {
-    Model m = load("/models/stability/", name);
-    Scene s = m.scene;
-    s.width = s.height = 48;
-    s.method.method = Method::Approx;
-    auto render = [&](bool strip, bool& saw) {
-      GpuOptions o;
-      o.glslHook = [&](hfc::GlslModel& g) {
-        const std::string def = "#define HF_SPAN_CULL 1";
-        const size_t at = g.code.find(def);
-        saw = saw || at != std::string::npos;
-        if (strip && at != std::string::npos) g.code.replace(at, def.size(), "");
-      };
-      RenderInfo info;
-      return makeGpuRenderer(m.program, m.path, o)->render(s, info);
-    };
-    bool sawCulled = false, sawPlain = false;
-    const Frame culled = render(false, sawCulled), plain = render(true, sawPlain);
-    EXPECT_EQ(sawCulled, std::string(name) == "huge_box") << name;
-    EXPECT_GT(test::hitPixels(culled), 48 * 48 / 5) << name;
-    EXPECT_EQ(culled.hit, plain.hit) << name;
-    EXPECT_EQ(culled.depth, plain.depth) << name;
-    EXPECT_EQ(culled.normal, plain.normal) << name;
-    EXPECT_EQ(culled.color, plain.color) << name;
-    EXPECT_EQ(culled.steps, plain.steps) << name;
+    const Model m = load("/models/stability/", name);
+    EXPECT_EQ(expectSameGpuImageWithAndWithout(m.program, m.path, m.scene),
+              std::string(name) == "huge_box")
+        << name;
   }
+  const Model box = load("/models/stability/", "huge_box");
+  EXPECT_FALSE(expectSameGpuImageWithAndWithout(loopModel(), "widening.hf", box.scene));
 }
 
 }  // namespace
