@@ -19,9 +19,11 @@ if [ "${1:-}" = "--sanitize" ]; then
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     ctest --test-dir build-asan -L 'unit|lang|golden' -E 'GlslGl' --output-on-failure -j "$(nproc)"
-  # Leaks are not checked here: the drivers and TBB keep allocations until exit.
+  # Leaks are not checked here: the drivers and TBB keep allocations until exit. The memory
+  # refusal test runs frep under `ulimit -v`, in which ASan cannot reserve its shadow memory.
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
-    ctest --test-dir build-asan -L render -E '[Gg]pu|GPU|[Vv]alidat|[Ww]indow|[Vv]iew' \
+    ctest --test-dir build-asan -L render \
+    -E '[Gg]pu|GPU|[Vv]alidat|[Ww]indow|[Vv]iew|RenderPastTheMemoryIsRefused' \
     --output-on-failure -j "$(nproc)"
   exit 0
 fi
