@@ -2,11 +2,13 @@
 #include "gpu/gpu_methods.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "hfc/methods/analytic.h"
 #include "hfc/methods/analytic_glsl.h"
 #include "hfc/methods/float_range.h"
 #include "hfc/methods/method_choice.h"
+#include "hfc/methods/sign_grid.h"
 #include "hfc/methods/span_cull.h"
 #include "render/renderer.h"
 
@@ -74,10 +76,16 @@ hfc::GlslModel emitForMethod(const hfc::Program& program, Method method,
     appendLines(m, "#if defined(HF_METHOD_ANALYTIC)\n" + analyticCode);
     appendLines(m, "#endif");
   }
-  if (cull && m.code.find("hf_interval(") != std::string::npos)
-    appendLines(m, "#define HF_SPAN_CULL 1\n#define HF_SPAN_CULL_FIRST " +
-                       std::to_string(hfc::kSpanCullFirstRun) + "\n#define HF_SPAN_CULL_LONGEST " +
-                       std::to_string(hfc::kSpanCullLongestRun));
+  if (cull && m.code.find("hf_interval(") != std::string::npos) {
+    char constants[256];
+    std::snprintf(constants, sizeof constants,
+                  "#define HF_SPAN_CULL 1\n#define HF_SPAN_CULL_FIRST %d\n"
+                  "#define HF_SPAN_CULL_LONGEST %d\n#define HF_SPAN_CULL_PAD %.9e\n"
+                  "#define HF_SPAN_CULL_MARGIN %.9e",
+                  hfc::kSpanCullFirstRun, hfc::kSpanCullLongestRun, hfc::kSpanCullPad,
+                  hfc::kSignMargin);
+    appendLines(m, constants);
+  }
   return m;
 }
 

@@ -32,15 +32,16 @@ float hfSample(int k, float t0, float t1) { return k == 0 ? t0 : min(t0 + float(
 // grid's margin, is not evaluated; the run's last sample is, as a bracket's near end. Runs
 // start at HF_SPAN_CULL_FIRST samples; a proven run doubles the next (up to
 // HF_SPAN_CULL_LONGEST), an unproven one is halved down to the first length, past which that
-// many samples are evaluated.
+// many samples are evaluated. The constants are hfc's (span_cull.h, kSignMargin), defined
+// with HF_SPAN_CULL by gpu::emitForMethod.
 bool hfSegmentProven(vec3 o, vec3 d, float ta, float tb, float sgn) {
   vec3 pa = o + ta * d, pb = o + tb * d;
-  vec3 pad = 4.0 * 1.1920929e-7 * (abs(o) + max(abs(ta), abs(tb)) * abs(d));
+  vec3 pad = HF_SPAN_CULL_PAD * (abs(o) + max(abs(ta), abs(tb)) * abs(d));
   hf_ioverflow = false;
   vec2 e = hf_interval(min(pa, pb) - pad, max(pa, pb) + pad);
   if (hf_ioverflow || !(e.x <= e.y)) return false;  // overflowed, empty or NaN: no proof
   float mag = max(isinf(e.x) ? 0.0 : abs(e.x), isinf(e.y) ? 0.0 : abs(e.y));
-  float m = 1e-4 * (1.0 + mag);  // hfc::kSignMargin
+  float m = HF_SPAN_CULL_MARGIN * (1.0 + mag);
   return sgn > 0.0 ? e.y < -m : e.x > m;
 }
 

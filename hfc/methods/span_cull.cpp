@@ -3,7 +3,6 @@
 #include "hfc/methods/span_cull.h"
 
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 
 #include "hfc/methods/sign_grid.h"
@@ -31,8 +30,8 @@ bool segmentProven(const IntervalEvaluator& f, std::span<const double> params, c
     // the samples are o + t d in float: a few units in the last place from the exact points
     const double pa = static_cast<double>(o[a]) + static_cast<double>(ta) * d[a];
     const double pb = static_cast<double>(o[a]) + static_cast<double>(tb) * d[a];
-    const double pad = 4.0 * FLT_EPSILON *
-                       (std::fabs(o[a]) + std::max(std::fabs(ta), std::fabs(tb)) * std::fabs(d[a]));
+    const double pad =
+        kSpanCullPad * (std::fabs(o[a]) + std::max(std::fabs(ta), std::fabs(tb)) * std::fabs(d[a]));
     box[a] = {std::min(pa, pb) - pad, std::max(pa, pb) + pad};
     if (!std::isfinite(box[a].lo) || !std::isfinite(box[a].hi)) return false;
   }

@@ -17,6 +17,9 @@ namespace hfc {
 
 constexpr int kSpanCullFirstRun = 32;      // samples in the first run tried, and the smallest
 constexpr int kSpanCullLongestRun = 4096;  // a proven run doubles the next one, up to this
+// A segment's box is widened by this share of its coordinates' magnitude: a few units in the
+// last place of float, the rounding of the sample points o + t d.
+constexpr double kSpanCullPad = 4.0 * 1.1920928955078125e-7;
 // Culling pays where a ray can take this many samples: fewer, and the enclosures cost about
 // what the samples they save do.
 constexpr int kSpanCullMinSamples = 2048;

@@ -133,12 +133,12 @@ void checkRanges(const Model& m, const std::string& name, bool seekExit, double 
     int first = -1;
     for (int k = 0; k <= last && first < 0; ++k)
       if ((f[k] > 0.0f) != seekExit) first = k;
+    // a removed sample is never on the sought side
     for (int k = 0; k <= (first < 0 ? last : first); ++k)
-      if (!keep[k])
-        EXPECT_NE((f[k] > 0.0f) != seekExit, true) << name << " ray " << r << " k " << k;
+      EXPECT_TRUE(keep[k] || (f[k] > 0.0f) == seekExit) << name << " ray " << r << " k " << k;
     if (first >= 0) {
       EXPECT_TRUE(keep[first]) << name << " ray " << r << " first " << first;
-      if (first > 0) EXPECT_TRUE(keep[first - 1]) << name << " ray " << r << " first " << first;
+      EXPECT_TRUE(first == 0 || keep[first - 1]) << name << " ray " << r << " first " << first;
       ++found;
     }
     total += last + 1;
