@@ -7,6 +7,8 @@
 // /proc/cpuinfo "cpu MHz" (the measured clock of a chain of dependent multiplies, which sees
 // turbo, is in the context lines for rescaling).
 //
+// A context line gives the machine ceiling (machine_ceiling.h) at the measured clock.
+//
 //   bench_eval [--model FILE.hf]... [--ops N] [--points N] [--runs N] [--seconds S]
 //              [--threads N] [--no-grad] [--chunk-sweep] [--benchmark_...]
 #include <benchmark/benchmark.h>
@@ -23,6 +25,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/eval/machine_ceiling.h"
 #include "bench/eval/random_model.h"
 #include "hfc/batch/batch_evaluator.h"
 #include "hfc/batch/run_tape.h"
@@ -226,6 +229,18 @@ int main(int argc, char** argv) {
                 "%.0f MHz from %s (measured with a dependent imul chain: %.0f MHz)", clk,
                 mhz > 0 ? "/proc/cpuinfo" : "the measurement", measured);
   benchmark::AddCustomContext("clock", buf);
+  // The ceiling at the measured clock: what straight-line code and one memory-to-memory
+  // instruction reach here, beside which the evaluator's lane-op figures are read.
+  const frep::bench::MachineCeiling c = frep::bench::measureMachineCeiling(measured);
+  if (c.lanes > 0) {
+    char cb[400];
+    std::snprintf(cb, sizeof cb,
+                  "%d lanes; register adds %.2f lane-ops/cycle; memory to memory (256 lanes): add "
+                  "%.2f cycles per vector (%.2f lane-ops/cycle), divide %.2f, square root %.2f",
+                  c.lanes, c.registerAddLaneOps, c.memoryAddCycles, c.memoryAddLaneOps(),
+                  c.memoryDivCycles, c.memorySqrtCycles);
+    benchmark::AddCustomContext("ceiling", cb);
+  }
 
   std::vector<Workload> work;
   if (o.models.empty())

@@ -80,17 +80,25 @@ inline vf vpowReal(vf a, float b) {
 // the larger operand: a union of a surface with a far-away piece whose value is -8000 has
 // its zero set quantised to 2^-10 in f. There the same value is -2ab / (root - (a + b)) for
 // the union and 2ab / (root + (a + b)) for the intersection, exact but for rounding.
+// The divide is skipped where no lane of the vector needs it: it costs about as much as the
+// rest of the R-function, and the lanes' values are the same either way.
 inline vf rOr(vf a, vf b) {
   const vf s = a + b, r = vsqrt(a * a + b * b);
-  return s >= 0.f ? s + r : (-2.f * a * b) / (r - s);
+  const vi direct = s >= 0.f;
+  if (all(direct)) return s + r;
+  return direct ? s + r : (-2.f * a * b) / (r - s);
 }
 inline vf rAnd(vf a, vf b) {
   const vf s = a + b, r = vsqrt(a * a + b * b);
-  return s <= 0.f ? s - r : (2.f * a * b) / (r + s);
+  const vi direct = s <= 0.f;
+  if (all(direct)) return s - r;
+  return direct ? s - r : (2.f * a * b) / (r + s);
 }
 inline vf rSub(vf a, vf b) {
   const vf s = a - b, r = vsqrt(a * a + b * b);
-  return s <= 0.f ? s - r : (-2.f * a * b) / (r + s);
+  const vi direct = s <= 0.f;
+  if (all(direct)) return s - r;
+  return direct ? s - r : (-2.f * a * b) / (r + s);
 }
 
 // The op tables, one row per op, kept as written.

@@ -107,6 +107,7 @@ inline vf vceil(vf x) { HFB_LANES(std::ceil(v)) }
 inline vf vtrunc(vf x) { HFB_LANES(std::trunc(v)) }
 inline vf vsqrt(vf x) { HFB_LANES(std::sqrt(v)) }
 #endif
+inline bool all(vi m) { return !any(~m); }
 
 // Macro rows that declare and define one function each, kept as written.
 // clang-format off
