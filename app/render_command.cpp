@@ -61,8 +61,10 @@ CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
       "--stats", o.stats,
       "after the render print stats: points=N ops=M ops_per_point=R cells=C tapes=T "
       "for the last frame (points evaluated, tape ops they ran after pruning, sign-grid "
-      "cells, distinct pruned tapes; the GPU gives its full tape length per point, or with "
-      "its pruned search the ops per point estimated from the prune masks)");
+      "cells, distinct pruned tapes; the CPU adds gradient_points=G gradient_instructions=I, "
+      "the points also evaluated with their gradient and the instructions their gradient "
+      "tapes ran; the GPU gives its full tape length per point, or with its pruned search the "
+      "ops per point estimated from the prune masks)");
   addBackendOptions(*cmd, o.backend);
   return cmd;
 }
@@ -72,8 +74,11 @@ CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
 // search the ops its prune masks leave (an estimate).
 static void printStats(const RenderInfo& info, const hfc::Program& program) {
   if (info.points > 0) {
-    std::printf("stats: points=%ld ops=%ld ops_per_point=%.1f cells=%ld tapes=%ld\n", info.points,
-                info.ops, static_cast<double>(info.ops) / info.points, info.cells, info.tapes);
+    std::printf(
+        "stats: points=%ld ops=%ld ops_per_point=%.1f cells=%ld tapes=%ld gradient_points=%ld "
+        "gradient_instructions=%ld\n",
+        info.points, info.ops, static_cast<double>(info.ops) / info.points, info.cells, info.tapes,
+        info.gradientPoints, info.gradientInstructions);
   } else if (info.estimatedOpsPerPoint > 0) {
     std::printf(
         "stats: points=n/a ops=n/a ops_per_point=%.1f cells=%ld tapes=%ld (estimated from "

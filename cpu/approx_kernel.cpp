@@ -111,17 +111,20 @@ void ApproxKernel::eval(int n) {
 
 void ApproxKernel::evalGrad(int n) {
   stats_.points += n;
+  stats_.gradientPoints += n;
   stats_.paddedPoints += paddedLanes(n);
   ++stats_.calls;
   if (refineCells_) {
     hfc::CellTapeEvaluator& c = *refineCells_;
-    const long before = c.ops();
+    const long before = c.ops(), gradBefore = c.gradientInstructions();
     c.evalGrad(px_.data(), py_.data(), pz_.data(), f_.data(), gx_.data(), gy_.data(), gz_.data(),
                n);
     stats_.ops += c.ops() - before;
+    stats_.gradientInstructions += c.gradientInstructions() - gradBefore;
     if (c.loopCapHit()) c.resetLoopCap();
   } else {
     stats_.ops += static_cast<long>(n) * fullOps_;
+    stats_.gradientInstructions += static_cast<long>(n) * eval_.gradientInstructions();
     eval_.evalGrad(px_.data(), py_.data(), pz_.data(), f_.data(), gx_.data(), gy_.data(),
                    gz_.data(), n);
     noteLoopCap();

@@ -165,6 +165,8 @@ class CpuRenderer : public Renderer {
       sum.searchSteps += st.searchSteps;
       sum.calls += st.calls;
       sum.ops += st.ops;
+      sum.gradientPoints += st.gradientPoints;
+      sum.gradientInstructions += st.gradientInstructions;
     }
     long stackOverflows = 0;
     for (auto& s : searches_) {
@@ -175,6 +177,8 @@ class CpuRenderer : public Renderer {
     info.loopCapHits = sum.loopCapHits;
     info.points = sum.points;
     info.ops = sum.ops;
+    info.gradientPoints = sum.gradientPoints;
+    info.gradientInstructions = sum.gradientInstructions;
     info.cells = grid ? grid->stats().cells : 0;
     info.tapes = tapes ? tapes->stats().classes : 0;
     if (std::getenv("FREP_CPU_STATS"))  // a debugging aid: where the evaluations go

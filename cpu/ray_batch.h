@@ -56,13 +56,15 @@ struct EntrySet {
 
 // Counters a kernel accumulates; the renderer sums them over threads.
 struct KernelStats {
-  long loopCapHits = 0;    // evaluator calls in which a while loop stopped at its cap
-  long maxStepMisses = 0;  // rays that gave up at MethodParams::maxSteps
-  long points = 0;         // points evaluated (all evaluator calls)
-  long paddedPoints = 0;   // the same rounded up to the evaluator's chunk sizes
-  long searchSteps = 0;    // sign-search steps the method needed (sum of steps)
-  long calls = 0;          // evaluator calls
-  long ops = 0;            // ops the evaluated points' tapes ran (pruned tapes: theirs)
+  long loopCapHits = 0;           // evaluator calls in which a while loop stopped at its cap
+  long maxStepMisses = 0;         // rays that gave up at MethodParams::maxSteps
+  long points = 0;                // points evaluated (all evaluator calls)
+  long paddedPoints = 0;          // the same rounded up to the evaluator's chunk sizes
+  long searchSteps = 0;           // sign-search steps the method needed (sum of steps)
+  long calls = 0;                 // evaluator calls
+  long ops = 0;                   // ops the evaluated points' tapes ran (pruned tapes: theirs)
+  long gradientPoints = 0;        // of the points, those evaluated with their gradient
+  long gradientInstructions = 0;  // instructions their gradient tapes ran
 };
 
 class SurfaceKernel {

@@ -57,7 +57,8 @@ __attribute__((target("avx2"))) void divPass() {
     _mm256_store_ps(regD + i, _mm256_div_ps(_mm256_load_ps(regA + i), _mm256_load_ps(regB + i)));
 }
 __attribute__((target("avx2"))) void sqrtPass() {
-  for (int i = 0; i < kLanes; i += 8) _mm256_store_ps(regD + i, _mm256_sqrt_ps(_mm256_load_ps(regA + i)));
+  for (int i = 0; i < kLanes; i += 8)
+    _mm256_store_ps(regD + i, _mm256_sqrt_ps(_mm256_load_ps(regA + i)));
 }
 
 }  // namespace

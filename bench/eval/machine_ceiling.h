@@ -7,11 +7,11 @@
 namespace frep::bench {
 
 struct MachineCeiling {
-  int lanes = 0;                     // floats per vector register measured
-  double registerAddLaneOps = 0;     // lane-ops per cycle, independent adds in registers
-  double memoryAddCycles = 0;        // cycles per vector: load, load, add, store
-  double memoryDivCycles = 0;        // the same with a divide
-  double memorySqrtCycles = 0;       // load, square root, store
+  int lanes = 0;                  // floats per vector register measured
+  double registerAddLaneOps = 0;  // lane-ops per cycle, independent adds in registers
+  double memoryAddCycles = 0;     // cycles per vector: load, load, add, store
+  double memoryDivCycles = 0;     // the same with a divide
+  double memorySqrtCycles = 0;    // load, square root, store
   double memoryAddLaneOps() const { return lanes / memoryAddCycles; }
 };
 

@@ -104,6 +104,8 @@ void CellTapeEvaluator::evalGrad(const float* xs, const float* ys, const float* 
                                  float* gx, float* gy, float* gz, int n) {
   if (n <= 0) return;
   group(xs, ys, zs, n);
+  for (const Group& g : groups_)
+    gradientInstructions_ += static_cast<long>(g.count) * evaluator(g.cls).gradientInstructions();
   if (inPlace_) {
     for (const Group& g : groups_) {
       const int f = g.first;

@@ -125,6 +125,29 @@ TEST(PruneRender, SameImagesOnRandomModels) {
   EXPECT_GT(hits, 200);  // many trees are mostly intersections and differences: few hits
 }
 
+// The gradient work is counted at the gradient tapes' length: without pruning every gradient
+// point runs the full gradient tape; with it, the same points (the refinement is the same)
+// run the refinement's pruned gradient tapes, never longer.
+TEST(PruneRender, GradientInstructionsAreCounted) {
+  const fs::path assets(FREP_ASSETS_DIR);
+  hfc::CompiledModel m = hfc::compileFile((assets / "models" / "shikki.hf").string());
+  ASSERT_TRUE(m.ok);
+  Scene s = loadSceneFile((assets / "scenes" / "shikki.scene").string());
+  s.width = s.height = 48;
+  s.method.method = Method::Approx;
+  RenderInfo off, on;
+  render(m.program, s, false, &off);
+  render(m.program, s, true, &on);
+  const long fullGradient = hfc::BatchEvaluator(m.program).gradientInstructions();
+  EXPECT_GT(fullGradient, hfc::evaluationOps(m.program));
+  ASSERT_GT(off.gradientPoints, 0);
+  EXPECT_LT(off.gradientPoints, off.points);
+  EXPECT_EQ(off.gradientInstructions, off.gradientPoints * fullGradient);
+  EXPECT_EQ(on.gradientPoints, off.gradientPoints);
+  EXPECT_GT(on.gradientInstructions, 0);
+  EXPECT_LE(on.gradientInstructions, on.gradientPoints * fullGradient);
+}
+
 // A log-sum-exp blend far from one of its shapes: over a box where exp(-30 (x + 2)) is below
 // 2^-30 of exp(-30 x), the search's tape drops it and its subtree, the refinement's keeps it,
 // and the search's value is the full tape's bit for bit.
