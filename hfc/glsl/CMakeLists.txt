@@ -18,8 +18,7 @@ add_library(hfc_glsl
   glsl_value_form.cpp
   glsl_gradient_form.cpp
   glsl_interval_form.cpp
-  glsl_double_form.cpp
-  glsl_double_gradient_form.cpp
+  glsl_precision.cpp
   glsl_emitter.cpp
   glsl_log_map.cpp
   guarded_value.cpp

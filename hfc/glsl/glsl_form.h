@@ -77,15 +77,12 @@ inline std::string call(const char* f, const std::string& a, const std::string& 
   return std::string(f) + "(" + a + ", " + b + ")";
 }
 
-// The forms (one file each).
+// The forms: the value form in float and double (glsl_value_form.cpp), the gradient form in
+// float and double duals (glsl_gradient_form.cpp), the interval form.
 const Form& valueForm();
-const Form& gradientForm();
-const Form& intervalForm();
 const Form& doubleForm();
+const Form& gradientForm();
 const Form& doubleGradientForm();
-
-// A GLSL double literal ("%.17g" with a decimal point and the LF suffix) that parses to v;
-// negative values parenthesised, infinities and NaN spelled through float.
-std::string doubleLiteral(double v);
+const Form& intervalForm();
 
 }  // namespace hfc::glsl

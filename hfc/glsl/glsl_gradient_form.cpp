@@ -1,6 +1,10 @@
-// The gradient form: forward mode with vec4 duals (d/dx, d/dy, d/dz, value); the derivative
-// of every op, as the CPU gradient evaluator takes it. Helpers: prelude/dual.glsl.
+// The gradient form: forward mode with duals (d/dx, d/dy, d/dz, value); the derivative of
+// every op, as the CPU gradient evaluator takes it. In vec4 (hf_gradient; helpers:
+// prelude/dual.glsl) and in dvec4 (hf_gradient_d, for the normal where the float gradient is
+// not finite, docs/ray_methods.md "Float overflow"; helpers: prelude/double_dual.glsl,
+// overloads of the dual helpers on the double value helpers of prelude/double.glsl).
 #include "hfc/glsl/glsl_form.h"
+#include "hfc/glsl/glsl_precision.h"
 
 namespace hfc::glsl {
 namespace {
@@ -10,22 +14,25 @@ std::string flat(const std::string& valueExpr) { return "hf_dc(" + valueExpr + "
 
 class GradientForm final : public Form {
  public:
-  const char* type() const override { return "vec4"; }
-  std::string zero() const override { return "vec4(0.0)"; }
-  std::string constant(double v) const override { return "hf_dc(" + floatLiteral(v) + ")"; }
+  explicit GradientForm(const Precision& pr) : pr_(pr) {}
+  const char* type() const override { return pr_.dual; }
+  std::string zero() const override { return std::string(pr_.dual) + "(" + pr_.zero + ")"; }
+  std::string constant(double v) const override { return "hf_dc(" + pr_.literal(v) + ")"; }
   std::string input(int i) const override {
-    static const char* kAxis[3] = {"vec4(1.0, 0.0, 0.0, p.x)", "vec4(0.0, 1.0, 0.0, p.y)",
-                                   "vec4(0.0, 0.0, 1.0, p.z)"};
-    return i >= 0 && i < 3 ? kAxis[i] : "vec4(0.0)";
+    if (i < 0 || i >= 3) return zero();
+    static const char* kAxis[3] = {"p.x", "p.y", "p.z"};
+    std::string d = std::string(pr_.dual) + "(";
+    for (int k = 0; k < 3; ++k) d += std::string(k == i ? pr_.one : pr_.zero) + ", ";
+    return d + kAxis[i] + ")";
   }
   std::string param(int i, int aDim) const override {
-    return i >= 0 && i < aDim ? "hf_dc(hf_a[" + std::to_string(i) + "])" : "vec4(0.0)";
+    return i >= 0 && i < aDim ? "hf_dc(" + pr_.param(i) + ")" : zero();
   }
   std::string scalarOf(const std::string& v) const override { return v + ".w"; }
 
   std::string pure(Op op, const std::string& a, const std::string& b,
                    const std::string& c) const override {
-    const std::string aw = a + ".w", bw = b + ".w";
+    const std::string aw = a + ".w", bw = b + ".w", t = pr_.scalar, eps = pr_.eps;
     switch (op) {
       case Op::Neg: return "(-" + a + ")";
       case Op::Add: return "(" + a + " + " + b + ")";
@@ -60,15 +67,15 @@ class GradientForm final : public Form {
       case Op::ROr: return call("hf_dror", a, b);
       case Op::RAnd: return call("hf_drand", a, b);
       case Op::RSub: return call("hf_drsub", a, b);
-      case Op::Lt: return flat("float(" + aw + " < " + bw + ")");
-      case Op::Le: return flat("float(" + aw + " <= " + bw + ")");
-      case Op::Gt: return flat("float(" + aw + " > " + bw + ")");
-      case Op::Ge: return flat("float(" + aw + " >= " + bw + ")");
-      case Op::EqEps: return flat("float(abs(" + aw + " - " + bw + ") < HF_EPS)");
-      case Op::NeEps: return flat("float(abs(" + aw + " - " + bw + ") >= HF_EPS)");
-      case Op::And: return flat("float(hf_truth(" + aw + ") && hf_truth(" + bw + "))");
-      case Op::Or: return flat("float(hf_truth(" + aw + ") || hf_truth(" + bw + "))");
-      case Op::Not: return flat("float(!hf_truth(" + aw + "))");
+      case Op::Lt: return flat(t + "(" + aw + " < " + bw + ")");
+      case Op::Le: return flat(t + "(" + aw + " <= " + bw + ")");
+      case Op::Gt: return flat(t + "(" + aw + " > " + bw + ")");
+      case Op::Ge: return flat(t + "(" + aw + " >= " + bw + ")");
+      case Op::EqEps: return flat(t + "(abs(" + aw + " - " + bw + ") < " + eps + ")");
+      case Op::NeEps: return flat(t + "(abs(" + aw + " - " + bw + ") >= " + eps + ")");
+      case Op::And: return flat(t + "(hf_truth(" + aw + ") && hf_truth(" + bw + "))");
+      case Op::Or: return flat(t + "(hf_truth(" + aw + ") || hf_truth(" + bw + "))");
+      case Op::Not: return flat(t + "(!hf_truth(" + aw + "))");
       case Op::Select: return "(hf_truth(" + aw + ") ? " + b + " : " + c + ")";
       case Op::ZeroSetHint: return a;
       case Op::Const:
@@ -85,14 +92,22 @@ class GradientForm final : public Form {
       case Op::LoopTest:
       case Op::EndLoop: break;  // the walker writes these itself
     }
-    unexpectedOp(op, "GLSL gradient form");
+    unexpectedOp(op, pr_.isDouble() ? "GLSL double gradient form" : "GLSL gradient form");
   }
+
+ private:
+  const Precision& pr_;
 };
 
 }  // namespace
 
 const Form& gradientForm() {
-  static const GradientForm f;
+  static const GradientForm f(floatPrecision());
+  return f;
+}
+
+const Form& doubleGradientForm() {
+  static const GradientForm f(doublePrecision());
   return f;
 }
 

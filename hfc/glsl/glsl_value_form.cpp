@@ -1,6 +1,10 @@
-// The value form: every pure op in float with HyperFun semantics (hf_value, hf_attrs).
-// Division is plain on the GPU (no strictness); helpers come from prelude/value.glsl.
+// The value form: every pure op with HyperFun semantics, in float (hf_value, hf_attrs;
+// helpers from prelude/value.glsl) and in double (hf_value_d, the re-evaluation of a float
+// sample with no finite value, docs/ray_methods.md "Float overflow"; helpers from
+// prelude/double.glsl, where exp and log are reduced and the trigonometric and hyperbolic
+// ops go through float). Division is plain on the GPU (no strictness).
 #include "hfc/glsl/glsl_form.h"
+#include "hfc/glsl/glsl_precision.h"
 
 namespace hfc::glsl {
 namespace {
@@ -11,18 +15,21 @@ std::string infix(const std::string& a, const char* op, const std::string& b) {
 
 class ValueForm final : public Form {
  public:
-  const char* type() const override { return "float"; }
-  std::string zero() const override { return "0.0"; }
-  std::string constant(double v) const override { return floatLiteral(v); }
+  explicit ValueForm(const Precision& pr) : pr_(pr) {}
+  const char* type() const override { return pr_.scalar; }
+  std::string zero() const override { return pr_.zero; }
+  std::string constant(double v) const override { return pr_.literal(v); }
   std::string input(int i) const override {
     static const char* kAxis[3] = {"p.x", "p.y", "p.z"};
-    return i >= 0 && i < 3 ? kAxis[i] : "0.0";
+    return i >= 0 && i < 3 ? kAxis[i] : pr_.zero;
   }
   std::string param(int i, int aDim) const override {
-    return i >= 0 && i < aDim ? "hf_a[" + std::to_string(i) + "]" : "0.0";
+    return i >= 0 && i < aDim ? pr_.param(i) : pr_.zero;
   }
   std::string pure(Op op, const std::string& a, const std::string& b,
                    const std::string& c) const override {
+    const std::string t = pr_.scalar, eps = pr_.eps;
+    auto lib = [&](const char* f) { return pr_.transcendental(f); };
     switch (op) {
       case Op::Neg: return "(-" + a + ")";
       case Op::Add: return infix(a, "+", b);
@@ -32,18 +39,18 @@ class ValueForm final : public Form {
       case Op::Pow: return call("hf_pow", a, b);
       case Op::Square: return infix(a, "*", a);
       case Op::Sqrt: return call("hf_sqrt", a);
-      case Op::Exp: return call("exp", a);
+      case Op::Exp: return call(lib("exp").c_str(), a);
       case Op::Log: return call("hf_log", a);
       case Op::Log10: return call("hf_log10", a);
-      case Op::Sin: return call("sin", a);
-      case Op::Cos: return call("cos", a);
-      case Op::Tan: return call("tan", a);
-      case Op::Asin: return call("asin", a);
-      case Op::Acos: return call("acos", a);
-      case Op::Atan: return call("atan", a);
+      case Op::Sin: return call(lib("sin").c_str(), a);
+      case Op::Cos: return call(lib("cos").c_str(), a);
+      case Op::Tan: return call(lib("tan").c_str(), a);
+      case Op::Asin: return call(lib("asin").c_str(), a);
+      case Op::Acos: return call(lib("acos").c_str(), a);
+      case Op::Atan: return call(lib("atan").c_str(), a);
       case Op::Atan2: return call("hf_atan2", a, b);
-      case Op::Sinh: return call("sinh", a);
-      case Op::Cosh: return call("cosh", a);
+      case Op::Sinh: return call(lib("sinh").c_str(), a);
+      case Op::Cosh: return call(lib("cosh").c_str(), a);
       case Op::Tanh: return call("hf_tanh", a);
       case Op::Abs: return call("abs", a);
       case Op::Min: return call("min", a, b);
@@ -57,15 +64,15 @@ class ValueForm final : public Form {
       case Op::ROr: return call("hf_ror", a, b);
       case Op::RAnd: return call("hf_rand", a, b);
       case Op::RSub: return call("hf_rsub", a, b);
-      case Op::Lt: return "float(" + a + " < " + b + ")";
-      case Op::Le: return "float(" + a + " <= " + b + ")";
-      case Op::Gt: return "float(" + a + " > " + b + ")";
-      case Op::Ge: return "float(" + a + " >= " + b + ")";
-      case Op::EqEps: return "float(abs(" + a + " - " + b + ") < HF_EPS)";
-      case Op::NeEps: return "float(abs(" + a + " - " + b + ") >= HF_EPS)";
-      case Op::And: return "float(hf_truth(" + a + ") && hf_truth(" + b + "))";
-      case Op::Or: return "float(hf_truth(" + a + ") || hf_truth(" + b + "))";
-      case Op::Not: return "float(!hf_truth(" + a + "))";
+      case Op::Lt: return t + "(" + a + " < " + b + ")";
+      case Op::Le: return t + "(" + a + " <= " + b + ")";
+      case Op::Gt: return t + "(" + a + " > " + b + ")";
+      case Op::Ge: return t + "(" + a + " >= " + b + ")";
+      case Op::EqEps: return t + "(abs(" + a + " - " + b + ") < " + eps + ")";
+      case Op::NeEps: return t + "(abs(" + a + " - " + b + ") >= " + eps + ")";
+      case Op::And: return t + "(hf_truth(" + a + ") && hf_truth(" + b + "))";
+      case Op::Or: return t + "(hf_truth(" + a + ") || hf_truth(" + b + "))";
+      case Op::Not: return t + "(!hf_truth(" + a + "))";
       case Op::Select: return "(hf_truth(" + a + ") ? " + b + " : " + c + ")";
       case Op::ZeroSetHint: return a;
       case Op::Const:
@@ -82,14 +89,22 @@ class ValueForm final : public Form {
       case Op::LoopTest:
       case Op::EndLoop: break;  // the walker writes these itself
     }
-    unexpectedOp(op, "GLSL value form");
+    unexpectedOp(op, pr_.isDouble() ? "GLSL double value form" : "GLSL value form");
   }
+
+ private:
+  const Precision& pr_;
 };
 
 }  // namespace
 
 const Form& valueForm() {
-  static const ValueForm f;
+  static const ValueForm f(floatPrecision());
+  return f;
+}
+
+const Form& doubleForm() {
+  static const ValueForm f(doublePrecision());
   return f;
 }
 
