@@ -9,19 +9,19 @@
 //
 //   prune_limit MODEL [--scene FILE] [--points N] [--seed N]
 #include <algorithm>
-#include <map>
-#include <memory>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "hfc/compile.h"
 #include "hfc/eval/evaluators.h"
-#include "hfc/methods/sign_grid.h"
 #include "hfc/methods/cell_tapes.h"
+#include "hfc/methods/sign_grid.h"
 #include "render/scene_file.h"
 
 namespace {
@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
   if (o.model.empty()) return usage();
   hfc::CompiledModel cm = hfc::compileFile(o.model);
   if (!cm.ok) {
-    for (const auto& d : cm.diagnostics) std::fprintf(stderr, "%s", hfc::formatDiagnostic(d).c_str());
+    for (const auto& d : cm.diagnostics)
+      std::fprintf(stderr, "%s", hfc::formatDiagnostic(d).c_str());
     return 1;
   }
   frep::Scene scene = o.scene.empty() ? frep::Scene{} : frep::loadSceneFile(o.scene);
@@ -99,15 +100,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "no undecided cell in the box\n");
     return 1;
   }
-  TapesAndPruners kinds[2] = {{hfc::CellTapes::build(cm.program, params, grid, {0, true}), true, {}},
-                              {hfc::CellTapes::build(cm.program, params, grid, {0, false}), false, {}}};
+  TapesAndPruners kinds[2] = {
+      {hfc::CellTapes::build(cm.program, params, grid, {0, true}), true, {}},
+      {hfc::CellTapes::build(cm.program, params, grid, {0, false}), false, {}}};
   std::mt19937 rng(o.seed);
   std::uniform_int_distribution<size_t> pickCell(0, undecided.size() - 1);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Mean cell[2], point[2];
   for (int s = 0; s < o.points; ++s) {
     const size_t c = undecided[pickCell(rng)];
-    const size_t idx[3] = {c % dims[0], (c / dims[0]) % dims[1], c / (static_cast<size_t>(dims[0]) * dims[1])};
+    const size_t idx[3] = {c % dims[0], (c / dims[0]) % dims[1],
+                           c / (static_cast<size_t>(dims[0]) * dims[1])};
     float p[3];
     hfc::Interval pt[3];
     for (int a = 0; a < 3; ++a) {
