@@ -11,38 +11,15 @@
 #include <vector>
 
 #include "hfc/eval/evaluators.h"
+#include "hfc/methods/cell_block.h"
 
 namespace frep {
 
 namespace {
 
-// A block of cells [lo, hi) of a grid.
-struct Block {
-  int lo[3], hi[3];
-};
-
 // A cell can be shown only where f > 0 may hold (the renderers' inside is f > 0, and a point
 // with no value is outside), so a cell is outside when its enclosure is empty or at most 0.
 bool provenOutside(hfc::Interval v) { return v.empty() || v.hi <= 0; }
-
-void split(const Block& b, std::vector<Block>& out) {
-  int mid[3], parts[3];
-  for (int a = 0; a < 3; ++a) {
-    parts[a] = b.hi[a] - b.lo[a] > 1 ? 2 : 1;
-    mid[a] = (b.lo[a] + b.hi[a]) / 2;
-  }
-  for (int z = 0; z < parts[2]; ++z)
-    for (int y = 0; y < parts[1]; ++y)
-      for (int x = 0; x < parts[0]; ++x) {
-        const int sel[3] = {x, y, z};
-        Block c;
-        for (int a = 0; a < 3; ++a) {
-          c.lo[a] = parts[a] == 1 ? b.lo[a] : (sel[a] ? mid[a] : b.lo[a]);
-          c.hi[a] = parts[a] == 1 ? b.hi[a] : (sel[a] ? b.hi[a] : mid[a]);
-        }
-        out.push_back(c);
-      }
-}
 
 struct PassResult {
   bool found = false;
@@ -68,17 +45,17 @@ PassResult searchPass(const hfc::IntervalEvaluator& eval, std::span<const double
     r.cell = std::max(r.cell, cell[a]);
   }
   int mn[3] = {dims[0], dims[1], dims[2]}, mx[3] = {0, 0, 0};
-  auto keep = [&](const Block& b) {
+  auto keep = [&](const hfc::CellBlock& b) {
     r.found = true;
     for (int a = 0; a < 3; ++a) mn[a] = std::min(mn[a], b.lo[a]), mx[a] = std::max(mx[a], b.hi[a]);
   };
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<Block> level{Block{{0, 0, 0}, {dims[0], dims[1], dims[2]}}}, next;
+  std::vector<hfc::CellBlock> level{hfc::CellBlock{{0, 0, 0}, {dims[0], dims[1], dims[2]}}}, next;
   std::vector<char> outside;
   while (!level.empty()) {
     if (std::chrono::steady_clock::now() > deadline) {
       r.cut = true;
-      for (const Block& b : level) keep(b);
+      for (const hfc::CellBlock& b : level) keep(b);
       break;
     }
     r.evaluations += static_cast<long>(level.size());
@@ -101,9 +78,9 @@ PassResult searchPass(const hfc::IntervalEvaluator& eval, std::span<const double
     next.clear();
     for (size_t i = 0; i < level.size(); ++i) {
       if (outside[i]) continue;
-      const Block& b = level[i];
+      const hfc::CellBlock& b = level[i];
       if (b.hi[0] - b.lo[0] > 1 || b.hi[1] - b.lo[1] > 1 || b.hi[2] - b.lo[2] > 1)
-        split(b, next);
+        hfc::splitBlock(b, next);
       else
         keep(b);
     }

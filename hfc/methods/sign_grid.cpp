@@ -9,37 +9,13 @@
 #include <thread>
 
 #include "hfc/eval/evaluators.h"
+#include "hfc/methods/cell_block.h"
 
 namespace hfc {
 
 namespace {
 
-// A block of cells [i0, i1) x [j0, j1) x [k0, k1).
-struct Block {
-  int lo[3], hi[3];
-};
-
 constexpr double kCellPad = 1e-3;  // each block's box grows by this share of a cell
-
-// Splits every side longer than one cell in half.
-void split(const Block& b, std::vector<Block>& out) {
-  int mid[3], parts[3];
-  for (int a = 0; a < 3; ++a) {
-    parts[a] = b.hi[a] - b.lo[a] > 1 ? 2 : 1;
-    mid[a] = (b.lo[a] + b.hi[a]) / 2;
-  }
-  for (int z = 0; z < parts[2]; ++z)
-    for (int y = 0; y < parts[1]; ++y)
-      for (int x = 0; x < parts[0]; ++x) {
-        const int sel[3] = {x, y, z};
-        Block c;
-        for (int a = 0; a < 3; ++a) {
-          c.lo[a] = parts[a] == 1 ? b.lo[a] : (sel[a] ? mid[a] : b.lo[a]);
-          c.hi[a] = parts[a] == 1 ? b.hi[a] : (sel[a] ? b.hi[a] : mid[a]);
-        }
-        out.push_back(c);
-      }
-}
 
 }  // namespace
 
@@ -76,7 +52,7 @@ SignGrid SignGrid::build(const Program& program, std::span<const double> params,
   IntervalEvaluator interval(program);
   std::vector<double> p(std::max(program.aDim, 1), 0.0);
   for (size_t i = 0; i < p.size() && i < params.size(); ++i) p[i] = params[i];
-  auto enclose = [&](const Block& b) {
+  auto enclose = [&](const CellBlock& b) {
     Interval x[3];
     for (int a = 0; a < 3; ++a) {
       const double c = ext[a] / g.dims_[a];
@@ -88,7 +64,7 @@ SignGrid SignGrid::build(const Program& program, std::span<const double> params,
   const int threads = opt.threads > 0
                           ? opt.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<Block> level{Block{{0, 0, 0}, {g.dims_[0], g.dims_[1], g.dims_[2]}}}, next;
+  std::vector<CellBlock> level{CellBlock{{0, 0, 0}, {g.dims_[0], g.dims_[1], g.dims_[2]}}}, next;
   std::vector<CellSign> signs;
   auto elapsedMs = [&] {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -114,9 +90,10 @@ SignGrid SignGrid::build(const Program& program, std::span<const double> params,
     for (auto& t : pool) t.join();
     next.clear();
     for (size_t i = 0; i < level.size(); ++i) {
-      const Block& b = level[i];
+      const CellBlock& b = level[i];
       if (signs[i] == CellSign::Unknown) {
-        if (b.hi[0] - b.lo[0] > 1 || b.hi[1] - b.lo[1] > 1 || b.hi[2] - b.lo[2] > 1) split(b, next);
+        if (b.hi[0] - b.lo[0] > 1 || b.hi[1] - b.lo[1] > 1 || b.hi[2] - b.lo[2] > 1)
+          splitBlock(b, next);
         continue;
       }
       for (int k = b.lo[2]; k < b.hi[2]; ++k)
