@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "hfc/eval/interval_math.h"
+#include "hfc/methods/cell_block.h"
 #include "hfc/passes/passes.h"
 
 namespace hfc {
@@ -405,8 +406,7 @@ constexpr int kFarBlock = 2;
 constexpr int kWorthAnalysing = 10;
 
 // A block of cells [lo, hi) and the program that is valid over it.
-struct Item {
-  int lo[3], hi[3];
+struct Item : CellBlock {
   int program;
 };
 
@@ -503,7 +503,7 @@ CellTapes CellTapes::build(const Program& program, std::span<const double> param
       for (int j = b.lo[1]; j < b.hi[1]; ++j)
         for (int i = b.lo[0]; i < b.hi[0]; ++i) t.cellClass_[index(i, j, k)] = cls;
   };
-  std::vector<Item> level{Item{{0, 0, 0}, {d[0], d[1], d[2]}, 0}}, next;
+  std::vector<Item> level{Item{{{0, 0, 0}, {d[0], d[1], d[2]}}, 0}}, next;
   std::vector<Program> results;
   std::vector<uint8_t> changed;
   long analysed = 0;
@@ -562,34 +562,24 @@ CellTapes CellTapes::build(const Program& program, std::span<const double> param
       for (auto& th : pool2) th.join();
     }
     next.clear();
+    std::vector<CellBlock> halves;
     for (size_t q = 0; q < level.size(); ++q) {
       Item b = level[q];
       b.program = programOf[q];
       const bool single =
           b.hi[0] - b.lo[0] == 1 && b.hi[1] - b.lo[1] == 1 && b.hi[2] - b.lo[2] == 1;
       if (!single) {
-        int mid[3], parts[3];
-        for (int a = 0; a < 3; ++a) {
-          parts[a] = b.hi[a] - b.lo[a] > 1 ? 2 : 1;
-          mid[a] = (b.lo[a] + b.hi[a]) / 2;
+        halves.clear();
+        splitBlock(b, halves);
+        for (const CellBlock& h : halves) {
+          Item c{h, b.program};
+          // Blocks with no wanted cell are still analysed down to kFarBlock cells a side.
+          const int side = std::max({c.hi[0] - c.lo[0], c.hi[1] - c.lo[1], c.hi[2] - c.lo[2]});
+          if (side > kFarBlock || wanted(c))
+            next.push_back(c);
+          else if (c.program != 0)
+            assign(c);
         }
-        for (int z = 0; z < parts[2]; ++z)
-          for (int y = 0; y < parts[1]; ++y)
-            for (int x = 0; x < parts[0]; ++x) {
-              const int sel[3] = {x, y, z};
-              Item c;
-              c.program = b.program;
-              for (int a = 0; a < 3; ++a) {
-                c.lo[a] = parts[a] == 1 ? b.lo[a] : (sel[a] ? mid[a] : b.lo[a]);
-                c.hi[a] = parts[a] == 1 ? b.hi[a] : (sel[a] ? b.hi[a] : mid[a]);
-              }
-              // Blocks with no wanted cell are still analysed down to kFarBlock cells a side.
-              const int side = std::max({c.hi[0] - c.lo[0], c.hi[1] - c.lo[1], c.hi[2] - c.lo[2]});
-              if (side > kFarBlock || wanted(c))
-                next.push_back(c);
-              else if (c.program != 0)
-                assign(c);
-            }
         continue;
       }
       assign(b);
