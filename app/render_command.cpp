@@ -11,6 +11,7 @@
 #include "app/options.h"
 #include "hfc/methods/cell_tapes.h"
 #include "image/image_io.h"
+#include "render/lane_op_bound.h"
 #include "render/scene_file.h"
 
 namespace frep {
@@ -61,10 +62,13 @@ CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
       "--stats", o.stats,
       "after the render print stats: points=N ops=M ops_per_point=R cells=C tapes=T "
       "for the last frame (points evaluated, tape ops they ran after pruning, sign-grid "
-      "cells, distinct pruned tapes; the CPU adds gradient_points=G gradient_instructions=I, "
-      "the points also evaluated with their gradient and the instructions their gradient "
-      "tapes ran; the GPU gives its full tape length per point, or with its pruned search the "
-      "ops per point estimated from the prune masks)");
+      "cells, distinct pruned tapes; the CPU adds instructions=I gradient_points=G "
+      "gradient_instructions=H, the tape instructions the evaluations ran, the points also "
+      "evaluated with their gradient and the instructions their gradient tapes ran, and with "
+      "--frames a bound: line before the timing line, the median frame against I / (cores x "
+      "16 lanes x clock); the "
+      "GPU gives its full tape length per point, or with its pruned search the ops per point "
+      "estimated from the prune masks)");
   addBackendOptions(*cmd, o.backend);
   return cmd;
 }
@@ -75,10 +79,10 @@ CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
 static void printStats(const RenderInfo& info, const hfc::Program& program) {
   if (info.points > 0) {
     std::printf(
-        "stats: points=%ld ops=%ld ops_per_point=%.1f cells=%ld tapes=%ld gradient_points=%ld "
-        "gradient_instructions=%ld\n",
+        "stats: points=%ld ops=%ld ops_per_point=%.1f cells=%ld tapes=%ld instructions=%ld "
+        "gradient_points=%ld gradient_instructions=%ld\n",
         info.points, info.ops, static_cast<double>(info.ops) / info.points, info.cells, info.tapes,
-        info.gradientPoints, info.gradientInstructions);
+        info.instructions, info.gradientPoints, info.gradientInstructions);
   } else if (info.estimatedOpsPerPoint > 0) {
     std::printf(
         "stats: points=n/a ops=n/a ops_per_point=%.1f cells=%ld tapes=%ld (estimated from "
@@ -159,6 +163,11 @@ int runRender(const RenderOptions& o) {
     std::sort(sorted.begin(), sorted.end());
     size_t n = sorted.size();
     double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    if (o.stats) {  // before the timing line, which stays the last
+      const std::string bound =
+          laneOpBoundLine(info.instructions, info.evaluatorThreads, median, cpuinfoMHz());
+      if (!bound.empty()) std::printf("%s\n", bound.c_str());
+    }
     std::printf("frames=%d median_ms=%.3f fps=%.2f device=%s\n", frames, median,
                 median > 0 ? 1000.0 / median : 0.0, info.device.c_str());
   }

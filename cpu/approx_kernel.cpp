@@ -97,12 +97,14 @@ void ApproxKernel::eval(int n) {
   stats_.paddedPoints += paddedLanes(n);
   ++stats_.calls;
   if (cells_) {
-    const long before = cells_->ops();
+    const long before = cells_->ops(), instrBefore = cells_->instructions();
     cells_->eval(px_.data(), py_.data(), pz_.data(), f_.data(), n);
     stats_.ops += cells_->ops() - before;
+    stats_.instructions += cells_->instructions() - instrBefore;
     if (cells_->loopCapHit()) cells_->resetLoopCap();  // counted per ray by the search
   } else {
     stats_.ops += static_cast<long>(n) * fullOps_;
+    stats_.instructions += static_cast<long>(n) * eval_.valueInstructions();
     eval_.eval(px_.data(), py_.data(), pz_.data(), f_.data(), n);
     noteLoopCap();
   }
@@ -121,10 +123,12 @@ void ApproxKernel::evalGrad(int n) {
                n);
     stats_.ops += c.ops() - before;
     stats_.gradientInstructions += c.gradientInstructions() - gradBefore;
+    stats_.instructions += c.gradientInstructions() - gradBefore;
     if (c.loopCapHit()) c.resetLoopCap();
   } else {
     stats_.ops += static_cast<long>(n) * fullOps_;
     stats_.gradientInstructions += static_cast<long>(n) * eval_.gradientInstructions();
+    stats_.instructions += static_cast<long>(n) * eval_.gradientInstructions();
     eval_.evalGrad(px_.data(), py_.data(), pz_.data(), f_.data(), gx_.data(), gy_.data(),
                    gz_.data(), n);
     noteLoopCap();
@@ -483,11 +487,12 @@ void ApproxKernel::refineBracketValues(const float* ox, const float* oy, const f
       pz_[2 * j] = oz[q] + a[q] * dz[q], pz_[2 * j + 1] = oz[q] + b[q] * dz[q];
     }
     hfc::CellTapeEvaluator& c = *refineCells_;
-    const long before = c.ops();
+    const long before = c.ops(), instrBefore = c.instructions();
     c.eval(px_.data(), py_.data(), pz_.data(), f_.data(), 2 * m);
     if (resample_) resampler_.resample(px_.data(), py_.data(), pz_.data(), f_.data(), 2 * m);
     stats_.points += 2 * m;
     stats_.ops += c.ops() - before;
+    stats_.instructions += c.instructions() - instrBefore;
     for (int j = 0; j < m; ++j) {
       const int q = base + j;
       if (a[q] == b[q]) continue;  // hit at t0: no bracket

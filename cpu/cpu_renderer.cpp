@@ -165,6 +165,7 @@ class CpuRenderer : public Renderer {
       sum.searchSteps += st.searchSteps;
       sum.calls += st.calls;
       sum.ops += st.ops;
+      sum.instructions += st.instructions;
       sum.gradientPoints += st.gradientPoints;
       sum.gradientInstructions += st.gradientInstructions;
     }
@@ -177,6 +178,8 @@ class CpuRenderer : public Renderer {
     info.loopCapHits = sum.loopCapHits;
     info.points = sum.points;
     info.ops = sum.ops;
+    info.instructions = sum.instructions;
+    info.evaluatorThreads = static_cast<int>(kernels.size());
     info.gradientPoints = sum.gradientPoints;
     info.gradientInstructions = sum.gradientInstructions;
     info.cells = grid ? grid->stats().cells : 0;

@@ -63,6 +63,7 @@ struct KernelStats {
   long searchSteps = 0;           // sign-search steps the method needed (sum of steps)
   long calls = 0;                 // evaluator calls
   long ops = 0;                   // ops the evaluated points' tapes ran (pruned tapes: theirs)
+  long instructions = 0;          // tape instructions the evaluations ran
   long gradientPoints = 0;        // of the points, those evaluated with their gradient
   long gradientInstructions = 0;  // instructions their gradient tapes ran
 };

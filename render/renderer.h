@@ -29,9 +29,12 @@ struct RenderInfo {
   // Evaluator work of the frame (--stats): points evaluated, the ops their tapes ran (after
   // pruning), sign-grid cells and distinct pruned tapes (0 without pruning).
   long points = 0, ops = 0, cells = 0, tapes = 0;
-  // Of the points, those evaluated with their gradient (Newton refinement, normals), and the
-  // instructions their gradient tapes ran: ops counts them at their value tapes' length.
-  long gradientPoints = 0, gradientInstructions = 0;
+  // The tape instructions the evaluations ran (value tapes, and gradient tapes where the
+  // gradient was evaluated); of the points, those evaluated with their gradient (Newton
+  // refinement, normals), and the instructions their gradient tapes ran: ops counts them at
+  // their value tapes' length.
+  long instructions = 0, gradientPoints = 0, gradientInstructions = 0;
+  int evaluatorThreads = 0;  // the threads those evaluations ran on (0: not counted)
   // The GPU's pruned search counts no points: the ops per evaluated point its shader runs,
   // estimated from the prune masks (0: no estimate).
   double estimatedOpsPerPoint = 0;

@@ -31,16 +31,9 @@
 #include "hfc/batch/run_tape.h"
 #include "hfc/batch/tape.h"
 #include "hfc/compile.h"
+#include "render/lane_op_bound.h"
 
 namespace {
-
-double cpuinfoMHz() {
-  std::ifstream f("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("cpu MHz", 0) == 0) return std::atof(line.substr(line.find(':') + 1).c_str());
-  return 0.0;
-}
 
 // CPU time of the calling thread: unlike wall time, it does not count time the thread spent
 // descheduled, so figures stay meaningful on a contended machine.
@@ -219,7 +212,7 @@ int main(int argc, char** argv) {
   const int threads = o.threads > 0
                           ? o.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const double mhz = cpuinfoMHz();
+  const double mhz = frep::cpuinfoMHz();
   const double measured = measuredMHz();
   const double clk = mhz > 0 ? mhz : measured;
   char buf[200];

@@ -120,6 +120,7 @@ void BatchEvaluator::evalGrad(const float* xs, const float* ys, const float* zs,
 }
 
 bool BatchEvaluator::loopCapHit() const { return impl_->capHit; }
+int BatchEvaluator::valueInstructions() { return impl_->tape(LirMode::Value).opCount; }
 int BatchEvaluator::gradientInstructions() { return impl_->tape(LirMode::Grad).opCount; }
 void BatchEvaluator::resetLoopCap() { impl_->capHit = false; }
 

@@ -34,8 +34,9 @@ class BatchEvaluator {
                 float* gz, int n);
   bool loopCapHit() const;  // since the last reset
   void resetLoopCap();
-  // Arithmetic instructions of the tape evalGrad runs (built here if not yet): what one
-  // gradient evaluation costs, for the renderer's operation counts.
+  // Arithmetic instructions of the tapes eval and evalGrad run (built here if not yet): what
+  // one evaluation costs, for the renderer's operation counts.
+  int valueInstructions();
   int gradientInstructions();
 
  private:

@@ -81,6 +81,8 @@ void CellTapeEvaluator::group(const float* xs, const float* ys, const float* zs,
 void CellTapeEvaluator::eval(const float* xs, const float* ys, const float* zs, float* out, int n) {
   if (n <= 0) return;
   group(xs, ys, zs, n);
+  for (const Group& g : groups_)
+    instructions_ += static_cast<long>(g.count) * evaluator(g.cls).valueInstructions();
   if (inPlace_) {
     for (const Group& g : groups_) {
       evaluator(g.cls).eval(xs + g.first, ys + g.first, zs + g.first, out + g.first, g.count);
@@ -104,8 +106,10 @@ void CellTapeEvaluator::evalGrad(const float* xs, const float* ys, const float* 
                                  float* gx, float* gy, float* gz, int n) {
   if (n <= 0) return;
   group(xs, ys, zs, n);
+  const long before = gradientInstructions_;
   for (const Group& g : groups_)
     gradientInstructions_ += static_cast<long>(g.count) * evaluator(g.cls).gradientInstructions();
+  instructions_ += gradientInstructions_ - before;
   if (inPlace_) {
     for (const Group& g : groups_) {
       const int f = g.first;

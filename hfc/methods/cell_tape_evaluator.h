@@ -28,10 +28,12 @@ class CellTapeEvaluator {
   const CellTapes& tapes() const { return tapes_; }
   long points() const { return points_; }
   long ops() const { return ops_; }
-  // Instructions the gradient tapes of evalGrad's points ran (ops() counts those points at
-  // their value tapes' length, as the pruning figures do).
+  // Instructions the tapes ran: all (value tapes for eval, gradient tapes for evalGrad), and
+  // those of evalGrad's points alone (ops() counts those points at their value tapes'
+  // length, as the pruning figures do).
+  long instructions() const { return instructions_; }
   long gradientInstructions() const { return gradientInstructions_; }
-  void resetCounts() { points_ = ops_ = gradientInstructions_ = 0; }
+  void resetCounts() { points_ = ops_ = instructions_ = gradientInstructions_ = 0; }
 
  private:
   BatchEvaluator& evaluator(int cls);
@@ -54,7 +56,7 @@ class CellTapeEvaluator {
   // so that neither query walks every class's evaluator).
   std::vector<int> capped_;
   bool inPlace_ = false;
-  long points_ = 0, ops_ = 0, gradientInstructions_ = 0;
+  long points_ = 0, ops_ = 0, instructions_ = 0, gradientInstructions_ = 0;
 };
 
 }  // namespace hfc

@@ -331,6 +331,31 @@ TEST(Cli, FramesEndsWithOneTimingLine) {
   EXPECT_EQ(r.out.find("frames="), r.out.rfind("frames="));  // exactly one such line
 }
 
+// The CPU's --stats with --frames: the instructions of the stats line, and before the timing
+// line the bound they give at /proc/cpuinfo's clock on the renderer's threads, whose figures
+// follow from the line's own numbers.
+TEST(Cli, StatsWithFramesGiveTheLaneOpBound) {
+  CmdResult r = frep("render " + q(kSphere) + " --size 32x32 --frames 2 --stats --backend cpu");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  std::smatch s, b;
+  ASSERT_TRUE(std::regex_search(r.out, s, std::regex(R"(stats: .* instructions=([0-9]+) )")))
+      << r.out;
+  ASSERT_TRUE(std::regex_search(
+      r.out, b,
+      std::regex(
+          R"(bound: instructions=([0-9]+) cores=([0-9]+) lanes=16 clock=([0-9]+) MHz: )"
+          R"(([0-9.e+-]+) ms; the median frame \(([0-9.e+-]+) ms\) is ([0-9.e+-]+) times it)")))
+      << r.out;
+  EXPECT_EQ(s[1], b[1]);
+  EXPECT_GT(std::stol(s[1]), 0);
+  const double instructions = std::stod(b[1]), cores = std::stod(b[2]), mhz = std::stod(b[3]);
+  const double boundMs = std::stod(b[4]), frameMs = std::stod(b[5]), times = std::stod(b[6]);
+  const double want = instructions / (cores * 16 * mhz * 1e3);
+  EXPECT_NEAR(boundMs, want, 0.01 * want);  // three digits printed
+  EXPECT_NEAR(times, frameMs / boundMs, 0.02 * times);
+  EXPECT_LT(r.out.find("bound: "), r.out.find("frames=2 "));  // the timing line stays last
+}
+
 TEST(Cli, DefaultBackendRenders) {
   fs::path d = tempDir("default");
   CmdResult r = frep("render " + q(kSphere) + " --size 32x32 -o " + q(d / "s.exr"));
