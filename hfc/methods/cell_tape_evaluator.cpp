@@ -45,23 +45,24 @@ void CellTapeEvaluator::noteCap(int cls) {
 void CellTapeEvaluator::group(const float* xs, const float* ys, const float* zs, int n) {
   cls_.resize(n);
   tapes_.classesAt(xs, ys, zs, n, cls_.data());
-  touched_.clear();
   groups_.clear();
-  // Runs of one class first: points come lane by lane along their rays, so a class is often
-  // one run, and then the runs are the groups, evaluated in place.
-  int runs = 0;
-  for (int i = 0; i < n; ++i) {
-    const int c = cls_[i];
-    if (counts_[c]++ == 0) touched_.push_back(c);
-    runs += i == 0 || c != cls_[i - 1];
-  }
   points_ += n;
-  inPlace_ = runs == static_cast<int>(touched_.size());
-  if (inPlace_) {
+  // Runs of one class first: points come lane by lane along their rays, so a class is often
+  // one run, and then the runs are the groups, evaluated in place. The runs are found by
+  // comparing neighbours only; a class is counted once per run, not once per point.
+  for (int i = 0; i < n; ++i)
+    if (i == 0 || cls_[i] != cls_[i - 1]) groups_.push_back({cls_[i], i, 0});
+  for (size_t g = 0; g < groups_.size(); ++g)
+    groups_[g].count = (g + 1 < groups_.size() ? groups_[g + 1].first : n) - groups_[g].first;
+  inPlace_ = true;
+  for (const Group& g : groups_) inPlace_ &= counts_[g.cls]++ == 0;
+  for (const Group& g : groups_) counts_[g.cls] = 0;
+  if (!inPlace_) {
+    // A class in several runs: a counting sort gathers each class's points (order_).
+    groups_.clear();
+    touched_.clear();
     for (int i = 0; i < n; ++i)
-      if (i == 0 || cls_[i] != cls_[i - 1]) groups_.push_back({cls_[i], i, 0});
-    for (Group& g : groups_) g.count = counts_[g.cls], counts_[g.cls] = 0;
-  } else {
+      if (counts_[cls_[i]]++ == 0) touched_.push_back(cls_[i]);
     int first = 0;
     for (int c : touched_) {
       groups_.push_back({c, first, 0});
