@@ -226,12 +226,13 @@ int main(int argc, char** argv) {
   // instruction reach here, beside which the evaluator's lane-op figures are read.
   const frep::bench::MachineCeiling c = frep::bench::measureMachineCeiling(measured);
   if (c.lanes > 0) {
-    char cb[400];
+    char cb[480];
     std::snprintf(cb, sizeof cb,
-                  "%d lanes; register adds %.2f lane-ops/cycle; memory to memory (256 lanes): add "
-                  "%.2f cycles per vector (%.2f lane-ops/cycle), divide %.2f, square root %.2f",
-                  c.lanes, c.registerAddLaneOps, c.memoryAddCycles, c.memoryAddLaneOps(),
-                  c.memoryDivCycles, c.memorySqrtCycles);
+                  "%d lanes; in registers: adds %.2f lane-ops/cycle, divide %.2f and square root "
+                  "%.2f cycles per vector; memory to memory (256 lanes): add %.2f cycles per "
+                  "vector (%.2f lane-ops/cycle), divide %.2f, square root %.2f",
+                  c.lanes, c.registerAddLaneOps, c.registerDivCycles, c.registerSqrtCycles,
+                  c.memoryAddCycles, c.memoryAddLaneOps(), c.memoryDivCycles, c.memorySqrtCycles);
     benchmark::AddCustomContext("ceiling", cb);
   }
 
