@@ -383,7 +383,13 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
   const float *ox = e.ox + base, *oy = e.oy + base, *oz = e.oz + base;
   const float *dx = e.dx + base, *dy = e.dy + base, *dz = e.dz + base;
   float *A = e.a + base, *FA = e.fa + base, *B = e.b + base, *FB = e.fb + base;
-  if (cells_) refineBracketValues(ox, oy, oz, dx, dy, dz, A, FA, B, FB, n);
+  // With pruning the bracket ends' values are taken again from the refinement tapes. The near
+  // end's comes from the first evaluation below, at t = A on the same tapes (evalGrad's value
+  // is eval's bit for bit), except where a double re-evaluation may mark it (bisect needs it
+  // first).
+  const bool nearFromFirst = cells_ && !resample_;
+  if (cells_)
+    refineBracketValues(ox, oy, oz, dx, dy, dz, A, nearFromFirst ? nullptr : FA, B, FB, n);
   uint8_t* bisect = bisect_.data();
   for (int q = 0; q < n; ++q) {
     // docs/ray_methods.md, "Float overflow": an end whose sign came from double (float has
@@ -413,6 +419,9 @@ void ApproxKernel::refineSlice(EntrySet& e, int base, int n) {
   };
   for (int q = 0; q < n; ++q) live[q] = q;
   evalAt(live, n);
+  if (nearFromFirst)
+    for (int q = 0; q < n; ++q)
+      if (A[q] != B[q]) FA[q] = g[q];
   int nLive = 0;
   for (int q = 0; q < n; ++q)
     if (iters[q] > 0) live[nLive++] = q;
@@ -478,25 +487,29 @@ void ApproxKernel::refineBracketValues(const float* ox, const float* oy, const f
                                        const float* dx, const float* dy, const float* dz,
                                        const float* a, float* fa, const float* b, float* fb,
                                        int n) {
+  const int per = fa ? 2 : 1;  // points per entry: the near end (where fa is given), the far end
   for (int base = 0; base < n; base += kCapacity / 2) {
     const int m = std::min(kCapacity / 2, n - base);
     for (int j = 0; j < m; ++j) {
       const int q = base + j;
-      px_[2 * j] = ox[q] + a[q] * dx[q], px_[2 * j + 1] = ox[q] + b[q] * dx[q];
-      py_[2 * j] = oy[q] + a[q] * dy[q], py_[2 * j + 1] = oy[q] + b[q] * dy[q];
-      pz_[2 * j] = oz[q] + a[q] * dz[q], pz_[2 * j + 1] = oz[q] + b[q] * dz[q];
+      const int k = per * j;
+      if (fa)
+        px_[k] = ox[q] + a[q] * dx[q], py_[k] = oy[q] + a[q] * dy[q], pz_[k] = oz[q] + a[q] * dz[q];
+      const int f = k + per - 1;
+      px_[f] = ox[q] + b[q] * dx[q], py_[f] = oy[q] + b[q] * dy[q], pz_[f] = oz[q] + b[q] * dz[q];
     }
     hfc::CellTapeEvaluator& c = *refineCells_;
     const long before = c.ops(), instrBefore = c.instructions();
-    c.eval(px_.data(), py_.data(), pz_.data(), f_.data(), 2 * m);
-    if (resample_) resampler_.resample(px_.data(), py_.data(), pz_.data(), f_.data(), 2 * m);
-    stats_.points += 2 * m;
+    c.eval(px_.data(), py_.data(), pz_.data(), f_.data(), per * m);
+    if (resample_) resampler_.resample(px_.data(), py_.data(), pz_.data(), f_.data(), per * m);
+    stats_.points += per * m;
     stats_.ops += c.ops() - before;
     stats_.instructions += c.instructions() - instrBefore;
     for (int j = 0; j < m; ++j) {
       const int q = base + j;
       if (a[q] == b[q]) continue;  // hit at t0: no bracket
-      fa[q] = f_[2 * j], fb[q] = f_[2 * j + 1];
+      if (fa) fa[q] = f_[per * j];
+      fb[q] = f_[per * j + per - 1];
     }
   }
 }

@@ -1,5 +1,10 @@
 // evalGrad: forward-mode gradients in float against central differences of the double point
-// evaluator, on smooth programs that use most differentiable ops, slots and branches.
+// evaluator, on smooth programs that use most differentiable ops, slots and branches; and its
+// value, which is eval's bit for bit (the CPU refinement takes a bracket end's value from it).
+#include <bit>
+#include <filesystem>
+
+#include "hfc/compile.h"
 #include "tests/batch/batch_test_util.h"
 
 namespace hfc::test {
@@ -33,7 +38,8 @@ void expectGradMatches(const Program& p, const Points& pts, const std::string& w
     double x[3] = {pts.x[i], pts.y[i], pts.z[i]}, g[3];
     if (!centralGrad(pe, x, g)) continue;
     ++compared;
-    EXPECT_TRUE(closeF(v[i], v2[i], 1e-5, 1e-6)) << what << ": value of evalGrad vs eval";
+    EXPECT_EQ(std::bit_cast<uint32_t>(v[i]), std::bit_cast<uint32_t>(v2[i]))
+        << what << ": value of evalGrad " << v[i] << " vs eval " << v2[i];
     const float got[3] = {gx[i], gy[i], gz[i]};
     double scale = 1 + std::fabs(g[0]) + std::fabs(g[1]) + std::fabs(g[2]);
     for (int k = 0; k < 3; ++k)
@@ -111,6 +117,31 @@ TEST(BatchGrad, ThroughSlotsBranchesAndLoops) {
   ValueId idx = b.add(b.binary(Op::Gt, b.input(0), b.constant(0)), b.constant(1));
   p.result = b.add(b.load(v), b.mul(b.loadIndexed(arr, 2, idx), b.input(0)));
   expectGradMatches(p, smoothPoints(500), "slots, branches, loops", 400);
+}
+
+TEST(BatchGrad, ValueIsEvalsBitForBitOnTheAssetModels) {
+  int models = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(FREP_ASSETS_DIR "/models")) {
+    if (e.path().extension() != ".hf") continue;
+    CompiledModel m = compileFile(e.path().string());
+    ASSERT_TRUE(m.ok) << e.path();
+    BatchEvaluator be(m.program);
+    for (float scale : {1.5f, 12.f}) {
+      const Points pts = randomPoints(700, scale, 5);
+      const int n = pts.n();
+      std::vector<float> v(n), gx(n), gy(n), gz(n), v2(n);
+      be.evalGrad(pts.x.data(), pts.y.data(), pts.z.data(), v.data(), gx.data(), gy.data(),
+                  gz.data(), n);
+      be.eval(pts.x.data(), pts.y.data(), pts.z.data(), v2.data(), n);
+      int bad = 0;
+      for (int i = 0; i < n; ++i)
+        if (std::bit_cast<uint32_t>(v[i]) != std::bit_cast<uint32_t>(v2[i]) && bad++ < 3)
+          ADD_FAILURE() << e.path().filename() << " at (" << pts.x[i] << ", " << pts.y[i] << ", "
+                        << pts.z[i] << "): evalGrad " << v[i] << ", eval " << v2[i];
+    }
+    ++models;
+  }
+  EXPECT_GE(models, 20);
 }
 
 }  // namespace

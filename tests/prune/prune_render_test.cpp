@@ -54,6 +54,12 @@ long checkProgram(const hfc::Program& p, Scene s, const std::string& name, int s
   EXPECT_EQ(d.depthDiffs, 0) << model << " max " << d.maxDepthRel;
   EXPECT_EQ(d.normalDiffs, 0) << model << " max " << d.maxAngleDeg << " deg";
   EXPECT_EQ(d.colourDiffs, 0) << model << " max " << d.maxColour;
+  if (!s.shadows && s.reflectionDepth == 0 && s.refractionDepth == 0) {
+    // primary rays: the same image bit for bit (docs/ray_methods.md)
+    EXPECT_EQ(d.maxDepthRel, 0) << model;
+    EXPECT_EQ(d.maxAngleDeg, 0) << model;
+    EXPECT_EQ(d.maxColour, 0) << model;
+  }
   return d.hits;
 }
 
