@@ -66,9 +66,8 @@ CLI::App* addRenderCommand(CLI::App& app, RenderOptions& o) {
       "gradient_instructions=H, the tape instructions the evaluations ran, the points also "
       "evaluated with their gradient and the instructions their gradient tapes ran, and with "
       "--frames a bound: line before the timing line, the median frame against I / (cores x "
-      "16 lanes x clock); the "
-      "GPU gives its full tape length per point, or with its pruned search the ops per point "
-      "estimated from the prune masks)");
+      "16 lanes x clock); the GPU gives its full tape length per point, or with its pruned "
+      "search the ops per point estimated from the prune masks)");
   addBackendOptions(*cmd, o.backend);
   return cmd;
 }

@@ -92,7 +92,7 @@ class GradientForm final : public Form {
       case Op::LoopTest:
       case Op::EndLoop: break;  // the walker writes these itself
     }
-    unexpectedOp(op, pr_.isDouble() ? "GLSL double gradient form" : "GLSL gradient form");
+    unexpectedOp(op, pr_.isDouble ? "GLSL double gradient form" : "GLSL gradient form");
   }
 
  private:

@@ -21,24 +21,22 @@ std::string doubleLiteral(double v) {
   return s;
 }
 
-bool Precision::isDouble() const { return this == &doublePrecision(); }
-
 std::string Precision::param(int i) const {
   const std::string a = "hf_a[" + std::to_string(i) + "]";
-  return isDouble() ? "double(" + a + ")" : a;
+  return isDouble ? "double(" + a + ")" : a;
 }
 
 std::string Precision::transcendental(const char* glslName) const {
-  return isDouble() ? std::string("hf_") + glslName : std::string(glslName);
+  return isDouble ? std::string("hf_") + glslName : std::string(glslName);
 }
 
 const Precision& floatPrecision() {
-  static const Precision p{"float", "vec4", "0.0", "1.0", "HF_EPS", floatLiteral};
+  static const Precision p{"float", "vec4", "0.0", "1.0", "HF_EPS", floatLiteral, false};
   return p;
 }
 
 const Precision& doublePrecision() {
-  static const Precision p{"double", "dvec4", "0.0LF", "1.0LF", "1e-6LF", doubleLiteral};
+  static const Precision p{"double", "dvec4", "0.0LF", "1.0LF", "1e-6LF", doubleLiteral, true};
   return p;
 }
 

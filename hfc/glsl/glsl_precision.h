@@ -15,12 +15,12 @@ struct Precision {
   const char* one;     // the literal 1
   const char* eps;     // HyperFun's EPS
   std::string (*literal)(double);
+  bool isDouble;
   // The parameter a[i+1] of the float uniform hf_a in this precision.
   std::string param(int i) const;
   // A transcendental function: GLSL's own in float, the prelude's hf_ helper in double
   // (prelude/double.glsl), which GLSL lacks.
   std::string transcendental(const char* glslName) const;
-  bool isDouble() const;
 };
 
 const Precision& floatPrecision();

@@ -29,7 +29,9 @@ class ValueForm final : public Form {
   std::string pure(Op op, const std::string& a, const std::string& b,
                    const std::string& c) const override {
     const std::string t = pr_.scalar, eps = pr_.eps;
-    auto lib = [&](const char* f) { return pr_.transcendental(f); };
+    auto lib = [&](const char* f, const std::string& x) {
+      return call(pr_.transcendental(f).c_str(), x);
+    };
     switch (op) {
       case Op::Neg: return "(-" + a + ")";
       case Op::Add: return infix(a, "+", b);
@@ -39,18 +41,18 @@ class ValueForm final : public Form {
       case Op::Pow: return call("hf_pow", a, b);
       case Op::Square: return infix(a, "*", a);
       case Op::Sqrt: return call("hf_sqrt", a);
-      case Op::Exp: return call(lib("exp").c_str(), a);
+      case Op::Exp: return lib("exp", a);
       case Op::Log: return call("hf_log", a);
       case Op::Log10: return call("hf_log10", a);
-      case Op::Sin: return call(lib("sin").c_str(), a);
-      case Op::Cos: return call(lib("cos").c_str(), a);
-      case Op::Tan: return call(lib("tan").c_str(), a);
-      case Op::Asin: return call(lib("asin").c_str(), a);
-      case Op::Acos: return call(lib("acos").c_str(), a);
-      case Op::Atan: return call(lib("atan").c_str(), a);
+      case Op::Sin: return lib("sin", a);
+      case Op::Cos: return lib("cos", a);
+      case Op::Tan: return lib("tan", a);
+      case Op::Asin: return lib("asin", a);
+      case Op::Acos: return lib("acos", a);
+      case Op::Atan: return lib("atan", a);
       case Op::Atan2: return call("hf_atan2", a, b);
-      case Op::Sinh: return call(lib("sinh").c_str(), a);
-      case Op::Cosh: return call(lib("cosh").c_str(), a);
+      case Op::Sinh: return lib("sinh", a);
+      case Op::Cosh: return lib("cosh", a);
       case Op::Tanh: return call("hf_tanh", a);
       case Op::Abs: return call("abs", a);
       case Op::Min: return call("min", a, b);
@@ -89,7 +91,7 @@ class ValueForm final : public Form {
       case Op::LoopTest:
       case Op::EndLoop: break;  // the walker writes these itself
     }
-    unexpectedOp(op, pr_.isDouble() ? "GLSL double value form" : "GLSL value form");
+    unexpectedOp(op, pr_.isDouble ? "GLSL double value form" : "GLSL value form");
   }
 
  private:
